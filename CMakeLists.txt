@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(vfleet VERSION 0.1.0 LANGUAGES CXX)
+
+# Vector-field guidance for marine robot fleets. Sources are listed explicitly in each folder.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(VFLEET_DDS "fastdds" CACHE STRING "DDS middleware backend: fastdds or cyclonedds")
+set_property(CACHE VFLEET_DDS PROPERTY STRINGS fastdds cyclonedds)
+option(VFLEET_BUILD_TESTS "Build the unit and integration tests" ON)
+option(VFLEET_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
+option(VFLEET_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(VFLEET_TEST_BIN_DIR ${CMAKE_BINARY_DIR}/tests)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(VfleetTargets)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+add_subdirectory(common)
+add_subdirectory(services)
+
+if(VFLEET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

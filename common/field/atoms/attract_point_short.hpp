@@ -1,0 +1,21 @@
+#pragma once
+#include <cmath>
+
+#include "common/field/atoms/singular.hpp"
+#include "common/field/spec.hpp"
+#include "common/field/vec2.hpp"
+
+namespace vfleet::field {
+
+// Paper (6): f(x, y) = -(x, y) / (x^2 + y^2), magnitude 1/r toward the origin ("electrical"
+// attraction). Singular at the origin: see singular.hpp.
+inline Vec2 EvaluateAtom(const AttractPointShort&, const Vec2& p) noexcept {
+  const double r2 = p.x() * p.x() + p.y() * p.y();
+  if (r2 >= kSingularRadius_m * kSingularRadius_m) return {-p.x() / r2, -p.y() / r2};
+  const double r = std::hypot(p.x(), p.y());
+  if (r == 0.0) return {0.0, 0.0};
+  const double m = 1.0 / (r * kSingularRadius_m);  // unit direction times 1/kSingularRadius_m
+  return {-p.x() * m, -p.y() * m};
+}
+
+}  // namespace vfleet::field

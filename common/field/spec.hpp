@@ -1,0 +1,64 @@
+#pragma once
+// FieldSpec: a field tree as plain data. A flat table of nodes, root first; every child index is
+// greater than its parent's, so a spec can hold no cycle. It maps one-to-one onto the YAML text
+// form (common/field/yaml_codec.hpp) and onto the wire's FieldTree.
+//
+// A spec is not yet a field: Validate() says what is wrong with it, and Compile() turns a valid
+// one into an immutable, evaluable tree (common/field/field.hpp).
+
+#include <cstdint>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace vfleet::field {
+
+// Atoms in their canonical frame, exactly as the paper's equations (1)-(8).
+struct AttractCircle { double rho = 0.0; double r0 = 0.0; };  // (1), rho in ]0,1], r0 > 0
+struct Circular {};                                          // (2)
+struct AttractLine {};                                       // (3)
+struct GoX {};                                               // (4)
+struct AttractPointLong {};                                  // (5)
+struct AttractPointShort {};                                 // (6)
+struct RepelPoint {};                                        // (7)
+struct RepelLine {};                                         // (8), the text's reading
+
+// Operations. Each has one child (`of`) except Add, which has two or more.
+struct Add {};
+struct Rotate { double deg = 0.0; };
+struct Scale { double k = 1.0; };       // f'(p) = f(p / k): spatial enlargement
+struct Gain { double g = 1.0; };        // f'(p) = g f(p): magnitude weight
+struct Shift { double x = 0.0; double y = 0.0; };
+struct Project { double wind_from_deg = 0.0; double half_angle_deg = 45.0; };
+
+using NodeParams = std::variant<AttractCircle, Circular, AttractLine, GoX, AttractPointLong,
+                                AttractPointShort, RepelPoint, RepelLine,  //
+                                Add, Rotate, Scale, Gain, Shift, Project>;
+
+// Number of variant alternatives that are atoms (they come first in NodeParams).
+inline constexpr std::size_t kAtomKindCount = 8;
+
+struct SpecNode {
+  NodeParams params;
+  std::vector<std::uint32_t> children;  // indices into FieldSpec::nodes
+};
+
+struct FieldSpec {
+  std::vector<SpecNode> nodes;  // nodes[0] is the root
+};
+
+// The kind's name as written in the text format, e.g. "attract_circle".
+std::string_view KindName(const NodeParams& params) noexcept;
+std::string_view KindName(std::size_t variant_index) noexcept;
+inline constexpr std::size_t kKindCount = std::variant_size_v<NodeParams>;
+
+inline bool IsAtom(const NodeParams& p) noexcept { return p.index() < kAtomKindCount; }
+
+// Structural equality: same shape, same kinds, bit-equal parameters.
+bool operator==(const FieldSpec& a, const FieldSpec& b);
+inline bool operator!=(const FieldSpec& a, const FieldSpec& b) { return !(a == b); }
+
+// Number of nodes and depth (a lone atom has depth 1).
+std::size_t Depth(const FieldSpec& spec);
+
+}  // namespace vfleet::field

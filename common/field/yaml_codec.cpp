@@ -1,0 +1,305 @@
+#include "common/field/yaml_codec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "common/field/kinds.hpp"
+#include "common/field/validate.hpp"
+
+namespace vfleet::field {
+namespace {
+
+std::string LineOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.line < 0) return std::string();
+  return " (line " + std::to_string(mark.line + 1) + ")";
+}
+
+std::string Describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Scalar:
+      return node.Tag() == "!" ? "the string \"" + node.Scalar() + "\"" : "'" + node.Scalar() + "'";
+    case YAML::NodeType::Undefined: return "nothing";
+  }
+  return "?";
+}
+
+// Reads a plain scalar as a double; strtod must consume it all. Quoted scalars are strings.
+bool ReadNumber(const YAML::Node& node, double& out) {
+  if (!node.IsScalar() || node.Tag() == "!") return false;
+  const std::string& text = node.Scalar();
+  if (text == ".inf" || text == ".Inf" || text == "+.inf") {
+    out = HUGE_VAL;
+    return true;
+  }
+  if (text == "-.inf" || text == "-.Inf") {
+    out = -HUGE_VAL;
+    return true;
+  }
+  if (text == ".nan" || text == ".NaN") {
+    out = std::nan("");
+    return true;
+  }
+  if (text.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size();
+}
+
+class Parser {
+ public:
+  explicit Parser(Errors& errors) : errors_(errors) {}
+
+  // Appends the subtree at `node` (pre-order) and returns its index, or -1 where it is unusable.
+  long Parse(const YAML::Node& node, const std::string& path, std::size_t depth) {
+    if (depth > kMaxDepth) {
+      Fail(path, "tree deeper than " + std::to_string(kMaxDepth) + " levels", node);
+      return -1;
+    }
+    if (spec_.nodes.size() >= kMaxNodes) {
+      if (!too_many_reported_) Fail(path, "tree has more than " + std::to_string(kMaxNodes) + " nodes", node);
+      too_many_reported_ = true;
+      return -1;
+    }
+    switch (node.Type()) {
+      case YAML::NodeType::Scalar: return ParseNamed(node, node.Scalar(), YAML::Node(), path, depth);
+      case YAML::NodeType::Map: {
+        if (node.size() != 1) {
+          std::string keys;
+          for (const auto& kv : node) keys += (keys.empty() ? "'" : ", '") + kv.first.Scalar() + "'";
+          Fail(path, "a node is a map of exactly one key (its kind), got " +
+                         std::to_string(node.size()) + " keys: " + keys, node);
+          return -1;
+        }
+        const auto kv = *node.begin();
+        if (!kv.first.IsScalar()) {
+          Fail(path, "a node's key must be a kind name, got " + Describe(kv.first), node);
+          return -1;
+        }
+        return ParseNamed(node, kv.first.Scalar(), kv.second, path, depth);
+      }
+      default:
+        Fail(path, "expected a field node (a kind name or a map of one kind), got " + Describe(node), node);
+        return -1;
+    }
+  }
+
+  FieldSpec Take() { return std::move(spec_); }
+
+ private:
+  void Fail(const std::string& path, const std::string& message, const YAML::Node& at) {
+    errors_.push_back({path, message + LineOf(at)});
+  }
+
+  long ParseNamed(const YAML::Node& node, const std::string& name, const YAML::Node& body,
+                  const std::string& path, std::size_t depth) {
+    std::optional<NodeParams> params = NodeParamsForName(name);
+    if (!params) {
+      Fail(path, "unknown field '" + name + "' (known: " + std::string(AllKindNames()) + ")", node);
+      return -1;
+    }
+    const auto index = static_cast<long>(spec_.nodes.size());
+    spec_.nodes.push_back(SpecNode{*params, {}});
+    const std::size_t errors_before = errors_.size();
+    std::vector<std::uint32_t> children;
+    if (ArityOf(*params) == Arity::kTwoOrMore) {
+      children = ParseList(node, name, body, path, depth);
+    } else {
+      children = ParseBody(node, name, body, path, depth, *params);
+    }
+    spec_.nodes[static_cast<std::size_t>(index)].params = *params;
+    spec_.nodes[static_cast<std::size_t>(index)].children = children;
+    if (errors_.size() == errors_before) CheckNode(spec_.nodes[static_cast<std::size_t>(index)], path, errors_);
+    return index;
+  }
+
+  std::vector<std::uint32_t> ParseList(const YAML::Node& node, const std::string& name,
+                                       const YAML::Node& body, const std::string& path,
+                                       std::size_t depth) {
+    std::vector<std::uint32_t> children;
+    if (!body.IsSequence()) {
+      Fail(path, name + " takes a list of two or more nodes, got " + Describe(body), node);
+      return children;
+    }
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      const long child = Parse(body[i], ChildPath(path, name, i, true), depth + 1);
+      if (child >= 0) children.push_back(static_cast<std::uint32_t>(child));
+    }
+    return children;
+  }
+
+  std::vector<std::uint32_t> ParseBody(const YAML::Node& node, const std::string& name,
+                                       const YAML::Node& body, const std::string& path,
+                                       std::size_t depth, NodeParams& params) {
+    std::vector<std::uint32_t> children;
+    const bool wants_child = ArityOf(params) == Arity::kOne;
+    if (body.IsNull() || !body.IsDefined()) {
+      if (wants_child) Fail(path, name + " needs its parameters and its child under 'of'", node);
+      ReportMissing(node, name, path, params, {});
+      return children;
+    }
+    if (!body.IsMap()) {
+      Fail(path, name + " takes a map of parameters, got " + Describe(body), node);
+      return children;
+    }
+    std::set<std::string> seen;
+    VisitKind(params, [&](auto& kind, auto desc) {
+      for (const auto& kv : body) {
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
+        if (!seen.insert(key).second) {
+          Fail(ParamPath(path, name, key), "duplicate key '" + key + "'", kv.first);
+          continue;
+        }
+        if (wants_child && key == "of") {
+          const long child = Parse(kv.second, ChildPath(path, name, 0, false), depth + 1);
+          if (child >= 0) children.push_back(static_cast<std::uint32_t>(child));
+          continue;
+        }
+        const auto* param = FindParam(decltype(desc)::params, key);
+        if (!param) {
+          Fail(ParamPath(path, name, key),
+               "unknown parameter '" + key + "' (" + name + " takes " +
+                   ParamList(decltype(desc)::params, wants_child) + ")", kv.first);
+          continue;
+        }
+        double value = 0.0;
+        if (!ReadNumber(kv.second, value)) {
+          Fail(ParamPath(path, name, key), "expected a number, got " + Describe(kv.second), kv.second);
+          continue;
+        }
+        kind.*(param->member) = value;
+      }
+    });
+    if (wants_child && !seen.count("of")) Fail(path, name + " needs its child under 'of'", node);
+    ReportMissing(node, name, path, params, seen);
+    return children;
+  }
+
+  template <typename Array>
+  static auto FindParam(const Array& params, const std::string& key) -> const typename Array::value_type* {
+    for (const auto& p : params) {
+      if (p.name == key) return &p;
+    }
+    return nullptr;
+  }
+
+  template <typename Array>
+  static std::string ParamList(const Array& params, bool with_child) {
+    std::string out;
+    for (const auto& p : params) out += (out.empty() ? "" : ", ") + std::string(p.name);
+    if (with_child) out += out.empty() ? "of" : ", of";
+    return out.empty() ? "no parameters" : out;
+  }
+
+  void ReportMissing(const YAML::Node& node, const std::string& name, const std::string& path,
+                     const NodeParams& params, const std::set<std::string>& seen) {
+    VisitKind(params, [&](const auto&, auto desc) {
+      for (const auto& p : decltype(desc)::params) {
+        if (!p.default_value && !seen.count(std::string(p.name))) {
+          Fail(ParamPath(path, name, p.name), "missing parameter '" + std::string(p.name) + "'", node);
+        }
+      }
+    });
+  }
+
+  Errors& errors_;
+  FieldSpec spec_;
+  bool too_many_reported_ = false;
+};
+
+void Emit(YAML::Emitter& out, const FieldSpec& spec, std::uint32_t index) {
+  const SpecNode& node = spec.nodes[index];
+  const std::string name(KindName(node.params));
+  const Arity arity = ArityOf(node.params);
+  if (arity == Arity::kTwoOrMore) {
+    out << YAML::BeginMap << YAML::Key << name << YAML::Value << YAML::BeginSeq;
+    for (auto child : node.children) Emit(out, spec, child);
+    out << YAML::EndSeq << YAML::EndMap;
+    return;
+  }
+  const bool has_params = VisitKind(node.params, [](const auto&, auto desc) {
+    return !decltype(desc)::params.empty();
+  });
+  if (arity == Arity::kAtom && !has_params) {
+    out << name;
+    return;
+  }
+  out << YAML::BeginMap << YAML::Key << name << YAML::Value << YAML::BeginMap;
+  VisitKind(node.params, [&](const auto& kind, auto desc) {
+    for (const auto& p : decltype(desc)::params) {
+      out << YAML::Key << std::string(p.name) << YAML::Value << FormatNumber(kind.*p.member);
+    }
+  });
+  if (arity == Arity::kOne) {
+    out << YAML::Key << "of" << YAML::Value;
+    Emit(out, spec, node.children.at(0));
+  }
+  out << YAML::EndMap << YAML::EndMap;
+}
+
+}  // namespace
+
+Result<FieldSpec> ParseFieldNode(const YAML::Node& node, const std::string& where) {
+  Errors errors;
+  Parser parser(errors);
+  try {
+    parser.Parse(node, where.empty() ? kRootPath : where, 1);
+  } catch (const YAML::Exception& e) {  // e.g. a conversion yaml-cpp refuses
+    errors.push_back({where.empty() ? kRootPath : where, e.what()});
+  }
+  if (!errors.empty()) return errors;
+  return parser.Take();
+}
+
+Result<FieldSpec> ParseFieldYaml(std::string_view text) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& e) {
+    return Error{"(document)", "not valid YAML: line " + std::to_string(e.mark.line + 1) +
+                                   ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg};
+  }
+  if (docs.empty() || docs[0].IsNull()) return Error{"(document)", "empty: expected a field tree"};
+  if (docs.size() > 1) {
+    return Error{"(document)", "holds " + std::to_string(docs.size()) + " YAML documents; a tree file holds one"};
+  }
+  return ParseFieldNode(docs[0], "");
+}
+
+Result<FieldSpec> ParseFieldYamlFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error{path, "cannot open file"};
+  std::ostringstream text;
+  text << in.rdbuf();
+  Result<FieldSpec> parsed = ParseFieldYaml(text.str());
+  if (parsed.ok()) return parsed;
+  Errors errors = parsed.errors();
+  for (auto& e : errors) e.where = path + ": " + e.where;
+  return errors;
+}
+
+std::string PrintFieldYaml(const FieldSpec& spec) {
+  YAML::Emitter out;
+  out.SetIndent(2);
+  Emit(out, spec, 0);
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string PrintFieldYamlFlow(const FieldSpec& spec) {
+  YAML::Emitter out;
+  out << YAML::Flow;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  Emit(out, spec, 0);
+  return out.c_str();
+}
+
+}  // namespace vfleet::field

@@ -1,0 +1,10 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(vfleet_catch_main STATIC unit/catch_main.cpp)
+target_link_libraries(vfleet_catch_main PUBLIC Catch2::Catch2)
+
+add_subdirectory(unit)
+if(VFLEET_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

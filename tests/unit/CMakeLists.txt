@@ -1,0 +1,4 @@
+add_subdirectory(core)
+add_subdirectory(field)
+add_subdirectory(vehicle)
+add_subdirectory(ais)
