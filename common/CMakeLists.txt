@@ -1,4 +1,5 @@
 add_subdirectory(core)
 add_subdirectory(field)
+add_subdirectory(plot)
 add_subdirectory(vehicle)
 add_subdirectory(ais)

@@ -1,5 +1,6 @@
 #include "common/field/validate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -82,10 +83,21 @@ std::string ParamPath(const std::string& node, std::string_view kind, std::strin
 }
 
 std::string FormatNumber(double v) {
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
+  char buf[48];
+  int precision = 1;
+  for (; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, v);
     if (std::strtod(buf, nullptr) == v) break;
+  }
+  // %g switches to an exponent early ("3e+01" for 30): write ordinary magnitudes in fixed
+  // notation with the same significant digits.
+  if (std::isfinite(v) && v != 0.0) {
+    const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
+    if (exponent >= -5 && exponent < 16) {
+      char fixed[48];
+      std::snprintf(fixed, sizeof fixed, "%.*f", std::max(0, precision - 1 - exponent), v);
+      if (std::strtod(fixed, nullptr) == v) return fixed;
+    }
   }
   return buf;
 }

@@ -117,7 +117,10 @@ class Parser {
     }
     spec_.nodes[static_cast<std::size_t>(index)].params = *params;
     spec_.nodes[static_cast<std::size_t>(index)].children = children;
-    if (errors_.size() == errors_before) CheckNode(spec_.nodes[static_cast<std::size_t>(index)], path, errors_);
+    if (errors_.size() == errors_before) {
+      CheckNode(spec_.nodes[static_cast<std::size_t>(index)], path, errors_);
+      for (std::size_t i = errors_before; i < errors_.size(); ++i) errors_[i].message += LineOf(node);
+    }
     return index;
   }
 

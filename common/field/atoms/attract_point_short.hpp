@@ -14,8 +14,8 @@ inline Vec2 EvaluateAtom(const AttractPointShort&, const Vec2& p) noexcept {
   if (r2 >= kSingularRadius_m * kSingularRadius_m) return {-p.x() / r2, -p.y() / r2};
   const double r = std::hypot(p.x(), p.y());
   if (r == 0.0) return {0.0, 0.0};
-  const double m = 1.0 / (r * kSingularRadius_m);  // unit direction times 1/kSingularRadius_m
-  return {-p.x() * m, -p.y() * m};
+  // Unit direction first: r may be subnormal, and 1/(r * 1e-9) would overflow.
+  return {-p.x() / r / kSingularRadius_m, -p.y() / r / kSingularRadius_m};
 }
 
 }  // namespace vfleet::field

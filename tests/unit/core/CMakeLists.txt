@@ -1,1 +1,1 @@
-# (filled in below)
+vfleet_catch_test(core_tests SOURCES angles_test.cpp DEPS vfleet_core)

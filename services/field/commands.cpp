@@ -1,0 +1,117 @@
+#include "services/field/commands.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <istream>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "common/field/field.hpp"
+#include "common/field/yaml_codec.hpp"
+
+namespace vfleet::field_cli {
+namespace {
+
+// Loads and compiles a tree file, printing its errors to err.
+bool LoadField(const std::string& path, std::ostream& err, std::optional<field::Field>& out) {
+  Result<field::FieldSpec> spec = field::ParseFieldYamlFile(path);
+  if (!spec) {
+    err << ToString(spec.errors()) << '\n';
+    return false;
+  }
+  Result<field::Field> compiled = field::Compile(*spec);
+  if (!compiled) {
+    err << ToString(compiled.errors()) << '\n';
+    return false;
+  }
+  out = std::move(compiled).value();
+  return true;
+}
+
+bool IsBlank(const std::string& line) {
+  return line.find_first_not_of(" \t\r") == std::string::npos;
+}
+
+// Parses exactly two finite numbers separated by whitespace.
+bool ParsePoint(const std::string& line, double& x, double& y) {
+  const char* s = line.c_str();
+  char* end = nullptr;
+  x = std::strtod(s, &end);
+  if (end == s) return false;
+  const char* mid = end;
+  y = std::strtod(mid, &end);
+  if (end == mid || (*mid != ' ' && *mid != '\t')) return false;
+  while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
+  return *end == '\0' && std::isfinite(x) && std::isfinite(y);
+}
+
+std::string BaseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+int Eval(const std::string& tree_path, std::istream& in, std::ostream& err) {
+  std::optional<field::Field> f;
+  if (!LoadField(tree_path, err, f)) return 2;
+  std::string line;
+  long line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (IsBlank(line)) continue;
+    double x = 0, y = 0;
+    if (!ParsePoint(line, x, y)) {
+      std::fflush(stdout);
+      err << "stdin line " << line_no << ": expected two finite numbers 'x y', got '" << line << "'\n";
+      return 2;
+    }
+    const field::Vec2 v = f->Evaluate({x, y});
+    std::printf("%.17g %.17g\n", v.x(), v.y());
+  }
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    err << "cannot write to standard output\n";
+    return 1;
+  }
+  return 0;
+}
+
+int Check(const std::string& tree_path, std::ostream& out, std::ostream& err) {
+  std::optional<field::Field> f;
+  if (!LoadField(tree_path, err, f)) return 2;
+  out << field::PrintFieldYaml(f->spec());
+  return 0;
+}
+
+int Plot(const PlotOptions& o, std::ostream& err) {
+  std::optional<field::Field> f;
+  if (!LoadField(o.tree_path, err, f)) return 2;
+  if (!o.extent.Valid()) {
+    err << "--extent: need xmin < xmax and ymin < ymax\n";
+    return 2;
+  }
+  const std::string title =
+      o.title.empty() ? BaseName(o.tree_path) + ": " + field::PrintFieldYamlFlow(f->spec()) : o.title;
+  try {
+    plot::Canvas canvas(o.output_path, o.extent, title);
+    const plot::VectorFn fn = [&](const Eigen::Vector2d& p) { return f->Evaluate(p); };
+    canvas.Quiver(fn, o.grid);
+    const double diagonal = std::hypot(o.extent.xmax - o.extent.xmin, o.extent.ymax - o.extent.ymin);
+    for (const auto& start : o.stream_starts) canvas.Streamline(fn, start, 4.0 * diagonal);
+    if (!canvas.Finish()) {
+      err << canvas.error() << '\n';
+      return 1;
+    }
+  } catch (const std::invalid_argument& e) {
+    err << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    err << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace vfleet::field_cli
