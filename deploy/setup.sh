@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev catch2 libyaml-cpp-dev libgeographiclib-dev libcli11-dev nlohmann-json3-dev
   libbenchmark-dev libcairo2-dev fonts-dejavu-core

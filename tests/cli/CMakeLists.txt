@@ -1,0 +1,9 @@
+# Command-line tests: the installed programs as a user runs them (Python 3, standard library only).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME "cli: vfleet-field eval agrees with an independent reference on random trees"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/field_eval_reference.py $<TARGET_FILE:vfleet-field> 300)
+add_test(NAME "cli: vfleet-field exit codes, messages and outputs"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/field_cli_test.py $<TARGET_FILE:vfleet-field>
+                 ${PROJECT_SOURCE_DIR}/deploy/examples/fields)
+set_tests_properties("cli: vfleet-field eval agrees with an independent reference on random trees"
+                     "cli: vfleet-field exit codes, messages and outputs" PROPERTIES LABELS cli)

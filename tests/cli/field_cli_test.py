@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""The vfleet-field command line as a user meets it: exit codes, messages, outputs.
+
+Usage: field_cli_test.py VFLEET_FIELD EXAMPLES_DIR
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+binary, examples = sys.argv[1], sys.argv[2]
+passed = failed = 0
+
+
+def run(args, stdin=""):
+    return subprocess.run([binary] + args, input=stdin, capture_output=True, text=True, timeout=60)
+
+
+def check(name, condition, detail=""):
+    global passed, failed
+    if condition:
+        passed += 1
+    else:
+        failed += 1
+        print(f"FAIL {name}: {detail}")
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    def tree(text):
+        path = os.path.join(tmp, f"t{passed + failed}.yaml")
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    r = run(["--help"])
+    check("--help exits 0 and lists the subcommands", r.returncode == 0 and all(w in r.stdout for w in ("eval", "check", "plot")), r.stdout)
+    r = run([])
+    check("no subcommand is bad usage", r.returncode == 2, r.returncode)
+    r = run(["frobnicate"])
+    check("an unknown subcommand is bad usage", r.returncode == 2, r.returncode)
+
+    good = tree("add: [go_x, {rotate: {deg: 90, of: go_x}}]\n")
+    r = run(["check", good])
+    check("check prints the canonical form", r.returncode == 0 and r.stdout == "add:\n  - go_x\n  - rotate:\n      deg: 90\n      of: go_x\n", repr(r.stdout))
+
+    bad = tree("add:\n  - go_x\n  - {rotate: {deg: 30, of: repel_pont}}\n")
+    r = run(["check", bad])
+    check("check exits 2 on a malformed tree", r.returncode == 2, r.returncode)
+    check("and names the node path and the problem", "add[1].rotate.of: unknown field 'repel_pont'" in r.stderr, r.stderr)
+    check("and the line", "(line 3)" in r.stderr, r.stderr)
+    check("and prints nothing on stdout", r.stdout == "", r.stdout)
+
+    r = run(["check", os.path.join(tmp, "missing.yaml")])
+    check("a missing file is invalid input", r.returncode == 2 and "cannot open" in r.stderr, r.stderr)
+
+    r = run(["eval", good], "1 2\n\n-3.5 4e1\n")
+    check("eval prints one line per point, %.17g", r.returncode == 0 and r.stdout.splitlines() == ["10 10", "10 10"], repr(r.stdout))
+    r = run(["eval", tree("{shift: {x: 1, of: repel_point}}")], "3 0\n")
+    check("eval's numbers are exact", r.stdout.strip() == "0.5 0", r.stdout)
+    r = run(["eval", good], "1 2\n1 two\n3 4\n")
+    check("eval stops at a malformed point with exit 2", r.returncode == 2, r.returncode)
+    check("naming its line", "stdin line 2" in r.stderr, r.stderr)
+    check("after the points before it", r.stdout.splitlines() == ["10 10"], r.stdout)
+    r = run(["eval", good], "1 2 3\n")
+    check("three numbers on a line are refused", r.returncode == 2, r.returncode)
+    r = run(["eval", good], "nan 2\n")
+    check("non-finite points are refused", r.returncode == 2, r.returncode)
+    r = run(["eval", bad], "1 2\n")
+    check("eval of a malformed tree exits 2 with nothing on stdout", r.returncode == 2 and r.stdout == "", r.stdout)
+
+    png = os.path.join(tmp, "f.png")
+    r = run(["plot", os.path.join(examples, "circle-following.yaml"), "-o", png, "--extent", "-100,100,-100,100",
+             "--grid", "15", "--stream", "5,0"])
+    check("plot writes a PNG", r.returncode == 0 and open(png, "rb").read(8) == b"\x89PNG\r\n\x1a\n", r.stderr)
+    svg = os.path.join(tmp, "f.svg")
+    r = run(["plot", good, "-o", svg])
+    check("plot writes an SVG", r.returncode == 0 and b"<svg" in open(svg, "rb").read(400), r.stderr)
+    r = run(["plot", good, "-o", os.path.join(tmp, "f.jpg")])
+    check("plot refuses other file types", r.returncode == 2 and ".png or .svg" in r.stderr, r.stderr)
+    r = run(["plot", good, "-o", png, "--extent", "5,1,0,1"])
+    check("plot refuses an empty extent", r.returncode == 2, r.stderr)
+    r = run(["plot", good, "-o", png, "--stream", "1;2"])
+    check("plot refuses a malformed stream start", r.returncode == 2 and "--stream" in r.stderr, r.stderr)
+
+print(f"{passed} passed, {failed} failed")
+sys.exit(1 if failed else 0)
