@@ -4,6 +4,7 @@
 #include "common/field/field.hpp"
 #include "common/field/ops/add.hpp"
 #include "common/field/ops/gain.hpp"
+#include "common/field/ops/live.hpp"
 #include "common/field/ops/project.hpp"
 #include "common/field/ops/rotate.hpp"
 #include "common/field/ops/scale.hpp"
@@ -59,6 +60,13 @@ class Builder {
   }
   NodePtr Make(const Project& op, const SpecNode& node) const {
     return std::make_unique<ProjectNode>(op.wind_from_deg, op.half_angle_deg, Build(node.children[0]));
+  }
+
+  NodePtr Make(const RepelContacts& atom, const SpecNode&) const {
+    return std::make_unique<RepelContactsNode>(atom);
+  }
+  NodePtr Make(const ProjectWind& op, const SpecNode& node) const {
+    return std::make_unique<ProjectWindNode>(op.half_angle_deg, Build(node.children[0]));
   }
 
   const FieldSpec& spec_;

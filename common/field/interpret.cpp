@@ -1,6 +1,7 @@
 #include "common/field/interpret.hpp"
 
 #include "common/field/atoms/atoms.hpp"
+#include "common/field/ops/live.hpp"
 #include "common/field/ops/project.hpp"
 #include "common/field/ops/rotate.hpp"
 
@@ -9,6 +10,7 @@ namespace {
 
 struct Interpreter {
   const FieldSpec& spec;
+  const EvalContext& ctx;
 
   Vec2 At(std::uint32_t index, const Vec2& p) const {
     const SpecNode& node = spec.nodes[index];
@@ -38,10 +40,18 @@ struct Interpreter {
   Vec2 Apply(const Project& op, const SpecNode& node, const Vec2& p) const {
     return NoGoCone(op.wind_from_deg, op.half_angle_deg).Project(At(node.children[0], p));
   }
+  Vec2 Apply(const RepelContacts& op, const SpecNode&, const Vec2& p) const {
+    return RepelFromContacts(op.k, op.range_m, p, ctx);
+  }
+  Vec2 Apply(const ProjectWind& op, const SpecNode& node, const Vec2& p) const {
+    return ProjectOnMeasuredWind(op.half_angle_deg, At(node.children[0], p), ctx);
+  }
 };
 
 }  // namespace
 
-Vec2 Interpret(const FieldSpec& spec, const Vec2& p) { return Interpreter{spec}.At(0, p); }
+Vec2 Interpret(const FieldSpec& spec, const Vec2& p, const EvalContext& ctx) {
+  return Interpreter{spec, ctx}.At(0, p);
+}
 
 }  // namespace vfleet::field

@@ -58,6 +58,41 @@ Arity ArityOf(const NodeParams& params) noexcept {
   return VisitKind(params, [](const auto&, auto desc) { return decltype(desc)::arity; });
 }
 
+std::size_t ParamCount(const NodeParams& params) noexcept {
+  return VisitKind(params, [](const auto&, auto desc) { return decltype(desc)::params.size(); });
+}
+
+double GetParam(const NodeParams& params, std::size_t index) noexcept {
+  return VisitKind(params, [&](const auto& kind, auto desc) {
+    const auto& list = decltype(desc)::params;
+    return index < list.size() ? kind.*(list[index].member) : 0.0;
+  });
+}
+
+bool SetParam(NodeParams& params, std::size_t index, double value) noexcept {
+  return VisitKind(params, [&](auto& kind, auto desc) {
+    const auto& list = decltype(desc)::params;
+    if (index >= list.size()) return false;
+    kind.*(list[index].member) = value;
+    return true;
+  });
+}
+
+double PlaceholderValue(const NodeParams& params, std::size_t index) noexcept {
+  return VisitKind(params, [&](const auto&, auto desc) {
+    const auto& list = decltype(desc)::params;
+    if (index >= list.size()) return 0.0;
+    if (list[index].default_value) return *list[index].default_value;
+    switch (list[index].range) {
+      case Range::kAny: return 0.0;
+      case Range::kPositive: return 1.0;
+      case Range::kUnitInterval: return 1.0;
+      case Range::kOpenRightAngle: return 45.0;
+    }
+    return 0.0;
+  });
+}
+
 std::string_view RangeText(Range range) noexcept {
   switch (range) {
     case Range::kAny: return "finite";

@@ -122,6 +122,24 @@ struct Describe<Project> {
   }};
 };
 
+template <>
+struct Describe<RepelContacts> {
+  static constexpr std::string_view name = "repel_contacts";
+  static constexpr Arity arity = Arity::kAtom;
+  static constexpr std::array<Param<RepelContacts>, 2> params{{
+      {"k", &RepelContacts::k, std::nullopt, Range::kPositive},
+      {"range_m", &RepelContacts::range_m, std::nullopt, Range::kPositive},
+  }};
+};
+template <>
+struct Describe<ProjectWind> {
+  static constexpr std::string_view name = "project_wind";
+  static constexpr Arity arity = Arity::kOne;
+  static constexpr std::array<Param<ProjectWind>, 1> params{{
+      {"half_angle_deg", &ProjectWind::half_angle_deg, 45.0, Range::kOpenRightAngle},
+  }};
+};
+
 // Arity of the kind held by `params`.
 Arity ArityOf(const NodeParams& params) noexcept;
 
@@ -147,6 +165,14 @@ decltype(auto) VisitKind(Params&& params, F&& f) {
 // The parameters of the kind named `name` with every parameter at its default (required ones
 // at zero), or nullopt for an unknown name.
 std::optional<NodeParams> NodeParamsForName(std::string_view name);
+
+// The kind's parameters as a list in table order (at most 2 for every kind: the wire's a, b).
+inline constexpr std::size_t kMaxParams = 2;
+std::size_t ParamCount(const NodeParams& params) noexcept;
+double GetParam(const NodeParams& params, std::size_t index) noexcept;   // 0 past the end
+bool SetParam(NodeParams& params, std::size_t index, double value) noexcept;  // false past the end
+// A value inside the parameter's range, for placeholders that are bound later.
+double PlaceholderValue(const NodeParams& params, std::size_t index) noexcept;
 
 // Names of all kinds, comma separated, for error messages.
 std::string_view AllKindNames();

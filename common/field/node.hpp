@@ -2,15 +2,26 @@
 // The runtime form of a field: an immutable tree of nodes behind one tiny const interface, shared
 // by atoms and operations. Nodes are made only by Compile() (common/field/field.hpp).
 
+#include <cstddef>
 #include <memory>
 
 #include "common/field/vec2.hpp"
 
 namespace vfleet::field {
 
-// Run-time data that live nodes read at evaluation (none yet: the fleet adds contacts and the
-// measured wind). Passed by reference so that evaluation never allocates.
-struct EvalContext {};
+// A contact as a live node sees it: where it is now, in the tree's frame.
+struct LiveContact {
+  Vec2 position = Vec2::Zero();
+};
+
+// Run-time data that live nodes read at evaluation: the boat's current contacts and the
+// measured wind. Views only (the caller owns the data), so evaluation never allocates.
+struct EvalContext {
+  const LiveContact* contacts = nullptr;
+  std::size_t contact_count = 0;
+  bool has_wind = false;
+  double wind_from_rad = 0.0;  // direction the wind blows from, CCW from east
+};
 
 class Node {
  public:

@@ -31,12 +31,17 @@ struct Gain { double g = 1.0; };        // f'(p) = g f(p): magnitude weight
 struct Shift { double x = 0.0; double y = 0.0; };
 struct Project { double wind_from_deg = 0.0; double half_angle_deg = 45.0; };
 
+// Live nodes (beyond the paper): they read run-time data from the EvalContext.
+// Every current contact within range_m as a repulsive point enlarged k times (magnitude k/d).
+struct RepelContacts { double k = 0.0; double range_m = 0.0; };
+// `project` with the measured wind's from-direction instead of a fixed one.
+struct ProjectWind { double half_angle_deg = 45.0; };
+
+// The order is part of the wire format (FieldNode.kind is the index): append, never reorder.
 using NodeParams = std::variant<AttractCircle, Circular, AttractLine, GoX, AttractPointLong,
                                 AttractPointShort, RepelPoint, RepelLine,  //
-                                Add, Rotate, Scale, Gain, Shift, Project>;
-
-// Number of variant alternatives that are atoms (they come first in NodeParams).
-inline constexpr std::size_t kAtomKindCount = 8;
+                                Add, Rotate, Scale, Gain, Shift, Project,  //
+                                RepelContacts, ProjectWind>;
 
 struct SpecNode {
   NodeParams params;
@@ -52,7 +57,6 @@ std::string_view KindName(const NodeParams& params) noexcept;
 std::string_view KindName(std::size_t variant_index) noexcept;
 inline constexpr std::size_t kKindCount = std::variant_size_v<NodeParams>;
 
-inline bool IsAtom(const NodeParams& p) noexcept { return p.index() < kAtomKindCount; }
 
 // Structural equality: same shape, same kinds, bit-equal parameters.
 bool operator==(const FieldSpec& a, const FieldSpec& b);

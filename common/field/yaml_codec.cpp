@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -56,7 +57,9 @@ bool ReadNumber(const YAML::Node& node, double& out) {
 
 class Parser {
  public:
-  explicit Parser(Errors& errors) : errors_(errors) {}
+  explicit Parser(Errors& errors, const std::vector<std::string>* variables = nullptr)
+      : errors_(errors), variables_(variables) {}
+  std::vector<ParamRef> TakeRefs() { return std::move(refs_); }
 
   // Appends the subtree at `node` (pre-order) and returns its index, or -1 where it is unusable.
   long Parse(const YAML::Node& node, const std::string& path, std::size_t depth) {
@@ -113,7 +116,7 @@ class Parser {
     if (ArityOf(*params) == Arity::kTwoOrMore) {
       children = ParseList(node, name, body, path, depth);
     } else {
-      children = ParseBody(node, name, body, path, depth, *params);
+      children = ParseBody(node, name, body, path, depth, *params, static_cast<std::uint32_t>(index));
     }
     spec_.nodes[static_cast<std::size_t>(index)].params = *params;
     spec_.nodes[static_cast<std::size_t>(index)].children = children;
@@ -141,7 +144,7 @@ class Parser {
 
   std::vector<std::uint32_t> ParseBody(const YAML::Node& node, const std::string& name,
                                        const YAML::Node& body, const std::string& path,
-                                       std::size_t depth, NodeParams& params) {
+                                       std::size_t depth, NodeParams& params, std::uint32_t self) {
     std::vector<std::uint32_t> children;
     const bool wants_child = ArityOf(params) == Arity::kOne;
     if (body.IsNull() || !body.IsDefined()) {
@@ -174,6 +177,18 @@ class Parser {
           continue;
         }
         double value = 0.0;
+        if (variables_ && kv.second.IsScalar() && kv.second.Tag() != "!" &&
+            !kv.second.Scalar().empty() && kv.second.Scalar()[0] == '$') {
+          const std::string variable = kv.second.Scalar().substr(1);
+          if (std::find(variables_->begin(), variables_->end(), variable) == variables_->end()) {
+            Fail(ParamPath(path, name, key), "'$" + variable + "' is not bound by this phase", kv.second);
+            continue;
+          }
+          const auto index = static_cast<std::size_t>(param - decltype(desc)::params.data());
+          kind.*(param->member) = PlaceholderValue(NodeParams(kind), index);
+          refs_.push_back({variable, self, static_cast<std::uint8_t>(index)});
+          continue;
+        }
         if (!ReadNumber(kv.second, value)) {
           Fail(ParamPath(path, name, key), "expected a number, got " + Describe(kv.second), kv.second);
           continue;
@@ -214,6 +229,8 @@ class Parser {
   }
 
   Errors& errors_;
+  const std::vector<std::string>* variables_;
+  std::vector<ParamRef> refs_;
   FieldSpec spec_;
   bool too_many_reported_ = false;
 };
@@ -260,6 +277,20 @@ Result<FieldSpec> ParseFieldNode(const YAML::Node& node, const std::string& wher
   }
   if (!errors.empty()) return errors;
   return parser.Take();
+}
+
+Result<ParsedField> ParseFieldNodeWithVariables(const YAML::Node& node, const std::string& where,
+                                                const std::vector<std::string>& variables) {
+  Errors errors;
+  Parser parser(errors, &variables);
+  try {
+    parser.Parse(node, where.empty() ? kRootPath : where, 1);
+  } catch (const YAML::Exception& e) {
+    errors.push_back({where.empty() ? kRootPath : where, e.what()});
+  }
+  if (!errors.empty()) return errors;
+  std::vector<ParamRef> refs = parser.TakeRefs();
+  return ParsedField{parser.Take(), std::move(refs)};
 }
 
 Result<FieldSpec> ParseFieldYaml(std::string_view text) {

@@ -12,6 +12,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "common/core/result.hpp"
 #include "common/field/spec.hpp"
@@ -27,6 +28,21 @@ Result<FieldSpec> ParseFieldYamlFile(const std::string& path);
 
 // For trees embedded in a larger YAML document (missions, scenarios): `where` prefixes every path.
 Result<FieldSpec> ParseFieldNode(const YAML::Node& node, const std::string& where);
+
+// Missions may write a parameter as `$name`, a value computed when its phase starts. Such a
+// parameter is set to a placeholder inside its range and reported as a ParamRef; a `$name`
+// not in `variables` is an error.
+struct ParamRef {
+  std::string variable;
+  std::uint32_t node = 0;
+  std::uint8_t param = 0;
+};
+struct ParsedField {
+  FieldSpec spec;
+  std::vector<ParamRef> refs;
+};
+Result<ParsedField> ParseFieldNodeWithVariables(const YAML::Node& node, const std::string& where,
+                                                const std::vector<std::string>& variables);
 
 std::string PrintFieldYaml(const FieldSpec& spec);
 // One line, flow style, e.g. "{add: [attract_line, go_x]}": for titles and logs.

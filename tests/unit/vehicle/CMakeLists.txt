@@ -1,1 +1,4 @@
-# owned by its module; filled in by its author
+vfleet_catch_test(vehicle_tests
+  SOURCES wind_test.cpp sailboat_model_test.cpp motorboat_model_test.cpp
+          sailboat_controller_test.cpp motorboat_controller_test.cpp closed_loop_test.cpp
+  DEPS vfleet_vehicle vfleet_field)

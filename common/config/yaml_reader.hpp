@@ -1,0 +1,62 @@
+#pragma once
+// Strict reading of YAML configuration (missions, scenarios): every key must be known, every
+// value of the expected type, and each problem is reported with its path and line, collected
+// rather than thrown, so a user sees all mistakes of a file at once.
+
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/core/error.hpp"
+
+namespace vfleet::config {
+
+std::string LineOf(const YAML::Node& node);
+
+// Loads a file (or text) as one YAML document; an error names the file and the line.
+std::optional<YAML::Node> LoadFile(const std::string& path, Errors& errors);
+std::optional<YAML::Node> LoadText(const std::string& text, const std::string& name, Errors& errors);
+
+enum class Need { kOptional, kRequired };
+
+// A map whose keys are read one by one; Finish() reports the keys nobody asked for.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string path, Errors& errors);
+
+  bool ok() const noexcept { return valid_; }
+  bool Has(const std::string& key) const;
+  // The raw node (marked as read), or an undefined node.
+  YAML::Node Node(const std::string& key);
+
+  std::optional<double> Number(const std::string& key, Need need);
+  double Number(const std::string& key, double fallback);
+  std::optional<std::string> String(const std::string& key, Need need);
+  std::string String(const std::string& key, const std::string& fallback);
+  std::optional<bool> Bool(const std::string& key, Need need);
+  bool Bool(const std::string& key, bool fallback);
+  // [[x, y], ...] or [{x: , y: }, ...]
+  std::optional<std::vector<Eigen::Vector2d>> Points(const std::string& key, Need need);
+
+  std::string PathOf(const std::string& key) const;
+  void Fail(const std::string& key, const std::string& message);
+  // Reports unknown keys. Call once, after reading.
+  void Finish();
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  Errors& errors_;
+  bool valid_ = false;
+  std::vector<std::string> read_;
+};
+
+// Reads a plain (unquoted) scalar as a finite number.
+bool ReadFiniteNumber(const YAML::Node& node, double& out);
+std::optional<Eigen::Vector2d> ReadPoint(const YAML::Node& node, const std::string& path, Errors& errors);
+
+}  // namespace vfleet::config

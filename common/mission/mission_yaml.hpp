@@ -1,0 +1,37 @@
+#pragma once
+// The mission file: named phases, each a field tree with its transitions (deploy/missions/).
+//
+//   name: patrol-and-leave
+//   phases:
+//     - name: patrol
+//       field: {add: [{repel_contacts: {k: 100, range_m: 150}}, ...]}
+//       transitions:
+//         - when: {contact_in_polygon: {contact: zodiac, polygon: [[-100,-100], [100,-100], ...]}}
+//           goto: leave
+//     - name: leave
+//       bind: {escape_deg: {course_of: zodiac, offset_deg: 90}}   # computed at phase start
+//       field: {rotate: {deg: $escape_deg, of: {add: [attract_line, go_x]}}}
+//       transitions:
+//         - when: {outside_polygon_by: {polygon: [...], distance_m: 100}}
+//           stop_motor: true
+//
+// Conditions: within {x, y, radius_m} | contact_in_polygon {polygon, contact?} |
+// outside_polygon_by {polygon, distance_m} | time_in_phase_s N | operator NAME.
+// Bindings: course_of ID | bearing_to ID | x_of ID | y_of ID, each with optional offset_deg
+// (an offset in metres for x_of / y_of).
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "common/core/result.hpp"
+#include "common/msgs/messages.hpp"
+
+namespace vfleet::mission {
+
+// `where` prefixes error paths (e.g. "boats[2].mission"). The revision is left at 0: the
+// shore station numbers what it sends.
+Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& where);
+Result<msgs::Mission> ParseMissionFile(const std::string& path);
+
+}  // namespace vfleet::mission

@@ -1,0 +1,199 @@
+#pragma once
+// The wire contract as plain C++ values (mirrors idl/vfleet.idl one-to-one; no DDS types here).
+// Services speak only these; common/transport/<backend>/ converts them to and from the
+// generated types. Every string and sequence is bounded on the wire: the limits are below and
+// the transport refuses to send a value that exceeds one.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vfleet::msgs {
+
+inline constexpr std::size_t kMaxIdLength = 11;     // keys: string<11> (<= 16 serialized bytes)
+inline constexpr std::size_t kMaxNameLength = 31;   // names: string<31>
+inline constexpr std::size_t kMaxTextLength = 255;  // free text: string<255>
+inline constexpr std::size_t kMaxFieldNodes = 1024; // = field::kMaxNodes
+inline constexpr std::size_t kMaxNodeChildren = 1023;
+inline constexpr std::size_t kMaxPhases = 32;
+inline constexpr std::size_t kMaxTransitions = 16;  // per phase
+inline constexpr std::size_t kMaxPolygon = 32;      // vertices
+inline constexpr std::size_t kMaxContacts = 256;    // per ContactList
+inline constexpr std::size_t kMaxBindings = 16;     // per phase
+
+enum class VehicleKind : std::uint8_t { kSailboat = 0, kMotorboat = 1 };
+
+// physics -> everyone. One sample per vehicle per step; keyed by vehicle_id.
+struct VehicleState {
+  std::string vehicle_id;
+  std::uint64_t stamp_ns = 0;     // simulation time
+  std::uint64_t step = 0;         // lock-step index (0, 1, 2, ...)
+  std::uint32_t fleet_count = 0;  // vehicles physics publishes at this step
+  VehicleKind kind = VehicleKind::kMotorboat;
+  double x_m = 0, y_m = 0;        // local frame: x east, y north
+  double heading_rad = 0;         // CCW from east
+  double surge_mps = 0;           // forward speed through the water
+  double sway_mps = 0;            // to port, through the water
+  double yaw_rate_radps = 0;      // CCW positive
+  double vx_mps = 0, vy_mps = 0;  // velocity over ground (current and leeway included)
+  double length_m = 2;            // hull length, for collisions and as a contact's size
+};
+
+// boat -> physics: the answer to the state of `step`. Keyed by vehicle_id.
+struct ActuatorCommand {
+  std::string vehicle_id;
+  std::uint64_t stamp_ns = 0;
+  std::uint64_t step = 0;
+  double rudder_rad = 0;    // sailboat: positive turns clockwise (shared/models.md 1.2)
+  double sheet_rad = 0;     // sailboat: sheet opening, delta_s^max
+  double thrust_n = 0;      // motorboat
+  double steering_rad = 0;  // motorboat: positive turns counter-clockwise
+  bool motor_on = true;     // motorboat: false = motor stopped
+};
+
+// physics -> boats: the measured true wind (one writer, one instance).
+struct Wind {
+  std::uint64_t stamp_ns = 0;
+  double from_rad = 0;  // direction the wind blows FROM, CCW from east
+  double speed_mps = 0;
+};
+
+// physics -> everyone: the simulation clock. In lock-step mode a step's clock sample comes
+// before its states.
+enum class ClockMode : std::uint8_t { kRealTime = 0, kScaled = 1, kLockStep = 2 };
+struct SimClock {
+  std::uint64_t stamp_ns = 0;
+  std::uint64_t step = 0;
+  std::uint64_t period_ns = 100'000'000;  // control period
+  ClockMode mode = ClockMode::kLockStep;
+  bool finished = false;  // the run is over: services may exit
+};
+
+enum class ContactSource : std::uint8_t { kScripted = 0, kAis = 1, kFleet = 2 };
+struct Contact {
+  std::string contact_id;  // MMSI digits, a scripted obstacle's name, or a fleet vehicle id
+  ContactSource source = ContactSource::kScripted;
+  std::string name;        // ship name or label, may be empty
+  double x_m = 0, y_m = 0;
+  double course_rad = 0;   // over ground, CCW from east
+  double speed_mps = 0;
+  double radius_m = 1;     // half its size
+  std::uint64_t seen_ns = 0;  // time of the report it comes from
+  bool stale = false;
+};
+
+// ais -> everyone: every contact at one instant (one sample per step in lock-step), keyed by
+// the publishing source so several broadcasters may coexist.
+struct ContactList {
+  std::string source_id;
+  std::uint64_t stamp_ns = 0;
+  std::uint64_t step = 0;
+  std::vector<Contact> contacts;
+};
+
+// A field tree as its flat node table (common/field/spec.hpp): kind is the index of the kind in
+// field::NodeParams, a and b its first and second parameters in the order of
+// common/field/kinds.hpp, children indices into the table.
+struct FieldNode {
+  std::uint8_t kind = 0;
+  double a = 0, b = 0;
+  std::vector<std::uint16_t> children;
+};
+struct FieldTree {
+  std::vector<FieldNode> nodes;
+};
+
+// Conditions of a transition. Parameters by kind:
+//  kWithinRadius     x, y, radius: the boat is within radius of (x, y)
+//  kContactInPolygon polygon, contact_id (empty: any contact)
+//  kOutsidePolygonBy polygon, distance: the boat is outside the polygon by more than distance
+//  kTimeInPhase      seconds
+//  kOperatorCommand  command name (see FleetCommand), e.g. "resume"
+enum class ConditionKind : std::uint8_t {
+  kWithinRadius = 0, kContactInPolygon = 1, kOutsidePolygonBy = 2, kTimeInPhase = 3, kOperatorCommand = 4
+};
+struct Point2 {
+  double x = 0, y = 0;
+};
+struct Transition {
+  ConditionKind condition = ConditionKind::kTimeInPhase;
+  double x = 0, y = 0, radius_m = 0, distance_m = 0, seconds = 0;
+  std::vector<Point2> polygon;
+  std::string contact_id;
+  std::string command;
+  std::string target_phase;  // empty: stay (only actions)
+  bool stop_motor = false;   // action on firing
+};
+
+// A parameter computed when a phase starts: it sets parameter `param` (0: a, 1: b) of node
+// `node` of the phase's tree (written `$name` in the mission file).
+//  kContactCourseDeg: the course of contact_id in degrees, plus offset_deg
+//  kBearingToContactDeg: the bearing from the boat to contact_id in degrees, plus offset_deg
+//  kContactX / kContactY: the contact's position in metres, plus offset (offset_deg)
+enum class BindingKind : std::uint8_t { kContactCourseDeg = 0, kBearingToContactDeg = 1, kContactX = 2, kContactY = 3 };
+struct Binding {
+  std::string name;
+  BindingKind kind = BindingKind::kContactCourseDeg;
+  std::string contact_id;
+  double offset_deg = 0;
+  std::uint16_t node = 0;
+  std::uint8_t param = 0;
+};
+
+struct Phase {
+  std::string name;
+  FieldTree field;
+  std::vector<Transition> transitions;
+  std::vector<Binding> bindings;
+  bool stop_motor = false;  // the motor is stopped while in this phase
+};
+
+// shore -> boat; reliable + transient local, so a late or restarted boat gets it. Keyed by
+// vehicle_id; a higher revision replaces a lower one.
+struct Mission {
+  std::string vehicle_id;
+  std::uint32_t revision = 0;
+  std::string name;
+  std::vector<Phase> phases;  // phases[0] starts
+};
+
+enum class BoatMode : std::uint8_t { kIdle = 0, kAuto = 1, kStopped = 2, kHome = 3, kAborted = 4 };
+
+// boat -> shore: what the boat is doing; also the mission acknowledgement. Keyed by vehicle_id.
+struct BoatStatus {
+  std::string vehicle_id;
+  std::uint64_t stamp_ns = 0;
+  std::uint32_t mission_revision = 0;  // the active mission (0: none)
+  std::string mission_name;
+  std::string phase;
+  BoatMode mode = BoatMode::kIdle;
+  double desired_heading_rad = 0;
+  double field_x = 0, field_y = 0;  // the field vector at the boat
+  std::string nearest_contact;
+  double nearest_contact_m = -1;     // -1: none
+  std::uint32_t rejected_revision = 0;  // the last mission refused (0: none)
+  std::string rejection;                // and why
+};
+
+// shore -> boats. target "*" addresses every boat.
+enum class FleetCommandKind : std::uint8_t { kStop = 0, kResume = 1, kReturnHome = 2, kAbort = 3, kOperator = 4 };
+struct FleetCommand {
+  std::string target;
+  std::uint32_t sequence = 0;
+  FleetCommandKind kind = FleetCommandKind::kStop;
+  std::string argument;  // kOperator: the command name transitions wait for
+};
+
+// Events anyone may publish: physics (collisions), boats (phase changes, rejections).
+enum class EventKind : std::uint8_t { kCollision = 0, kPhaseChange = 1, kMissionRejected = 2, kMissionAccepted = 3, kInfo = 4 };
+struct Event {
+  std::uint64_t stamp_ns = 0;
+  EventKind kind = EventKind::kInfo;
+  std::string source;   // who reports it
+  std::string subject;  // vehicle concerned
+  std::string other;    // the other party (collision), the new phase, ...
+  std::string detail;
+  double x_m = 0, y_m = 0;
+};
+
+}  // namespace vfleet::msgs

@@ -1,0 +1,311 @@
+#include "common/scenario/scenario.hpp"
+
+#include <cmath>
+
+#include "common/config/yaml_reader.hpp"
+#include "common/core/angles.hpp"
+#include "common/mission/mission_yaml.hpp"
+
+namespace vfleet::scenario {
+namespace {
+
+using config::MapReader;
+using config::Need;
+
+std::string Index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+std::string Folder(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+}
+
+bool ValidId(const std::string& id) {
+  if (id.empty() || id.size() > msgs::kMaxIdLength) return false;
+  for (char c : id) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+void ReadClock(const YAML::Node& node, const std::string& path, ClockConfig& c, Errors& errors) {
+  if (!node.IsDefined()) return;
+  MapReader r(node, path, errors);
+  const std::string mode = r.String("mode", "lockstep");
+  if (mode == "lockstep") c.mode = msgs::ClockMode::kLockStep;
+  else if (mode == "realtime") c.mode = msgs::ClockMode::kRealTime;
+  else if (mode == "scaled") c.mode = msgs::ClockMode::kScaled;
+  else r.Fail("mode", "expected lockstep, realtime or scaled, got '" + mode + "'");
+  c.period_s = r.Number("period_s", c.period_s);
+  c.duration_s = r.Number("duration_s", c.duration_s);
+  c.speed = r.Number("speed", c.speed);
+  c.step_timeout_s = r.Number("step_timeout_s", c.step_timeout_s);
+  if (!(c.period_s >= 0.001 && c.period_s <= 10)) r.Fail("period_s", "must be in [0.001, 10] s");
+  if (!(c.duration_s > 0)) r.Fail("duration_s", "must be > 0");
+  if (!(c.speed > 0)) r.Fail("speed", "must be > 0");
+  if (!(c.step_timeout_s > 0)) r.Fail("step_timeout_s", "must be > 0");
+  if (mode == "realtime") c.speed = 1;
+  r.Finish();
+}
+
+void ReadBoat(const YAML::Node& node, const std::string& path, const std::string& folder, Scenario& s,
+              Errors& errors) {
+  MapReader r(node, path, errors);
+  BoatConfig b;
+  b.id = r.String("id", Need::kRequired).value_or("");
+  if (r.ok() && !ValidId(b.id)) r.Fail("id", "'" + b.id + "': 1 to 11 letters, digits, '_' or '-'");
+  const std::string kind = r.String("kind", "motorboat");
+  if (kind == "sailboat") b.kind = msgs::VehicleKind::kSailboat;
+  else if (kind == "motorboat") b.kind = msgs::VehicleKind::kMotorboat;
+  else r.Fail("kind", "expected sailboat or motorboat, got '" + kind + "'");
+  b.length_m = r.Number("length_m", b.kind == msgs::VehicleKind::kSailboat ? 3.0 : 2.0);
+  if (!(b.length_m > 0 && b.length_m < 100)) r.Fail("length_m", "must be in ]0, 100[ m");
+  b.start_delay_s = r.Number("start_delay_s", 0.0);
+  if (b.start_delay_s < 0) r.Fail("start_delay_s", "must be >= 0");
+  const YAML::Node start = r.Node("start");
+  if (start.IsDefined()) {
+    MapReader sr(start, r.PathOf("start"), errors);
+    b.start = {sr.Number("x", Need::kRequired).value_or(0), sr.Number("y", Need::kRequired).value_or(0)};
+    b.heading_rad = DegToRad(sr.Number("heading_deg", 0.0));
+    sr.Finish();
+  } else if (r.ok()) {
+    r.Fail("start", "missing ({x, y, heading_deg})");
+  }
+  const YAML::Node mission = r.Node("mission");
+  if (mission.IsScalar()) {
+    b.mission_path = mission.Scalar().front() == '/' ? mission.Scalar() : folder + "/" + mission.Scalar();
+    Result<msgs::Mission> m = mission::ParseMissionFile(b.mission_path);
+    if (m) b.mission = *m; else errors.insert(errors.end(), m.errors().begin(), m.errors().end());
+  } else if (mission.IsDefined()) {
+    Result<msgs::Mission> m = mission::ParseMission(mission, r.PathOf("mission"));
+    if (m) b.mission = *m; else errors.insert(errors.end(), m.errors().begin(), m.errors().end());
+  }
+  if (b.mission) b.mission->vehicle_id = b.id;
+  r.Finish();
+  s.boats.push_back(std::move(b));
+}
+
+void ReadObstacle(const YAML::Node& node, const std::string& path, Scenario& s, Errors& errors) {
+  MapReader r(node, path, errors);
+  ObstacleConfig o;
+  o.id = r.String("id", Need::kRequired).value_or("");
+  if (r.ok() && !ValidId(o.id)) r.Fail("id", "'" + o.id + "': 1 to 11 letters, digits, '_' or '-'");
+  o.name = r.String("name", o.id);
+  o.radius_m = r.Number("radius_m", 1.0);
+  if (!(o.radius_m > 0)) r.Fail("radius_m", "must be > 0");
+  if (auto p = r.Node("start"); p.IsDefined()) {
+    if (auto v = config::ReadPoint(p, r.PathOf("start"), errors)) o.start = *v;
+  }
+  if (auto v = r.Node("velocity"); v.IsDefined()) {
+    MapReader vr(v, r.PathOf("velocity"), errors);
+    o.velocity = {vr.Number("x_mps", 0.0), vr.Number("y_mps", 0.0)};
+    vr.Finish();
+  }
+  const YAML::Node wps = r.Node("waypoints");
+  if (wps.IsDefined()) {
+    if (!wps.IsSequence() || wps.size() < 2) {
+      r.Fail("waypoints", "expected a list of two or more {t_s, x, y}");
+    } else {
+      for (std::size_t i = 0; i < wps.size(); ++i) {
+        MapReader wr(wps[i], Index(r.PathOf("waypoints"), i), errors);
+        Waypoint w;
+        w.t_s = wr.Number("t_s", Need::kRequired).value_or(0);
+        w.p = {wr.Number("x", Need::kRequired).value_or(0), wr.Number("y", Need::kRequired).value_or(0)};
+        if (!o.waypoints.empty() && !(w.t_s > o.waypoints.back().t_s)) wr.Fail("t_s", "times must increase");
+        wr.Finish();
+        o.waypoints.push_back(w);
+      }
+    }
+    if (r.Has("start") || r.Has("velocity")) r.Fail("waypoints", "give either start/velocity or waypoints, not both");
+  }
+  r.Finish();
+  s.obstacles.push_back(std::move(o));
+}
+
+void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Errors& errors) {
+  if (!node.IsMap() || node.size() != 1) {
+    errors.push_back({path, "expected one check: no_collision, min_separation, phase_reached, inside_area, "
+                            "outside_area or radial_error" + config::LineOf(node)});
+    return;
+  }
+  const std::string kind = node.begin()->first.Scalar();
+  const std::string sub = path + "." + kind;
+  YAML::Node body = node.begin()->second;
+  if (body.IsNull()) body = YAML::Node(YAML::NodeType::Map);
+  MapReader r(body, sub, errors);
+  CheckConfig c;
+  if (kind == "no_collision") {
+    c.kind = CheckKind::kNoCollision;
+    c.name = "no collision";
+  } else if (kind == "min_separation") {
+    c.kind = CheckKind::kMinSeparation;
+    c.min_m = r.Number("min_m", Need::kRequired).value_or(0);
+    c.boat = r.String("boat", "");
+    c.other = r.String("other", "");
+    c.name = "separation >= " + std::to_string(c.min_m).substr(0, std::to_string(c.min_m).find('.') + 2) + " m" +
+             (c.boat.empty() ? "" : " for " + c.boat) + (c.other.empty() ? "" : " from " + c.other);
+  } else if (kind == "phase_reached") {
+    c.kind = CheckKind::kPhaseReached;
+    c.boat = r.String("boat", Need::kRequired).value_or("");
+    c.phase = r.String("phase", Need::kRequired).value_or("");
+    c.before_s = r.Number("before_s", 1e18);
+    c.name = c.boat + " reaches phase '" + c.phase + "'";
+  } else if (kind == "inside_area" || kind == "outside_area") {
+    c.kind = kind == "inside_area" ? CheckKind::kInsideArea : CheckKind::kOutsideArea;
+    c.boat = r.String("boat", Need::kRequired).value_or("");
+    c.polygon = r.Points("polygon", Need::kRequired).value_or(std::vector<Eigen::Vector2d>{});
+    c.from_s = r.Number("from_s", 0.0);
+    c.to_s = r.Number("to_s", 1e18);
+    c.by_m = r.Number("by_m", 0.0);
+    c.at_end = r.Bool("at_end", false);
+    c.phase = r.String("until_phase", "");
+    if (r.ok() && c.polygon.size() < 3) r.Fail("polygon", "needs 3 or more vertices");
+    c.name = c.boat + (c.kind == CheckKind::kInsideArea ? " inside" : " outside") + " the area" +
+             (c.at_end ? " at the end" : "");
+  } else if (kind == "radial_error") {
+    c.kind = CheckKind::kRadialError;
+    c.boat = r.String("boat", Need::kRequired).value_or("");
+    if (auto p = r.Node("centre"); p.IsDefined()) {
+      if (auto v = config::ReadPoint(p, r.PathOf("centre"), errors)) c.centre = *v;
+    }
+    c.radius_m = r.Number("radius_m", Need::kRequired).value_or(0);
+    c.max_m = r.Number("max_m", Need::kRequired).value_or(0);
+    c.from_s = r.Number("from_s", 0.0);
+    c.to_s = r.Number("to_s", 1e18);
+    c.name = c.boat + " within " + std::to_string(c.max_m) + " m of the circle";
+  } else {
+    errors.push_back({sub, "unknown check '" + kind + "'"});
+    return;
+  }
+  c.name = r.String("name", c.name);
+  r.Finish();
+  s.checks.push_back(std::move(c));
+}
+
+}  // namespace
+
+Eigen::Vector2d ObstacleConfig::PositionAt(double t) const {
+  if (waypoints.empty()) return start + t * velocity;
+  if (t <= waypoints.front().t_s) return waypoints.front().p;
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    if (t <= waypoints[i].t_s) {
+      const Waypoint& a = waypoints[i - 1];
+      const Waypoint& b = waypoints[i];
+      return a.p + (b.p - a.p) * ((t - a.t_s) / (b.t_s - a.t_s));
+    }
+  }
+  return waypoints.back().p;
+}
+
+Eigen::Vector2d ObstacleConfig::VelocityAt(double t) const {
+  if (waypoints.empty()) return velocity;
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    if (t >= waypoints[i - 1].t_s && t < waypoints[i].t_s) {
+      return (waypoints[i].p - waypoints[i - 1].p) / (waypoints[i].t_s - waypoints[i - 1].t_s);
+    }
+  }
+  return Eigen::Vector2d::Zero();
+}
+
+const BoatConfig* Scenario::FindBoat(const std::string& id) const {
+  for (const auto& b : boats) {
+    if (b.id == id) return &b;
+  }
+  return nullptr;
+}
+
+Result<Scenario> LoadScenario(const std::string& path) {
+  Errors errors;
+  auto root = config::LoadFile(path, errors);
+  if (!root) return errors;
+  Scenario s;
+  s.path = path;
+  const std::string folder = Folder(path);
+  MapReader r(*root, "", errors);
+  s.name = r.String("name", "scenario");
+  if (auto o = r.Node("origin"); o.IsDefined()) {
+    MapReader orr(o, "origin", errors);
+    s.origin = {orr.Number("lat_deg", Need::kRequired).value_or(0), orr.Number("lon_deg", Need::kRequired).value_or(0)};
+    if (std::abs(s.origin.lat_deg) > 85) orr.Fail("lat_deg", "must be within +-85 degrees");
+    if (std::abs(s.origin.lon_deg) > 180) orr.Fail("lon_deg", "must be within +-180 degrees");
+    orr.Finish();
+  }
+  if (auto w = r.Node("wind"); w.IsDefined()) {
+    MapReader wr(w, "wind", errors);
+    s.wind.from_rad = DegToRad(wr.Number("from_deg", 0.0));
+    s.wind.speed_mps = wr.Number("speed_mps", 0.0);
+    s.wind.gust_mps = wr.Number("gust_mps", 0.0);
+    s.wind.seed = static_cast<unsigned>(wr.Number("seed", 1.0));
+    if (s.wind.speed_mps < 0 || s.wind.speed_mps > 40) wr.Fail("speed_mps", "must be in [0, 40]");
+    if (s.wind.gust_mps < 0) wr.Fail("gust_mps", "must be >= 0");
+    wr.Finish();
+  }
+  if (auto c = r.Node("current"); c.IsDefined()) {
+    MapReader cr(c, "current", errors);
+    s.current_mps = {cr.Number("x_mps", 0.0), cr.Number("y_mps", 0.0)};
+    cr.Finish();
+  }
+  ReadClock(r.Node("clock"), "clock", s.clock, errors);
+  if (auto d = r.Number("domain_id", Need::kOptional)) {
+    if (*d < 0 || *d > 232 || *d != std::floor(*d)) r.Fail("domain_id", "must be an integer in [0, 232]");
+    s.domain_id = static_cast<int>(*d);
+  }
+  const YAML::Node boats = r.Node("boats");
+  if (!boats.IsSequence() || boats.size() == 0) {
+    if (r.ok()) r.Fail("boats", "expected a list of one or more boats");
+  } else {
+    for (std::size_t i = 0; i < boats.size(); ++i) ReadBoat(boats[i], Index("boats", i), folder, s, errors);
+  }
+  if (auto obs = r.Node("obstacles"); obs.IsDefined()) {
+    if (!obs.IsSequence()) r.Fail("obstacles", "expected a list");
+    else for (std::size_t i = 0; i < obs.size(); ++i) ReadObstacle(obs[i], Index("obstacles", i), s, errors);
+  }
+  if (auto a = r.Node("ais"); a.IsDefined()) {
+    MapReader ar(a, "ais", errors);
+    if (auto files = ar.Node("files"); files.IsDefined()) {
+      if (!files.IsSequence()) ar.Fail("files", "expected a list of NMEA files");
+      else for (const auto& f : files) s.ais.files.push_back(f.Scalar().front() == '/' ? f.Scalar() : folder + "/" + f.Scalar());
+    }
+    s.ais.udp_port = static_cast<int>(ar.Number("udp_port", 0.0));
+    s.ais.stale_after_s = ar.Number("stale_after_s", 60.0);
+    if (s.ais.udp_port < 0 || s.ais.udp_port > 65535) ar.Fail("udp_port", "must be a port number");
+    ar.Finish();
+  }
+  if (auto checks = r.Node("checks"); checks.IsDefined()) {
+    if (!checks.IsSequence()) r.Fail("checks", "expected a list");
+    else for (std::size_t i = 0; i < checks.size(); ++i) ReadCheck(checks[i], Index("checks", i), s, errors);
+  }
+  if (auto plot = r.Node("plot"); plot.IsDefined()) {
+    MapReader pr(plot, "plot", errors);
+    const YAML::Node e = pr.Node("extent");
+    double v[4];
+    if (e.IsSequence() && e.size() == 4 && config::ReadFiniteNumber(e[0], v[0]) && config::ReadFiniteNumber(e[1], v[1]) &&
+        config::ReadFiniteNumber(e[2], v[2]) && config::ReadFiniteNumber(e[3], v[3]) && v[1] > v[0] && v[3] > v[2]) {
+      s.plot_extent = std::array<double, 4>{v[0], v[1], v[2], v[3]};
+    } else if (e.IsDefined()) {
+      pr.Fail("extent", "expected [xmin, xmax, ymin, ymax] with xmin < xmax, ymin < ymax");
+    }
+    pr.Finish();
+  }
+  r.Finish();
+  // Ids are keys on the wire and contact names for the boats: each must be unique.
+  std::vector<std::string> ids;
+  for (const auto& b : s.boats) ids.push_back(b.id);
+  for (const auto& o : s.obstacles) ids.push_back(o.id);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (ids[i] == ids[j] && !ids[i].empty()) errors.push_back({"boats/obstacles", "duplicate id '" + ids[i] + "'"});
+    }
+  }
+  for (const auto& c : s.checks) {
+    if (!c.boat.empty() && !s.FindBoat(c.boat)) errors.push_back({"checks", "'" + c.name + "' names unknown boat '" + c.boat + "'"});
+  }
+  if (!errors.empty()) {
+    for (auto& e : errors) {
+      if (e.where.rfind(path, 0) != 0) e.where = path + ": " + e.where;
+    }
+    return errors;
+  }
+  return s;
+}
+
+}  // namespace vfleet::scenario

@@ -1,0 +1,120 @@
+#pragma once
+// A scenario file (deploy/scenarios/*.yaml): the world (origin, wind, current), the boats with
+// their missions, the obstacles and AIS feeds, the clock, and the pass/fail checks. Read by
+// vfleet-launch, vfleet-physics and vfleet-ais, so each sees the same world.
+//
+//   name: fleet-demo
+//   origin: {lat_deg: 48.38, lon_deg: -4.49}
+//   wind: {from_deg: 90, speed_mps: 5, gust_mps: 0.5, seed: 7}
+//   current: {x_mps: 0.1, y_mps: 0}
+//   clock: {mode: lockstep, period_s: 0.1, duration_s: 600, speed: 10, step_timeout_s: 2}
+//   boats:
+//     - {id: sail1, kind: sailboat, start: {x: 0, y: 0, heading_deg: 90}, mission: ../missions/x.yaml}
+//   obstacles:
+//     - {id: zodiac, radius_m: 2, start: {x: -200, y: 0}, velocity: {x_mps: 2, y_mps: 0}}
+//     - {id: buoy, radius_m: 1, waypoints: [{t_s: 0, x: 0, y: 0}, {t_s: 60, x: 50, y: 0}]}
+//   ais: {files: [traffic.nmea], udp_port: 10110, stale_after_s: 60}
+//   checks:
+//     - {no_collision: {}}
+//     - {min_separation: {min_m: 10}}
+//     - {phase_reached: {boat: sail1, phase: done, before_s: 500}}
+//     - {inside_area: {boat: m1, polygon: [...], from_s: 0, to_s: 100}}
+//     - {outside_area: {boat: m1, polygon: [...], by_m: 100, at_end: true}}
+//   plot: {extent: [-300, 300, -300, 300]}
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/core/local_frame.hpp"
+#include "common/core/result.hpp"
+#include "common/msgs/messages.hpp"
+
+namespace vfleet::scenario {
+
+struct ClockConfig {
+  msgs::ClockMode mode = msgs::ClockMode::kLockStep;
+  double period_s = 0.1;        // control period
+  double duration_s = 300;
+  double speed = 1;             // scaled mode: simulated seconds per wall second
+  double step_timeout_s = 2.0;  // lock-step: how long to wait for a boat before stepping anyway
+};
+
+struct WindConfig {
+  double from_rad = 0;
+  double speed_mps = 0;
+  double gust_mps = 0;  // standard deviation of the gusts (0: steady)
+  unsigned seed = 1;
+};
+
+struct BoatConfig {
+  std::string id;
+  msgs::VehicleKind kind = msgs::VehicleKind::kMotorboat;
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();
+  double heading_rad = 0;
+  double length_m = 2;
+  std::optional<msgs::Mission> mission;
+  std::string mission_path;    // where it came from ("" if inline)
+  double start_delay_s = 0;    // the launcher starts this boat's process that much later (wall)
+};
+
+struct Waypoint {
+  double t_s = 0;
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();
+};
+
+struct ObstacleConfig {
+  std::string id;
+  std::string name;
+  double radius_m = 1;
+  Eigen::Vector2d start = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+  std::vector<Waypoint> waypoints;  // if given: piecewise linear in time, held at the ends
+
+  // Position and velocity at simulation time t.
+  Eigen::Vector2d PositionAt(double t_s) const;
+  Eigen::Vector2d VelocityAt(double t_s) const;
+};
+
+struct AisConfig {
+  std::vector<std::string> files;  // NMEA logs, decoded at start
+  int udp_port = 0;                // 0: none; else listen on 127.0.0.1:port
+  double stale_after_s = 60;
+};
+
+enum class CheckKind { kNoCollision, kMinSeparation, kPhaseReached, kInsideArea, kOutsideArea, kRadialError };
+struct CheckConfig {
+  CheckKind kind = CheckKind::kNoCollision;
+  std::string name;  // as written, e.g. "phase_reached(sail1, done)"
+  std::string boat;
+  std::string other;  // min_separation: restrict to this contact/boat ("" = all)
+  std::string phase;
+  double min_m = 0, before_s = 0, from_s = 0, to_s = 0, by_m = 0, max_m = 0;
+  bool at_end = false;
+  std::vector<Eigen::Vector2d> polygon;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // radial_error
+  double radius_m = 0;
+};
+
+struct Scenario {
+  std::string name;
+  std::string path;  // the file, for relative paths
+  GeoPoint origin{48.38, -4.49};
+  WindConfig wind;
+  Eigen::Vector2d current_mps = Eigen::Vector2d::Zero();
+  ClockConfig clock;
+  std::optional<int> domain_id;
+  std::vector<BoatConfig> boats;
+  std::vector<ObstacleConfig> obstacles;
+  AisConfig ais;
+  std::vector<CheckConfig> checks;
+  std::optional<std::array<double, 4>> plot_extent;
+
+  const BoatConfig* FindBoat(const std::string& id) const;
+};
+
+Result<Scenario> LoadScenario(const std::string& path);
+
+}  // namespace vfleet::scenario
