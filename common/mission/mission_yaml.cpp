@@ -111,7 +111,7 @@ void ReadBindings(const YAML::Node& node, const std::string& path, msgs::Phase& 
 
 }  // namespace
 
-Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& where) {
+Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& where, Checks checks) {
   Errors errors;
   msgs::Mission mission;
   MapReader top(node, where, errors);
@@ -187,7 +187,7 @@ Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& wh
       mission.phases.push_back(std::move(phase));
     }
   }
-  if (errors.empty()) {
+  if (errors.empty() && checks == Checks::kChecked) {
     // The checks a boat makes on the wire form: unique names, existing targets, bounds.
     for (auto e : ValidateMission(mission)) {
       e.where = where.empty() ? e.where : where + "." + e.where;
@@ -198,11 +198,11 @@ Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& wh
   return mission;
 }
 
-Result<msgs::Mission> ParseMissionFile(const std::string& path) {
+Result<msgs::Mission> ParseMissionFile(const std::string& path, Checks checks) {
   Errors errors;
   auto node = config::LoadFile(path, errors);
   if (!node) return errors;
-  Result<msgs::Mission> m = ParseMission(*node, "");
+  Result<msgs::Mission> m = ParseMission(*node, "", checks);
   if (m.ok()) return m;
   Errors out = m.errors();
   for (auto& e : out) e.where = path + ": " + e.where;

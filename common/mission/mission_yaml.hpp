@@ -31,7 +31,12 @@ namespace vfleet::mission {
 
 // `where` prefixes error paths (e.g. "boats[2].mission"). The revision is left at 0: the
 // shore station numbers what it sends.
-Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& where);
-Result<msgs::Mission> ParseMissionFile(const std::string& path);
+//
+// kChecked also applies the boat's wire checks (ValidateMission), so that a mission file that
+// parses is one a boat accepts. kStructureOnly skips them: only for testing a boat's own
+// checks (`vfleet-shore push --unchecked`).
+enum class Checks { kChecked, kStructureOnly };
+Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& where, Checks checks = Checks::kChecked);
+Result<msgs::Mission> ParseMissionFile(const std::string& path, Checks checks = Checks::kChecked);
 
 }  // namespace vfleet::mission

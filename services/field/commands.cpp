@@ -14,22 +14,6 @@
 namespace vfleet::field_cli {
 namespace {
 
-// Loads and compiles a tree file, printing its errors to err.
-bool LoadField(const std::string& path, std::ostream& err, std::optional<field::Field>& out) {
-  Result<field::FieldSpec> spec = field::ParseFieldYamlFile(path);
-  if (!spec) {
-    err << ToString(spec.errors()) << '\n';
-    return false;
-  }
-  Result<field::Field> compiled = field::Compile(*spec);
-  if (!compiled) {
-    err << ToString(compiled.errors()) << '\n';
-    return false;
-  }
-  out = std::move(compiled).value();
-  return true;
-}
-
 bool IsBlank(const std::string& line) {
   return line.find_first_not_of(" \t\r") == std::string::npos;
 }
@@ -47,12 +31,27 @@ bool ParsePoint(const std::string& line, double& x, double& y) {
   return *end == '\0' && std::isfinite(x) && std::isfinite(y);
 }
 
+}  // namespace
+
+bool LoadField(const std::string& path, std::ostream& err, std::optional<field::Field>& out) {
+  Result<field::FieldSpec> spec = field::ParseFieldYamlFile(path);
+  if (!spec) {
+    err << ToString(spec.errors()) << '\n';
+    return false;
+  }
+  Result<field::Field> compiled = field::Compile(*spec);
+  if (!compiled) {
+    err << ToString(compiled.errors()) << '\n';
+    return false;
+  }
+  out = std::move(compiled).value();
+  return true;
+}
+
 std::string BaseName(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
-
-}  // namespace
 
 int Eval(const std::string& tree_path, std::istream& in, std::ostream& err) {
   std::optional<field::Field> f;

@@ -3,12 +3,20 @@
 // 2 bad usage or invalid input) and writes its diagnostics to `err`.
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "common/field/field.hpp"
 #include "common/plot/canvas.hpp"
 
 namespace vfleet::field_cli {
+
+// Shared by the subcommands: loads and compiles a tree file; on failure prints its errors to
+// `err` and returns false (the caller exits 2).
+bool LoadField(const std::string& path, std::ostream& err, std::optional<field::Field>& out);
+// "dir/tree.yaml" -> "tree.yaml", for plot titles.
+std::string BaseName(const std::string& path);
 
 // Reads "x y" lines from `in`, writes "fx fy" lines (%.17g) to stdout. Blank lines are skipped;
 // any other malformed line stops the run with its line number (exit 2).

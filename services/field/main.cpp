@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "services/field/commands.hpp"
+#include "services/field/sim_command.hpp"
 
 namespace {
 
@@ -20,7 +21,7 @@ bool ParsePair(const std::string& text, Eigen::Vector2d& out) {
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "vfleet-field: evaluate, check and plot vector-field trees (the YAML format of "
+      "vfleet-field: evaluate, check, plot and simulate vector-field trees (the YAML format of "
       "shared/conventions.md; see deploy/examples/fields/)."};
   app.require_subcommand(1);
 
@@ -44,6 +45,50 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--stream", streams, "Streamline start points x,y (repeatable)");
   plot_cmd->add_option("--title", plot.title, "Plot title (default: file name and tree)");
 
+  vfleet::field_cli::SimArgs sim;
+  std::string sim_wind, sim_current;
+  std::vector<double> sim_extent;
+  auto* sim_cmd = app.add_subcommand(
+      "sim", "Run one boat's closed loop on a tree offline: track as CSV, optionally plotted");
+  sim_cmd->add_option("TREE", sim.tree_path, "Field tree file")->required();
+  sim_cmd->add_option("--boat", sim.boat, "Boat model: sailboat or motorboat")->required();
+  sim_cmd->add_option("--start", sim.start,
+                      "Start pose x,y,heading_deg: metres east and north, heading in degrees CCW "
+                      "from east; the boat starts at rest")
+      ->required();
+  auto* wind_opt = sim_cmd->add_option(
+      "--wind", sim_wind,
+      "True wind from_deg,speed_mps: the direction it blows FROM (degrees CCW from east) and "
+      "its speed. Required for a sailboat; a motorboat ignores it (live field nodes read it)");
+  auto* current_opt =
+      sim_cmd->add_option("--current", sim_current, "Water current x,y in m/s, east and north (default 0,0)");
+  sim_cmd->add_option("--gust", sim.gust_speed_std_mps,
+                      "Gusts: standard deviation of the wind speed in m/s (default 0, a steady wind)");
+  // The check: CLI11 would otherwise wrap "-1" into a huge unsigned seed.
+  sim_cmd->add_option("--seed", sim.seed, "Seed of the gusts (default 1): same seed, same track")
+      ->check([](const std::string& s) {
+        return s.find('-') == std::string::npos ? std::string() : "must be a whole number >= 0, got " + s;
+      });
+  sim_cmd->add_option("--duration", sim.duration_s, "Simulated time in s (default 600)");
+  sim_cmd->add_option("--period", sim.sample_period_s,
+                      "Time between CSV rows in s, a multiple of the 0.1 s control period (default 0.5)");
+  sim_cmd->add_option("-o,--output", sim.output_path, "Track CSV file (columns: see below)")->required();
+  sim_cmd->add_option("--plot", sim.plot_path, "Also plot the track over the field: .png or .svg");
+  sim_cmd->add_option("--extent", sim_extent,
+                      "Plot extent xmin,xmax,ymin,ymax in metres (default: the track's bounding "
+                      "box with a margin, made square)")
+      ->delimiter(',')
+      ->expected(4);
+  sim_cmd->footer(
+      "CSV columns: t_s,x_m,y_m,heading_deg,speed_mps,desired_heading_deg,field_x,field_y,\n"
+      "  rudder_deg,sheet_deg,sail_deg,thrust_n,steering_deg,wind_from_deg,wind_speed_mps\n"
+      "Headings and wind_from_deg in degrees CCW from east, (-180, 180]. rudder_deg > 0 turns the\n"
+      "sailboat clockwise (Jaulin's sign), steering_deg > 0 turns the motorboat counter-clockwise.\n"
+      "Columns that do not apply to the boat are 0. One summary line goes to stderr at the end.\n"
+      "Example: vfleet-field sim deploy/examples/sim/upwind-beat.yaml --boat sailboat \\\n"
+      "  --start -20,0,0 --wind 90,5 --duration 240 -o track.csv --plot track.png\n"
+      "More, with the commands that draw them: deploy/examples/sim/.");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -64,6 +109,14 @@ int main(int argc, char** argv) {
         plot.stream_starts.push_back(p);
       }
       return vfleet::field_cli::Plot(plot, std::cerr);
+    }
+    if (*sim_cmd) {
+      if (wind_opt->count() > 0) sim.wind = sim_wind;
+      if (current_opt->count() > 0) sim.current = sim_current;
+      if (!sim_extent.empty()) {
+        sim.extent = vfleet::plot::Extent{sim_extent[0], sim_extent[1], sim_extent[2], sim_extent[3]};
+      }
+      return vfleet::field_cli::Sim(sim, std::cerr);
     }
   } catch (const std::exception& e) {
     std::cerr << "vfleet-field: " << e.what() << '\n';

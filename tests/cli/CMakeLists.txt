@@ -7,3 +7,7 @@ add_test(NAME "cli: vfleet-field exit codes, messages and outputs"
                  ${PROJECT_SOURCE_DIR}/deploy/examples/fields)
 set_tests_properties("cli: vfleet-field eval agrees with an independent reference on random trees"
                      "cli: vfleet-field exit codes, messages and outputs" PROPERTIES LABELS cli)
+add_test(NAME "cli: vfleet-field sim tracks, plots and refusals"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/field_sim_test.py $<TARGET_FILE:vfleet-field>
+                 ${PROJECT_SOURCE_DIR}/deploy/examples/sim)
+set_tests_properties("cli: vfleet-field sim tracks, plots and refusals" PROPERTIES LABELS cli)

@@ -1,0 +1,166 @@
+#include "services/ais_broadcast/broadcaster.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "services/common/service_support.hpp"
+
+namespace vfleet::ais_broadcast {
+namespace {
+
+std::string MmsiId(std::uint32_t mmsi) { return std::to_string(mmsi); }  // 9 digits: fits a key
+
+}  // namespace
+
+Broadcaster::Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::string source_id)
+    : scenario_(std::move(scenario)),
+      bus_(bus),
+      source_id_(std::move(source_id)),
+      clock_in_(transport::MakeReader(bus, transport::kSimClockTopic)),
+      states_in_(transport::MakeReader(bus, transport::kVehicleStateTopic)),
+      contacts_out_(transport::MakeWriter(bus, transport::kContactListTopic)),
+      table_(LocalFrame(scenario_.origin),
+             ais::ContactTableOptions{static_cast<std::uint64_t>(scenario_.ais.stale_after_s * 1e9),
+                                      static_cast<std::uint64_t>(std::max(scenario_.ais.stale_after_s, 900.0) * 1e9)}) {}
+
+Broadcaster::~Broadcaster() {
+  if (udp_fd_ >= 0) close(udp_fd_);
+}
+
+bool Broadcaster::Open(std::string& error) {
+  // Logged traffic is decoded once at the start, as if all of it had just been heard.
+  for (const auto& path : scenario_.ais.files) {
+    std::ifstream in(path);
+    if (!in) {
+      error = "cannot open AIS file " + path;
+      return false;
+    }
+    std::string line;
+    std::size_t n = 0, decoded = 0, rejected = 0;
+    while (std::getline(in, line)) {
+      ais::FeedResult r = decoder_.Feed(line, ++n, 0);
+      for (const auto& m : r.messages) table_.Apply(m);
+      decoded += r.messages.size();
+      rejected += r.rejections.size();
+    }
+    ais::FeedResult last = decoder_.Finish();
+    for (const auto& m : last.messages) table_.Apply(m);
+    service::Log(who_, path + ": " + std::to_string(decoded) + " messages decoded, " + std::to_string(rejected) +
+                           " lines rejected, " + std::to_string(table_.size()) + " vessels known");
+  }
+  table_.Age(0);
+  if (scenario_.ais.udp_port > 0) {
+    udp_fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(scenario_.ais.udp_port));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // loopback only, like everything else
+    if (udp_fd_ < 0 || bind(udp_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+      error = "cannot listen on udp 127.0.0.1:" + std::to_string(scenario_.ais.udp_port) + ": " + std::strerror(errno);
+      return false;
+    }
+    service::Log(who_, "listening for NMEA on udp 127.0.0.1:" + std::to_string(scenario_.ais.udp_port));
+  }
+  return true;
+}
+
+void Broadcaster::ReadUdp() {
+  if (udp_fd_ < 0) return;
+  char buf[2048];
+  for (;;) {
+    const ssize_t n = recv(udp_fd_, buf, sizeof buf - 1, 0);
+    if (n <= 0) break;
+    std::string datagram(buf, static_cast<std::size_t>(n));
+    std::size_t start = 0;
+    while (start < datagram.size()) {
+      std::size_t end = datagram.find('\n', start);
+      if (end == std::string::npos) end = datagram.size();
+      const std::string line = datagram.substr(start, end - start);
+      start = end + 1;
+      if (line.empty()) continue;
+      const auto now = static_cast<std::uint64_t>(
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
+      for (const auto& m : decoder_.Feed(line, ++udp_lines_, now).messages) table_.Apply(m);
+    }
+  }
+}
+
+void Broadcaster::Publish(const msgs::SimClock& clock) {
+  msgs::ContactList list;
+  list.source_id = source_id_;
+  list.stamp_ns = clock.stamp_ns;
+  list.step = clock.step;
+  const double t = static_cast<double>(clock.stamp_ns) * 1e-9;
+  for (const auto& o : scenario_.obstacles) {
+    msgs::Contact c;
+    c.contact_id = o.id;
+    c.source = msgs::ContactSource::kScripted;
+    c.name = o.name.substr(0, msgs::kMaxNameLength);
+    const Eigen::Vector2d p = o.PositionAt(t);
+    const Eigen::Vector2d v = o.VelocityAt(t);
+    c.x_m = p.x();
+    c.y_m = p.y();
+    c.course_rad = std::atan2(v.y(), v.x());
+    c.speed_mps = v.norm();
+    c.radius_m = o.radius_m;
+    c.seen_ns = clock.stamp_ns;
+    list.contacts.push_back(std::move(c));
+  }
+  for (const auto& [id, s] : fleet_) {
+    msgs::Contact c;
+    c.contact_id = id;
+    c.source = msgs::ContactSource::kFleet;
+    c.name = id;
+    c.x_m = s.x_m;
+    c.y_m = s.y_m;
+    c.course_rad = std::atan2(s.vy_mps, s.vx_mps);
+    c.speed_mps = std::hypot(s.vx_mps, s.vy_mps);
+    c.radius_m = s.length_m / 2;
+    c.seen_ns = s.stamp_ns;
+    list.contacts.push_back(std::move(c));
+  }
+  for (const auto& a : table_.Snapshot()) {
+    if (!a.position_m || list.contacts.size() >= msgs::kMaxContacts) continue;
+    msgs::Contact c;
+    c.contact_id = MmsiId(a.mmsi);
+    c.source = msgs::ContactSource::kAis;
+    c.name = a.name.substr(0, msgs::kMaxNameLength);
+    c.x_m = a.position_m->x();
+    c.y_m = a.position_m->y();
+    c.course_rad = a.course_rad.value_or(0.0);
+    c.speed_mps = a.speed_mps.value_or(0.0);
+    c.radius_m = a.dimensions ? 0.5 * std::max(1.0, a.dimensions->length_m()) : 10.0;
+    c.stale = a.stale;
+    c.seen_ns = clock.stamp_ns;
+    list.contacts.push_back(std::move(c));
+  }
+  if (Result<bool> r = contacts_out_->Write(list); !r) service::Log(who_, ToString(r.errors()));
+}
+
+bool Broadcaster::Spin(std::chrono::nanoseconds max_wait) {
+  bus_.Wait(max_wait);
+  ReadUdp();
+  for (auto& s : states_in_->Take()) {
+    const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
+    fleet_[id] = std::move(s);
+  }
+  for (auto& c : clock_in_->Take()) {
+    if (c.finished) {
+      finished_ = true;
+      continue;
+    }
+    if (last_step_ && c.step <= *last_step_) continue;
+    last_step_ = c.step;
+    Publish(c);
+  }
+  return !finished_;
+}
+
+}  // namespace vfleet::ais_broadcast

@@ -1,0 +1,53 @@
+#pragma once
+// `vfleet-ais broadcast`: publishes one ContactList per simulation step, following the physics
+// clock: the scenario's scripted obstacles at that step's time (constant velocity or waypoint
+// paths), the fleet's own boats from their states (as AIS class B would report them), and real
+// traffic decoded from NMEA files and a UDP port on 127.0.0.1.
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/ais/contacts.hpp"
+#include "common/ais/decoder.hpp"
+#include "common/msgs/messages.hpp"
+#include "common/scenario/scenario.hpp"
+#include "common/transport/bus.hpp"
+
+namespace vfleet::ais_broadcast {
+
+class Broadcaster {
+ public:
+  Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::string source_id = "ais");
+  ~Broadcaster();
+
+  // Loads the NMEA files and opens the UDP port; false (with the reason) on failure.
+  bool Open(std::string& error);
+  // One pass: takes clock ticks and states, publishes the lists due. False once finished.
+  bool Spin(std::chrono::nanoseconds max_wait);
+  const std::string& who() const noexcept { return who_; }
+  std::size_t real_contacts() const noexcept { return table_.size(); }
+
+ private:
+  void ReadUdp();
+  void Publish(const msgs::SimClock& clock);
+
+  scenario::Scenario scenario_;
+  transport::Bus& bus_;
+  std::string source_id_;
+  std::string who_ = "vfleet-ais";
+  std::unique_ptr<transport::Reader<msgs::SimClock>> clock_in_;
+  std::unique_ptr<transport::Reader<msgs::VehicleState>> states_in_;
+  std::unique_ptr<transport::Writer<msgs::ContactList>> contacts_out_;
+  std::map<std::string, msgs::VehicleState> fleet_;
+  ais::Decoder decoder_;
+  ais::ContactTable table_;
+  int udp_fd_ = -1;
+  std::size_t udp_lines_ = 0;
+  std::optional<std::uint64_t> last_step_;
+  bool finished_ = false;
+};
+
+}  // namespace vfleet::ais_broadcast

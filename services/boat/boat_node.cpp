@@ -1,0 +1,302 @@
+#include "services/boat/boat_node.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "common/core/angles.hpp"
+#include "common/field/validate.hpp"
+#include "common/field/yaml_codec.hpp"
+#include "common/mission/validate_mission.hpp"
+#include "services/common/service_support.hpp"
+
+namespace vfleet::boat {
+namespace {
+
+// Return home: a long-range attractive point at the boat's start, and the contacts kept away.
+field::Field HomeField(const Eigen::Vector2d& home, double k) {
+  const std::string tree = "{add: [{shift: {x: " + field::FormatNumber(home.x()) + ", y: " +
+                           field::FormatNumber(home.y()) + ", of: {scale: {k: " + field::FormatNumber(k) +
+                           ", of: attract_point_long}}}}, {repel_contacts: {k: 30, range_m: 60}}]}";
+  return field::Compile(field::ParseFieldYaml(tree).value()).value();
+}
+
+}  // namespace
+
+BoatNode::BoatNode(BoatConfig config, transport::Bus& bus)
+    : config_(std::move(config)),
+      who_("vfleet-boat " + config_.id),
+      bus_(bus),
+      states_in_(transport::MakeReader(bus, transport::kVehicleStateTopic)),
+      wind_in_(transport::MakeReader(bus, transport::kWindTopic)),
+      contacts_in_(transport::MakeReader(bus, transport::kContactListTopic)),
+      missions_in_(transport::MakeReader(bus, transport::kMissionTopic)),
+      commands_in_(transport::MakeReader(bus, transport::kFleetCommandTopic)),
+      clock_in_(transport::MakeReader(bus, transport::kSimClockTopic)),
+      command_out_(transport::MakeWriter(bus, transport::kActuatorCommandTopic)),
+      status_out_(transport::MakeWriter(bus, transport::kBoatStatusTopic)),
+      events_out_(transport::MakeWriter(bus, transport::kEventTopic)),
+      motor_(vehicle::MotorboatParams{}) {
+  status_.vehicle_id = config_.id;
+  PublishStatus(0);  // "here, no mission yet": the shore and physics see the boat is up
+}
+
+std::uint32_t BoatNode::active_revision() const noexcept {
+  return mission_ ? mission_->mission().revision : 0;
+}
+
+bool BoatNode::Spin(std::chrono::nanoseconds max_wait) {
+  Receive();
+  if (pending_ && StepReady()) Answer();
+  if (status_dirty_) PublishStatus(pending_ ? pending_->stamp_ns : last_status_ns_);
+  if (clock_ && clock_->finished) return false;
+  // With a state pending, wake up soon to re-check the wait deadline.
+  bus_.Wait(pending_ ? std::min<std::chrono::nanoseconds>(max_wait, std::chrono::milliseconds(5)) : max_wait);
+  Receive();
+  if (pending_ && StepReady()) Answer();
+  return !(clock_ && clock_->finished);
+}
+
+void BoatNode::Receive() {
+  for (auto& c : clock_in_->Take()) clock_ = c;
+  for (auto& w : wind_in_->Take()) wind_ = w;
+  for (auto& list : contacts_in_->Take()) {
+    const std::string source = list.source_id;  // before the move: `a[k] = move(v)` evaluates v first
+    contact_lists_[source] = std::move(list);
+  }
+  for (auto& m : missions_in_->Take()) {
+    if (m.vehicle_id == config_.id) OnMission(m);
+  }
+  for (auto& c : commands_in_->Take()) {
+    if (c.target == config_.id || c.target == "*") OnCommand(c);
+  }
+  for (auto& s : states_in_->Take()) {
+    const std::uint64_t step = s.step;
+    if (s.vehicle_id == config_.id) {
+      if (!home_) home_ = Eigen::Vector2d(s.x_m, s.y_m);
+      if (!pending_ || step > pending_->step) {
+        pending_ = s;
+        pending_since_ = std::chrono::steady_clock::now();
+      }
+    }
+    const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
+    states_by_step_[step][id] = std::move(s);
+  }
+  // Keep only the steps that may still be answered.
+  while (states_by_step_.size() > 4) states_by_step_.erase(states_by_step_.begin());
+}
+
+void BoatNode::OnMission(const msgs::Mission& m) {
+  if (m.revision <= active_revision() || m.revision == status_.rejected_revision) return;
+  Result<mission::MissionController> controller = mission::MissionController::Create(m);
+  const std::uint64_t now = pending_ ? pending_->stamp_ns : last_status_ns_;
+  if (!controller) {
+    status_.rejected_revision = m.revision;
+    status_.rejection = ToString(controller.errors()).substr(0, msgs::kMaxTextLength);
+    service::Log(who_, "mission '" + m.name + "' revision " + std::to_string(m.revision) +
+                           " REJECTED, keeping revision " + std::to_string(active_revision()) + ":\n  " +
+                           ToString(controller.errors()));
+    PublishEvent(msgs::EventKind::kMissionRejected, now, m.name, status_.rejection, 0, 0);
+  } else {
+    mission_ = std::move(controller).value();
+    mode_ = msgs::BoatMode::kAuto;
+    motor_.Start();
+    status_.mission_name = m.name;
+    service::Log(who_, "mission '" + m.name + "' revision " + std::to_string(m.revision) + " accepted (" +
+                           std::to_string(m.phases.size()) + " phases)");
+    PublishEvent(msgs::EventKind::kMissionAccepted, now, m.name, "revision " + std::to_string(m.revision), 0, 0);
+  }
+  reported_mode_ = mode_;
+  status_dirty_ = true;
+}
+
+void BoatNode::OnCommand(const msgs::FleetCommand& c) {
+  switch (c.kind) {
+    case msgs::FleetCommandKind::kStop:
+      if (mode_ != msgs::BoatMode::kAborted) mode_ = msgs::BoatMode::kStopped;
+      break;
+    case msgs::FleetCommandKind::kResume:
+      if (mode_ != msgs::BoatMode::kAborted) mode_ = mission_ ? msgs::BoatMode::kAuto : msgs::BoatMode::kIdle;
+      operator_commands_.push_back("resume");
+      break;
+    case msgs::FleetCommandKind::kReturnHome:
+      if (mode_ != msgs::BoatMode::kAborted) mode_ = msgs::BoatMode::kHome;
+      break;
+    case msgs::FleetCommandKind::kAbort:
+      mode_ = msgs::BoatMode::kAborted;
+      break;
+    case msgs::FleetCommandKind::kOperator:
+      operator_commands_.push_back(c.argument);
+      break;
+  }
+  service::Log(who_, "fleet command " + std::to_string(static_cast<int>(c.kind)) +
+                         (c.argument.empty() ? "" : " '" + c.argument + "'"));
+  reported_mode_ = mode_;
+  status_dirty_ = true;
+}
+
+bool BoatNode::StepReady() const {
+  if (std::chrono::steady_clock::now() - pending_since_ >= config_.wait_for_step) return true;
+  const std::uint64_t step = pending_->step;
+  const auto it = states_by_step_.find(step);
+  if (it == states_by_step_.end() || it->second.size() < pending_->fleet_count) return false;
+  // Every contact source we know of must have reported this step.
+  for (const auto& [source, list] : contact_lists_) {
+    if (list.step < step) return false;
+  }
+  return true;
+}
+
+void BoatNode::Answer() {
+  const msgs::VehicleState s = *pending_;
+  pending_.reset();
+  const double t_s = static_cast<double>(s.stamp_ns) * 1e-9;
+  const Eigen::Vector2d position(s.x_m, s.y_m);
+
+  // Contacts: scripted/AIS ones from the lists, and the rest of the fleet from its states.
+  mission::Situation situation;
+  situation.t_s = t_s;
+  situation.position = position;
+  situation.operator_commands = std::move(operator_commands_);
+  operator_commands_.clear();
+  for (const auto& [source, list] : contact_lists_) {
+    for (const auto& c : list.contacts) {
+      if (c.contact_id == config_.id || c.stale) continue;
+      bool duplicate = false;
+      for (const auto& known : situation.contacts) duplicate = duplicate || known.id == c.contact_id;
+      if (!duplicate) situation.contacts.push_back({c.contact_id, {c.x_m, c.y_m}, c.course_rad, c.speed_mps});
+    }
+  }
+  if (auto it = states_by_step_.find(s.step); it != states_by_step_.end()) {
+    for (const auto& [id, other] : it->second) {
+      if (id == config_.id) continue;
+      bool duplicate = false;
+      for (auto& known : situation.contacts) {
+        if (known.id == id) {  // the fleet's own state is fresher than its AIS report
+          known.position = {other.x_m, other.y_m};
+          duplicate = true;
+        }
+      }
+      if (!duplicate) {
+        situation.contacts.push_back({id, {other.x_m, other.y_m}, std::atan2(other.vy_mps, other.vx_mps),
+                                      std::hypot(other.vx_mps, other.vy_mps)});
+      }
+    }
+  }
+  if (!warned_late_ && std::chrono::steady_clock::now() - pending_since_ >= config_.wait_for_step) {
+    service::Log(who_, "step " + std::to_string(s.step) + ": answered without the whole fleet's states or contacts "
+                       "after waiting " + std::to_string(config_.wait_for_step.count()) + " ms (reported once)");
+    warned_late_ = true;
+  }
+
+  // Step 2: high-level control.
+  const field::Field* field = nullptr;
+  std::optional<field::Field> home;
+  bool stop_motor = false;
+  if (mode_ == msgs::BoatMode::kAuto && mission_) {
+    mission::Decision d = mission_->Step(situation);
+    field = d.field;
+    stop_motor = d.stop_motor;
+    if (d.phase_changed) {
+      service::Log(who_, "t=" + std::to_string(t_s).substr(0, std::to_string(t_s).find('.') + 2) + " s: phase '" + d.phase + "'");
+      PublishEvent(msgs::EventKind::kPhaseChange, s.stamp_ns, d.phase, mission_->mission().name, s.x_m, s.y_m);
+      status_dirty_ = true;
+    }
+    for (const auto& note : d.notes) service::Log(who_, note);
+    if (status_.phase != d.phase) status_dirty_ = true;
+    status_.phase = d.phase;
+  } else if (mode_ == msgs::BoatMode::kHome && home_) {
+    home = HomeField(*home_, config_.home_attraction_k);
+    field = &*home;
+  }
+  const bool idle = field == nullptr;
+
+  // Step 3: the field at the boat, live nodes reading the contacts and the wind.
+  std::vector<field::LiveContact> live;
+  live.reserve(situation.contacts.size());
+  for (const auto& c : situation.contacts) live.push_back({c.position});
+  field::EvalContext ctx;
+  ctx.contacts = live.data();
+  ctx.contact_count = live.size();
+  if (wind_) {
+    ctx.has_wind = true;
+    ctx.wind_from_rad = wind_->from_rad;
+  }
+  const field::Vec2 v = idle ? field::Vec2::Zero() : field->Evaluate(position, ctx);
+
+  // Step 4: low-level control.
+  msgs::ActuatorCommand cmd;
+  cmd.vehicle_id = config_.id;
+  cmd.stamp_ns = s.stamp_ns;
+  cmd.step = s.step;
+  double desired = s.heading_rad;
+  if (config_.kind == msgs::VehicleKind::kSailboat) {
+    vehicle::SailboatState st{s.x_m, s.y_m, s.heading_rad, s.surge_mps, s.yaw_rate_radps};
+    const vehicle::Wind wind{wind_ ? wind_->from_rad : 0.0, wind_ ? wind_->speed_mps : 0.0};
+    if (idle || stop_motor || mode_ == msgs::BoatMode::kStopped || mode_ == msgs::BoatMode::kAborted) {
+      cmd.rudder_rad = 0;
+      cmd.sheet_rad = kPi / 2;  // sheets eased right out: the sail flaps, the boat slows down
+    } else {
+      const vehicle::SailboatCommand out = sail_.Update(v, st, wind, t_s);
+      cmd.rudder_rad = out.input.rudder_rad;
+      cmd.sheet_rad = out.input.sheet_rad;
+      desired = out.desired_heading_rad;
+    }
+  } else {
+    const bool stopped = idle || stop_motor || mode_ == msgs::BoatMode::kStopped || mode_ == msgs::BoatMode::kAborted;
+    if (stopped) motor_.Stop(); else motor_.Start();
+    vehicle::MotorboatState st{s.x_m, s.y_m, s.heading_rad, s.surge_mps, s.sway_mps, s.yaw_rate_radps};
+    const vehicle::MotorboatCommand out = motor_.Update(v, st);
+    cmd.thrust_n = out.input.thrust_n;
+    cmd.steering_rad = out.input.steering_rad;
+    cmd.motor_on = !stopped;
+    if (!stopped) desired = out.desired_heading_rad;
+  }
+  if (Result<bool> sent = command_out_->Write(cmd); !sent) service::Log(who_, "command not sent: " + ToString(sent.errors()));
+
+  // Status: on change, and every status_period_s.
+  status_.desired_heading_rad = desired;
+  status_.field_x = v.x();
+  status_.field_y = v.y();
+  double nearest = std::numeric_limits<double>::infinity();
+  std::string nearest_id;
+  for (const auto& c : situation.contacts) {
+    const double d = (c.position - position).norm();
+    if (d < nearest) {
+      nearest = d;
+      nearest_id = c.id;
+    }
+  }
+  status_.nearest_contact = nearest_id;
+  status_.nearest_contact_m = nearest_id.empty() ? -1.0 : nearest;
+  const msgs::BoatMode reported = stop_motor && mode_ == msgs::BoatMode::kAuto ? msgs::BoatMode::kStopped : mode_;
+  if (reported != reported_mode_) status_dirty_ = true;
+  reported_mode_ = reported;
+  if (status_dirty_ || s.stamp_ns >= last_status_ns_ + static_cast<std::uint64_t>(config_.status_period_s * 1e9)) {
+    PublishStatus(s.stamp_ns);
+  }
+}
+
+void BoatNode::PublishStatus(std::uint64_t stamp_ns) {
+  status_.stamp_ns = stamp_ns;
+  status_.mission_revision = active_revision();
+  status_.mode = reported_mode_;
+  if (Result<bool> sent = status_out_->Write(status_); !sent) service::Log(who_, "status not sent: " + ToString(sent.errors()));
+  last_status_ns_ = stamp_ns;
+  status_dirty_ = false;
+}
+
+void BoatNode::PublishEvent(msgs::EventKind kind, std::uint64_t stamp_ns, const std::string& other,
+                            const std::string& detail, double x, double y) {
+  msgs::Event e;
+  e.stamp_ns = stamp_ns;
+  e.kind = kind;
+  e.source = config_.id;
+  e.subject = config_.id;
+  e.other = other.substr(0, msgs::kMaxNameLength);
+  e.detail = detail.substr(0, msgs::kMaxTextLength);
+  e.x_m = x;
+  e.y_m = y;
+  (void)events_out_->Write(e);
+}
+
+}  // namespace vfleet::boat

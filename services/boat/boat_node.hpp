@@ -1,0 +1,96 @@
+#pragma once
+// vfleet-boat's logic: the paper's four-step loop for one boat, over the bus.
+//   1. sensors: its VehicleState (and the fleet's), the wind, the contacts;
+//   2. high-level control: the mission's phases and transitions (common/mission), fleet commands;
+//   3. the field at the boat's position, with live data bound (contacts, measured wind);
+//   4. low-level control: rudder and sheet, or thrust and steering (common/vehicle).
+// It answers every state with one ActuatorCommand for the same step, so lock-step runs are
+// deterministic, and reports a BoatStatus (which doubles as the mission acknowledgement).
+// A mission that fails validation is refused with the reason on the status; the last good
+// mission keeps running.
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/mission/controller.hpp"
+#include "common/msgs/messages.hpp"
+#include "common/transport/bus.hpp"
+#include "common/vehicle/motorboat_controller.hpp"
+#include "common/vehicle/sailboat_controller.hpp"
+
+namespace vfleet::boat {
+
+struct BoatConfig {
+  std::string id;
+  msgs::VehicleKind kind = msgs::VehicleKind::kMotorboat;
+  // Wait up to this long (wall time) for the step's contacts and the rest of the fleet's
+  // states before answering with what is known. Lock-step runs rely on it.
+  std::chrono::milliseconds wait_for_step{2000};
+  double status_period_s = 1.0;   // status at least this often (simulated time)
+  double home_attraction_k = 30;  // return-home field: a long-range point at the start, enlarged
+};
+
+class BoatNode {
+ public:
+  BoatNode(BoatConfig config, transport::Bus& bus);
+
+  // Takes what arrived, acts on it, waits at most max_wait for more. False once the clock
+  // says the run is finished.
+  bool Spin(std::chrono::nanoseconds max_wait);
+
+  std::uint32_t active_revision() const noexcept;
+  const std::string& who() const noexcept { return who_; }
+
+ private:
+  void Receive();
+  void OnMission(const msgs::Mission& mission);
+  void OnCommand(const msgs::FleetCommand& command);
+  bool StepReady() const;
+  void Answer();
+  void PublishStatus(std::uint64_t stamp_ns);
+  void PublishEvent(msgs::EventKind kind, std::uint64_t stamp_ns, const std::string& other,
+                    const std::string& detail, double x, double y);
+
+  BoatConfig config_;
+  std::string who_;
+  transport::Bus& bus_;
+  std::unique_ptr<transport::Reader<msgs::VehicleState>> states_in_;
+  std::unique_ptr<transport::Reader<msgs::Wind>> wind_in_;
+  std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_in_;
+  std::unique_ptr<transport::Reader<msgs::Mission>> missions_in_;
+  std::unique_ptr<transport::Reader<msgs::FleetCommand>> commands_in_;
+  std::unique_ptr<transport::Reader<msgs::SimClock>> clock_in_;
+  std::unique_ptr<transport::Writer<msgs::ActuatorCommand>> command_out_;
+  std::unique_ptr<transport::Writer<msgs::BoatStatus>> status_out_;
+  std::unique_ptr<transport::Writer<msgs::Event>> events_out_;
+
+  // Sensors.
+  std::map<std::uint64_t, std::map<std::string, msgs::VehicleState>> states_by_step_;
+  std::optional<msgs::VehicleState> pending_;  // own state awaiting an answer
+  std::chrono::steady_clock::time_point pending_since_;
+  std::optional<msgs::Wind> wind_;
+  std::map<std::string, msgs::ContactList> contact_lists_;  // latest per source
+  std::optional<msgs::SimClock> clock_;
+  std::optional<Eigen::Vector2d> home_;
+
+  // High- and low-level control.
+  std::optional<mission::MissionController> mission_;
+  std::vector<std::string> operator_commands_;
+  msgs::BoatMode mode_ = msgs::BoatMode::kIdle;      // as commanded
+  msgs::BoatMode reported_mode_ = msgs::BoatMode::kIdle;  // as reported (a mission may stop the motor)
+  std::uint32_t last_command_sequence_ = 0;
+  vehicle::SailboatController sail_;
+  vehicle::MotorboatController motor_;
+
+  // Reporting.
+  msgs::BoatStatus status_;
+  bool status_dirty_ = true;
+  std::uint64_t last_status_ns_ = 0;
+  bool warned_late_ = false;
+};
+
+}  // namespace vfleet::boat

@@ -1,0 +1,66 @@
+#include "services/common/service_support.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+#include <mutex>
+
+#include <sys/time.h>
+
+namespace vfleet::service {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnStopSignal(int) { g_stop.store(true); }
+
+}  // namespace
+
+void AddDdsOptions(CLI::App& app, DdsOptions& options) {
+  app.add_option("--domain", options.domain_id, "DDS domain id (default 0; each test run picks its own)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--dds-profile", options.profile,
+                 "Fast DDS XML profile (default: $VFLEET_DDS_PROFILE, else deploy/dds/fastdds-loopback.xml)");
+  app.add_flag("--lan", options.lan, "Allow a LAN profile (traffic beyond loopback); off by default");
+}
+
+std::unique_ptr<transport::Bus> MakeBus(const DdsOptions& options, const std::string& participant_name,
+                                        const std::string& program) {
+  transport::BusOptions bus_options;
+  bus_options.domain_id = options.domain_id;
+  bus_options.participant_name = participant_name;
+  bus_options.profile_path = options.profile;
+  bus_options.allow_lan = options.lan;
+  Result<std::unique_ptr<transport::Bus>> bus = transport::CreateBus(bus_options);
+  if (!bus) {
+    std::cerr << program << ": refusing to start: " << ToString(bus.errors()) << '\n';
+    return nullptr;
+  }
+  return std::move(bus).value();
+}
+
+void InstallStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+bool StopRequested() noexcept { return g_stop.load(); }
+
+void Log(const std::string& who, const std::string& message) {
+  static std::mutex mutex;
+  timeval tv{};
+  gettimeofday(&tv, nullptr);
+  std::tm tm{};
+  localtime_r(&tv.tv_sec, &tm);
+  char stamp[32];
+  std::snprintf(stamp, sizeof stamp, "%02d:%02d:%02d.%03d", tm.tm_hour, tm.tm_min, tm.tm_sec,
+                static_cast<int>(tv.tv_usec / 1000));
+  std::lock_guard<std::mutex> lock(mutex);
+  std::cerr << stamp << " [" << who << "] " << message << std::endl;
+}
+
+}  // namespace vfleet::service

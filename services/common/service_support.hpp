@@ -1,0 +1,36 @@
+#pragma once
+// What every vfleet service main() shares: the DDS options on the command line, creating the
+// verified bus (exit 2 with the reason when the transport is not loopback-only), stop on
+// SIGINT/SIGTERM, and timestamped log lines.
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "common/transport/bus.hpp"
+
+namespace vfleet::service {
+
+struct DdsOptions {
+  int domain_id = 0;
+  std::string profile;
+  bool lan = false;
+};
+
+// Adds --domain, --dds-profile and --lan to a CLI11 app.
+void AddDdsOptions(CLI::App& app, DdsOptions& options);
+
+// Creates the bus or prints why not (to stderr, prefixed with the program name) and returns null.
+std::unique_ptr<transport::Bus> MakeBus(const DdsOptions& options, const std::string& participant_name,
+                                        const std::string& program);
+
+// Installs SIGINT/SIGTERM handlers; StopRequested() turns true on the first signal.
+void InstallStopHandlers();
+bool StopRequested() noexcept;
+
+// "[vfleet-boat sail1] message" on stderr, with wall-clock time.
+void Log(const std::string& who, const std::string& message);
+
+}  // namespace vfleet::service

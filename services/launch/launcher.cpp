@@ -1,0 +1,237 @@
+#include "services/launch/launcher.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "common/transport/bus.hpp"
+#include "services/launch/checks.hpp"
+#include "services/launch/process_group.hpp"
+#include "services/launch/record.hpp"
+#include "services/launch/report.hpp"
+
+namespace vfleet::launch {
+namespace {
+
+std::string SelfDir() {
+  char buf[4096];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return ".";
+  std::string path(buf, static_cast<std::size_t>(n));
+  return path.substr(0, path.find_last_of('/'));
+}
+
+bool MakeDirs(const std::string& path) {
+  std::string partial;
+  for (std::size_t i = 0; i <= path.size(); ++i) {
+    if (i == path.size() || path[i] == '/') {
+      if (!partial.empty() && mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST) return false;
+    }
+    if (i < path.size()) partial += path[i];
+  }
+  return true;
+}
+
+const char* ModeName(msgs::BoatMode m) {
+  switch (m) {
+    case msgs::BoatMode::kIdle: return "idle";
+    case msgs::BoatMode::kAuto: return "auto";
+    case msgs::BoatMode::kStopped: return "stopped";
+    case msgs::BoatMode::kHome: return "home";
+    case msgs::BoatMode::kAborted: return "aborted";
+  }
+  return "?";
+}
+
+class Recorder {
+ public:
+  explicit Recorder(transport::Bus& bus)
+      : bus_(bus),
+        states_(transport::MakeReader(bus, transport::kVehicleStateTopic)),
+        contacts_(transport::MakeReader(bus, transport::kContactListTopic)),
+        events_(transport::MakeReader(bus, transport::kEventTopic)),
+        status_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
+        clock_(transport::MakeReader(bus, transport::kSimClockTopic)) {}
+
+  void Take(Record& r, std::ostream* log) {
+    for (auto& s : states_->Take()) {
+      const double t = static_cast<double>(s.stamp_ns) * 1e-9;
+      r.states.push_back({t, s.step, s.vehicle_id, s.x_m, s.y_m, s.heading_rad, std::hypot(s.vx_mps, s.vy_mps)});
+      r.last_t_s = std::max(r.last_t_s, t);
+    }
+    for (auto& list : contacts_->Take()) {
+      const double t = static_cast<double>(list.stamp_ns) * 1e-9;
+      for (const auto& c : list.contacts) {
+        r.contacts.push_back({t, list.step, c.contact_id, c.source, c.x_m, c.y_m, c.course_rad, c.speed_mps, c.radius_m});
+      }
+    }
+    for (auto& e : events_->Take()) {
+      if (log && (e.kind == msgs::EventKind::kCollision || e.kind == msgs::EventKind::kMissionRejected)) {
+        char t[32];
+        std::snprintf(t, sizeof t, "t=%.1f s", static_cast<double>(e.stamp_ns) * 1e-9);
+        *log << "  " << t << (e.kind == msgs::EventKind::kCollision ? " COLLISION " : " MISSION REJECTED by ") << e.subject
+             << " " << e.other << ": " << e.detail << "\n";
+      }
+      r.events.push_back(std::move(e));
+    }
+    for (auto& s : status_->Take()) {
+      const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
+      r.status[id] = std::move(s);
+    }
+    for (auto& c : clock_->Take()) r.finished = r.finished || c.finished;
+  }
+  bool Wait(std::chrono::nanoseconds t) { return bus_.Wait(t); }
+
+ private:
+  transport::Bus& bus_;
+  std::unique_ptr<transport::Reader<msgs::VehicleState>> states_;
+  std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_;
+  std::unique_ptr<transport::Reader<msgs::Event>> events_;
+  std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_;
+  std::unique_ptr<transport::Reader<msgs::SimClock>> clock_;
+};
+
+}  // namespace
+
+int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
+  if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
+  if (o.bin_dir.empty()) o.bin_dir = SelfDir();
+  if (!o.domain_given) o.dds.domain_id = s.domain_id.value_or(static_cast<int>(getpid() % 200) + 20);
+  const std::string logs = o.out_dir + "/logs";
+  if (!MakeDirs(logs)) {
+    out << "vfleet-launch: cannot create " << logs << "\n";
+    return 2;
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto bus = service::MakeBus(o.dds, "launch", "vfleet-launch");
+  if (!bus) return 2;
+  Recorder recorder(*bus);
+  Record record;
+  RunInfo info;
+  info.domain_id = o.dds.domain_id;
+
+  auto bin = [&](const std::string& process, const std::string& program) {
+    auto it = o.bins.find(process);
+    return it != o.bins.end() ? it->second : o.bin_dir + "/" + program;
+  };
+  std::vector<std::string> common{"--domain", std::to_string(o.dds.domain_id)};
+  if (!o.dds.profile.empty()) common.insert(common.end(), {"--dds-profile", o.dds.profile});
+  if (o.dds.lan) common.push_back("--lan");
+  auto with_common = [&](std::vector<std::string> argv) {
+    argv.insert(argv.end(), common.begin(), common.end());
+    return argv;
+  };
+
+  const bool broadcaster = !s.obstacles.empty() || !s.ais.files.empty() || s.ais.udp_port != 0;
+  std::vector<ProcessSpec> now;
+  std::vector<std::pair<double, ProcessSpec>> later;
+  if (broadcaster) now.push_back({"ais", with_common({bin("ais", "vfleet-ais"), "broadcast", s.path}), logs + "/ais.log"});
+  for (const auto& b : s.boats) {
+    ProcessSpec p{"boat-" + b.id,
+                  with_common({bin("boat-" + b.id, "vfleet-boat"), "--id", b.id, "--kind",
+                               b.kind == msgs::VehicleKind::kSailboat ? "sailboat" : "motorboat"}),
+                  logs + "/boat-" + b.id + ".log"};
+    if (b.start_delay_s > 0) later.emplace_back(b.start_delay_s, p); else now.push_back(p);
+  }
+  now.push_back({"shore", with_common({bin("shore", "vfleet-shore"), "run", s.path}), logs + "/shore.log"});
+  std::vector<std::string> physics_argv = with_common({bin("physics", "vfleet-physics"), s.path});
+  if (broadcaster) physics_argv.push_back("--expect-contacts");
+  if (o.duration_s) physics_argv.insert(physics_argv.end(), {"--duration", std::to_string(*o.duration_s)});
+  now.push_back({"physics", physics_argv, logs + "/physics.log"});
+
+  out << "vfleet-launch: scenario '" << s.name << "' (" << s.boats.size() << " boats, " << s.obstacles.size()
+      << " obstacles), DDS domain " << o.dds.domain_id << ", " << bus->transport_description() << "\n"
+      << "  run folder " << o.out_dir << "\n";
+  ProcessGroup group;
+  for (const auto& p : now) {
+    std::string error;
+    if (!group.Start(p, error)) {
+      out << "vfleet-launch: " << error << "\n";
+      return 1;
+    }
+    if (!o.quiet) out << "  started " << p.name << " (log " << p.log_path << ")\n";
+  }
+  out.flush();
+
+  auto last_progress = std::chrono::steady_clock::now();
+  bool interrupted = false;
+  while (!record.finished) {
+    recorder.Wait(std::chrono::milliseconds(100));
+    recorder.Take(record, &out);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    for (auto it = later.begin(); it != later.end();) {
+      if (wall < it->first) {
+        ++it;
+        continue;
+      }
+      std::string error;
+      if (!group.Start(it->second, error)) info.problems.push_back(error);
+      else if (!o.quiet) out << "  started " << it->second.name << " late, at " << it->first << " s (wall)\n";
+      it = later.erase(it);
+    }
+    for (const auto& ended : group.Poll()) {
+      if (ended.name == "physics" && ended.code == 0) continue;  // it ends the run
+      info.problems.push_back(ended.Describe() + " before the run ended; see " + logs + "/" + ended.name + ".log");
+      out << "vfleet-launch: " << info.problems.back() << "\n";
+    }
+    if (!info.problems.empty()) break;
+    if (!group.Running("physics") && !record.finished) {
+      recorder.Wait(std::chrono::milliseconds(200));
+      recorder.Take(record, &out);
+      if (!record.finished) {
+        info.problems.push_back("vfleet-physics ended without finishing the run; see " + logs + "/physics.log");
+        break;
+      }
+    }
+    if (service::StopRequested()) {
+      interrupted = true;
+      info.problems.push_back("interrupted (Ctrl-C)");
+      break;
+    }
+    if (!o.quiet && std::chrono::steady_clock::now() - last_progress >= std::chrono::duration<double>(o.progress_every_s)) {
+      last_progress = std::chrono::steady_clock::now();
+      const double duration = o.duration_s.value_or(s.clock.duration_s);
+      char head[96];
+      std::snprintf(head, sizeof head, "  t=%6.1f/%.0f s (%3.0f%%, %.1fx real time) ", record.last_t_s, duration,
+                    100 * record.last_t_s / duration, wall > 0 ? record.last_t_s / wall : 0.0);
+      out << head;
+      for (const auto& [id, st] : record.status) out << " " << id << ":" << (st.phase.empty() ? ModeName(st.mode) : st.phase.c_str());
+      out << std::endl;
+    }
+  }
+  // Let the last samples arrive, then stop everyone (physics has already ended on success).
+  if (!interrupted) group.WaitFor("physics", std::chrono::milliseconds(5000));
+  for (int i = 0; i < 3; ++i) {
+    recorder.Wait(std::chrono::milliseconds(100));
+    recorder.Take(record, nullptr);
+  }
+  for (const auto& ended : group.StopAll(std::chrono::milliseconds(5000))) {
+    if (ended.code != 0 && ended.code != -15 && ended.name != "physics") {
+      info.problems.push_back(ended.Describe() + " at shutdown; see its log");
+    }
+  }
+  info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  const std::vector<CheckResult> checks = EvaluateChecks(s, record);
+  WriteCsvAndEvents(record, o.out_dir);
+  WriteSummary(s, record, checks, info, o.out_dir + "/summary.json");
+  std::string plot_error;
+  const bool plotted = WriteTrackPlot(s, record, o.out_dir + "/tracks.png", plot_error);
+  bool passed = info.problems.empty();
+  out << "vfleet-launch: " << record.last_t_s << " s simulated in " << info.wall_s << " s wall\n";
+  for (const auto& c : checks) {
+    out << "  [" << (c.passed ? "PASS" : "FAIL") << "] " << c.name << ": " << c.detail << "\n";
+    passed = passed && c.passed;
+  }
+  for (const auto& p : info.problems) out << "  [FAIL] " << p << "\n";
+  out << "  " << o.out_dir << "/summary.json, states.csv, contacts.csv, events.jsonl"
+      << (plotted ? ", tracks.png" : " (plot failed: " + plot_error + ")") << "\n";
+  out << (passed ? "PASSED" : "FAILED") << "\n";
+  return passed ? 0 : 1;
+}
+
+}  // namespace vfleet::launch

@@ -1,0 +1,29 @@
+#pragma once
+// vfleet-launch's logic: one scenario, each service as its own process on a loopback DDS
+// domain; progress while it runs; the run folder and the checks' verdict at the end.
+
+#include <map>
+#include <ostream>
+#include <string>
+
+#include "common/scenario/scenario.hpp"
+#include "services/common/service_support.hpp"
+
+namespace vfleet::launch {
+
+struct LaunchOptions {
+  std::string out_dir;                       // default: out/<scenario name>
+  std::string bin_dir;                       // default: the folder of vfleet-launch itself
+  std::map<std::string, std::string> bins;   // per-process executable, e.g. "boat-sail1" -> path
+  service::DdsOptions dds;                   // the domain defaults to the scenario's, else one per run
+  bool domain_given = false;
+  bool quiet = false;                        // no progress lines
+  double progress_every_s = 2.0;             // wall seconds between progress lines
+  std::optional<double> duration_s;
+};
+
+// Runs the scenario; returns the exit code: 0 all checks passed, 1 a check failed or a process
+// died, 2 invalid scenario or options.
+int Launch(const scenario::Scenario& scenario, LaunchOptions options, std::ostream& out);
+
+}  // namespace vfleet::launch

@@ -1,0 +1,112 @@
+#include "services/launch/process_group.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <thread>
+
+extern char** environ;
+
+namespace vfleet::launch {
+namespace {
+
+int Decode(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? -WTERMSIG(status) : -1; }
+
+}  // namespace
+
+std::string ExitInfo::Describe() const {
+  if (code >= 0) return name + " exited with status " + std::to_string(code);
+  return name + " was killed by signal " + std::to_string(-code) + " (" + strsignal(-code) + ")";
+}
+
+ProcessGroup::~ProcessGroup() { StopAll(std::chrono::milliseconds(3000)); }
+
+bool ProcessGroup::Start(const ProcessSpec& spec, std::string& error) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, spec.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> argv;
+  for (const auto& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    error = "cannot start " + spec.argv[0] + ": " + std::strerror(rc);
+    return false;
+  }
+  children_.push_back({spec.name, pid, true});
+  return true;
+}
+
+std::vector<ExitInfo> ProcessGroup::Poll() {
+  std::vector<ExitInfo> ended;
+  for (auto& c : children_) {
+    if (!c.alive) continue;
+    int status = 0;
+    if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+      c.alive = false;
+      ended.push_back({c.name, Decode(status)});
+    }
+  }
+  return ended;
+}
+
+bool ProcessGroup::Running(const std::string& name) const {
+  for (const auto& c : children_) {
+    if (c.name == name && c.alive) return true;
+  }
+  return false;
+}
+
+std::size_t ProcessGroup::running() const {
+  std::size_t n = 0;
+  for (const auto& c : children_) n += c.alive ? 1 : 0;
+  return n;
+}
+
+std::optional<ExitInfo> ProcessGroup::WaitFor(const std::string& name, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    for (auto& c : children_) {
+      if (c.name != name || !c.alive) continue;
+      int status = 0;
+      if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+        c.alive = false;
+        return ExitInfo{c.name, Decode(status)};
+      }
+    }
+    if (!Running(name) || std::chrono::steady_clock::now() >= deadline) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));  // polling a child's exit: nothing to wait on
+  }
+}
+
+std::vector<ExitInfo> ProcessGroup::StopAll(std::chrono::milliseconds grace) {
+  std::vector<ExitInfo> ended = Poll();
+  for (auto& c : children_) {
+    if (c.alive) kill(c.pid, SIGTERM);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  while (running() > 0 && std::chrono::steady_clock::now() < deadline) {
+    for (auto& e : Poll()) ended.push_back(e);
+    if (running() > 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  for (auto& c : children_) {
+    if (!c.alive) continue;
+    kill(c.pid, SIGKILL);
+    int status = 0;
+    waitpid(c.pid, &status, 0);
+    c.alive = false;
+    ended.push_back({c.name + " (killed after " + std::to_string(grace.count()) + " ms grace)", Decode(status)});
+  }
+  return ended;
+}
+
+}  // namespace vfleet::launch

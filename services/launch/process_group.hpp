@@ -1,0 +1,49 @@
+#pragma once
+// The processes of a run: each started with its own log file, watched, and stopped cleanly
+// (SIGTERM, then SIGKILL after a grace period) at the end or on Ctrl-C.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vfleet::launch {
+
+struct ProcessSpec {
+  std::string name;               // e.g. "boat-sail1"
+  std::vector<std::string> argv;  // argv[0] is the executable's path
+  std::string log_path;
+};
+
+struct ExitInfo {
+  std::string name;
+  int code = 0;     // exit status, or -signal
+  std::string Describe() const;
+};
+
+class ProcessGroup {
+ public:
+  ~ProcessGroup();
+  // Starts the process; false (with the reason in error) if it could not be started.
+  bool Start(const ProcessSpec& spec, std::string& error);
+  // Reaps processes that ended since the last call.
+  std::vector<ExitInfo> Poll();
+  bool Running(const std::string& name) const;
+  std::size_t running() const;
+  // SIGTERM to all, wait up to grace, then SIGKILL; returns how each ended.
+  std::vector<ExitInfo> StopAll(std::chrono::milliseconds grace);
+  // Waits for one named process to end by itself, up to timeout.
+  std::optional<ExitInfo> WaitFor(const std::string& name, std::chrono::milliseconds timeout);
+
+ private:
+  struct Child {
+    std::string name;
+    pid_t pid;
+    bool alive;
+  };
+  std::vector<Child> children_;
+};
+
+}  // namespace vfleet::launch

@@ -1,0 +1,45 @@
+// vfleet-physics: the sea. Integrates every boat of a scenario from its commands; publishes the
+// clock, the wind, the states and collision events.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "services/common/service_support.hpp"
+#include "services/physics/physics_node.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"vfleet-physics: the simulated sea for a scenario's boats (see deploy/scenarios/)."};
+  std::string scenario_path;
+  vfleet::physics::PhysicsOptions options;
+  double duration = 0;
+  vfleet::service::DdsOptions dds;
+  app.add_option("SCENARIO", scenario_path, "Scenario file (YAML)")->required();
+  app.add_option("--start-timeout", options.start_timeout_s, "Seconds to wait for boats and mission acks (default 30)");
+  app.add_flag("--expect-contacts", options.expect_contacts, "A contact broadcaster runs: wait for it every lock-step");
+  app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
+  vfleet::service::AddDdsOptions(app, dds);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  auto scenario = vfleet::scenario::LoadScenario(scenario_path);
+  if (!scenario) {
+    std::cerr << vfleet::ToString(scenario.errors()) << '\n';
+    return 2;
+  }
+  if (duration > 0) options.duration_s = duration;
+  vfleet::service::InstallStopHandlers();
+  try {
+    auto bus = vfleet::service::MakeBus(dds, "physics", "vfleet-physics");
+    if (!bus) return 2;
+    vfleet::physics::PhysicsNode node(*scenario, options, *bus);
+    vfleet::service::Log(node.who(), "up on domain " + std::to_string(dds.domain_id) + " (" + bus->transport_description() + ")");
+    const auto stats = node.Run([] { return vfleet::service::StopRequested(); });
+    vfleet::service::Log(node.who(), std::to_string(stats.steps) + " steps in " + std::to_string(stats.wall_s) + " s wall");
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "vfleet-physics: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,131 @@
+// vfleet-shore: the shore-station commander (missions, acknowledgements, fleet commands, status).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "common/mission/mission_yaml.hpp"
+#include "common/scenario/scenario.hpp"
+#include "services/common/service_support.hpp"
+#include "services/shore/shore_station.hpp"
+
+namespace {
+
+using vfleet::msgs::FleetCommandKind;
+
+int Report(const std::vector<std::string>& missing) { return missing.empty() ? 0 : 1; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vfleet-shore: the shore station. Pushes missions to boats over DDS, waits for their "
+               "acknowledgements, sends fleet commands, shows the fleet."};
+  app.require_subcommand(1);
+  app.fallthrough();  // the DDS options may come after the subcommand, as launchers write them
+  vfleet::service::DdsOptions dds;
+  vfleet::service::AddDdsOptions(app, dds);
+  double ack_timeout = 30;
+
+  std::string scenario_path;
+  auto* run = app.add_subcommand("run", "Push every boat's mission from a scenario, then follow the fleet until the run ends");
+  run->add_option("SCENARIO", scenario_path, "Scenario file")->required();
+  run->add_option("--ack-timeout", ack_timeout, "Seconds to wait for acknowledgements (default 30)");
+
+  std::string id, mission_path;
+  auto* push = app.add_subcommand("push", "Push a mission file to one running boat and wait for its answer "
+                                          "(exit 0 acknowledged, 1 no answer, 3 refused by the boat)");
+  push->add_option("--id", id, "Vehicle id")->required();
+  push->add_option("MISSION", mission_path, "Mission file (YAML)")->required();
+  push->add_option("--ack-timeout", ack_timeout, "Seconds to wait for the acknowledgement (default 30)");
+  bool unchecked = false;
+  push->add_flag("--unchecked", unchecked, "Send even if the boat's checks would refuse it (to test a boat's own checks)");
+
+  double listen = 2.0;
+  auto* status = app.add_subcommand("status", "Print the fleet: boat, mode, phase, mission revision, last seen");
+  status->add_option("--listen", listen, "Seconds to listen for statuses (default 2)");
+  std::string wait_for;
+  status->add_option("--wait-for", wait_for, "Return as soon as this boat has reported (within --listen)");
+
+  std::string verb, target = "*", argument;
+  auto* command = app.add_subcommand("command", "Send a fleet command: stop, resume, home, abort, or operator NAME");
+  command->add_option("VERB", verb, "stop | resume | home | abort | operator")->required()
+      ->check(CLI::IsMember({"stop", "resume", "home", "abort", "operator"}));
+  command->add_option("NAME", argument, "For 'operator': the command name transitions wait for");
+  command->add_option("--id", target, "Target boat (default '*': every boat)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  vfleet::service::InstallStopHandlers();
+  try {
+    std::vector<vfleet::msgs::Mission> missions;
+    if (*run) {
+      auto scenario = vfleet::scenario::LoadScenario(scenario_path);
+      if (!scenario) {
+        std::cerr << vfleet::ToString(scenario.errors()) << '\n';
+        return 2;
+      }
+      for (const auto& b : scenario->boats) {
+        if (b.mission) missions.push_back(*b.mission);
+      }
+    } else if (*push) {
+      auto m = vfleet::mission::ParseMissionFile(
+          mission_path, unchecked ? vfleet::mission::Checks::kStructureOnly : vfleet::mission::Checks::kChecked);
+      if (!m) {
+        std::cerr << vfleet::ToString(m.errors()) << '\n';
+        return 2;
+      }
+      m.value().vehicle_id = id;
+      missions.push_back(*m);
+    } else if (*command && verb == "operator" && argument.empty()) {
+      std::cerr << "vfleet-shore command operator: give the command NAME\n";
+      return 2;
+    }
+
+    auto bus = vfleet::service::MakeBus(dds, "shore", "vfleet-shore");
+    if (!bus) return 2;
+    vfleet::shore::ShoreStation shore(*bus);
+    const auto ack_ms = std::chrono::milliseconds(static_cast<long>(ack_timeout * 1000));
+
+    if (*status) {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(listen * 1000));
+      while (std::chrono::steady_clock::now() < until && !vfleet::service::StopRequested() &&
+             !(!wait_for.empty() && shore.fleet().count(wait_for))) {
+        shore.Spin(std::chrono::milliseconds(50), nullptr);
+      }
+      shore.PrintTable(std::cout);
+      return 0;
+    }
+    if (*command) {
+      const FleetCommandKind kind = verb == "stop" ? FleetCommandKind::kStop
+                                    : verb == "resume" ? FleetCommandKind::kResume
+                                    : verb == "home" ? FleetCommandKind::kReturnHome
+                                    : verb == "abort" ? FleetCommandKind::kAbort
+                                                      : FleetCommandKind::kOperator;
+      // Wait for the boats' readers, so the (volatile) command is not sent into the void.
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+      while (shore.connected_writers() == 0 && std::chrono::steady_clock::now() < until) shore.Spin(std::chrono::milliseconds(50), nullptr);
+      shore.Spin(std::chrono::milliseconds(500), nullptr);
+      shore.Command(target, kind, argument);
+      shore.Spin(std::chrono::milliseconds(500), nullptr);  // lets reliable delivery complete before exit
+      std::cout << "sent '" << verb << (argument.empty() ? "" : " " + argument) << "' to " << target << "\n";
+      return 0;
+    }
+    const auto sent = shore.Push(missions, std::chrono::milliseconds(*push ? 5000 : 300));
+    vfleet::service::Log("vfleet-shore", "pushed " + std::to_string(sent.size()) + " mission(s); waiting for acknowledgements");
+    const auto missing = shore.AwaitAcks(sent, ack_ms, std::cout);
+    if (*push) {
+      const auto& fleet = shore.fleet();
+      const auto it = fleet.find(id);
+      const bool rejected = it != fleet.end() && sent.count(id) && it->second.status.rejected_revision >= sent.at(id);
+      return rejected ? 3 : Report(missing);
+    }
+    while (!vfleet::service::StopRequested() && shore.Spin(std::chrono::milliseconds(200), &std::cout)) {
+    }
+    return Report(missing);
+  } catch (const std::exception& e) {
+    std::cerr << "vfleet-shore: " << e.what() << '\n';
+    return 1;
+  }
+}

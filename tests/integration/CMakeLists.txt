@@ -1,0 +1,10 @@
+# Integration tests: real processes over Fast DDS on loopback (tests/integration/fleet_test.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_only)
+  set(name "integration: ${case}")
+  add_test(NAME "${name}"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.py ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs ${case})
+  # RUN_SERIAL: the fleet tests each start a dozen processes on a 2-core machine.
+  set_tests_properties("${name}" PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+endforeach()

@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""Integration tests of the fleet: real processes (physics, boats, shore, ais, launch) talking
+over Fast DDS on loopback, each test on a DDS domain of its own.
+
+Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST
+Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only
+Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
+"""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+BIN, SRC, WORK, TEST = sys.argv[1:5]
+SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
+MISSIONS = os.path.join(SRC, "tests/integration/missions")
+# A domain per test (and per build folder), so parallel ctest runs never meet.
+DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143,
+          "bad_profile": 145, "loopback_only": 146}[TEST]
+failures = []
+
+
+def check(condition, what):
+    print(("PASS " if condition else "FAIL ") + what, flush=True)
+    if not condition:
+        failures.append(what)
+
+
+def launch(scenario, out, domain, extra=(), timeout=300):
+    shutil.rmtree(out, ignore_errors=True)
+    run = subprocess.run([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, scenario), "--out", out,
+                          "--domain", str(domain), *extra], capture_output=True, text=True, timeout=timeout)
+    print(run.stdout[-3000:], run.stderr[-2000:], sep="\n")
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    return run.returncode, summary
+
+
+def shore(*args, timeout=60):
+    return subprocess.run([os.path.join(BIN, "vfleet-shore"), *args, "--domain", str(DOMAIN)],
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def status_row(boat):
+    """The boat's row of `vfleet-shore status`, as a list of columns (None if absent)."""
+    out = shore("status", "--listen", "10", "--wait-for", boat).stdout
+    for line in out.splitlines()[1:]:
+        cols = line.split()
+        if cols and cols[0] == boat:
+            return line, cols
+    return None, None
+
+
+def wait_for(predicate, seconds, what):
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        value = predicate()
+        if value:
+            return value
+    check(False, f"{what} within {seconds} s")
+    return None
+
+
+def test_avoid():
+    out = os.path.join(WORK, "avoid")
+    code, summary = launch("avoid.yaml", out, DOMAIN)
+    check(code == 0, "launch exits 0 when every check passes")
+    check(summary["passed"], "summary says passed")
+    for c in summary["checks"]:
+        check(c["passed"], f"check '{c['name']}': {c['detail']}")
+    names = [c["name"] for c in summary["checks"]]
+    check("no collision" in names, "the no-collision check ran")
+    events = [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
+    check(not any(e["kind"] == "collision" for e in events), "no collision event recorded")
+    header = open(os.path.join(out, "states.csv")).readline().strip().split(",")
+    check(header[:6] == ["t_s", "vehicle", "x_m", "y_m", "heading_deg", "speed_mps"], "states.csv header")
+    vehicles = {l.split(",")[1] for l in list(open(os.path.join(out, "states.csv")))[1:]}
+    check(vehicles == {"m1", "m2", "s1"}, f"states of all three boats recorded: {sorted(vehicles)}")
+    contacts = {l.split(",")[1] for l in list(open(os.path.join(out, "contacts.csv")))[1:]}
+    check({"zodiac", "tender"} <= contacts, "both obstacles broadcast as contacts")
+    check(os.path.getsize(os.path.join(out, "tracks.png")) > 10000, "track plot written")
+
+
+def test_push_and_reject():
+    out = os.path.join(WORK, "push")
+    shutil.rmtree(out, ignore_errors=True)
+    run = subprocess.Popen([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "long-patrol.yaml"), "--out",
+                            out, "--domain", str(DOMAIN), "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True)
+    try:
+        row = wait_for(lambda: (status_row("m1")[1] or [None] * 5)[4] == "1" and status_row("m1"), 60,
+                       "m1 acknowledges its first mission (revision 1)")
+        # A mission the boat's own checks refuse: it must say why and keep revision 1.
+        r = shore("push", "--id", "m1", "--unchecked", os.path.join(MISSIONS, "m1-broken.yaml"), "--ack-timeout", "20")
+        print(r.stdout, r.stderr)
+        check(r.returncode == 3, f"push of a malformed mission exits 3 (refused), got {r.returncode}")
+        check("REJECTED revision 2" in r.stdout and "unknown phase 'nowhere'" in r.stdout,
+              "the refusal names the revision and the reason")
+        line, cols = status_row("m1")
+        print(line)
+        check(cols is not None and cols[4] == "1" and cols[3] == "m1-east-then-loiter",
+              "m1 keeps running revision 1 of its previous mission")
+        check(line is not None and "unknown phase 'nowhere'" in line, "status shows the last rejection and why")
+        # A good mission pushed mid-run is acknowledged and takes effect.
+        r = shore("push", "--id", "m1", os.path.join(MISSIONS, "m1-west.yaml"), "--ack-timeout", "20")
+        print(r.stdout, r.stderr)
+        check(r.returncode == 0 and "acknowledged mission 'm1-west' revision 3" in r.stdout,
+              "the mid-run push is acknowledged as revision 3")
+        wait_for(lambda: (status_row("m1")[1] or [None] * 5)[2] == "westward", 30, "m1 enters the new mission's phase")
+    finally:
+        run.send_signal(signal.SIGINT)
+        try:
+            run.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            run.kill()
+            check(False, "launch stops within 30 s of Ctrl-C")
+    events = [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
+    check(any(e["kind"] == "mission_rejected" and e["subject"] == "m1" for e in events), "a mission_rejected event")
+    check(any(e["kind"] == "phase_change" and e["subject"] == "m1" and e["other"] == "westward" for e in events),
+          "a phase_change event into the pushed mission")
+    rows = [l.split(",") for l in list(open(os.path.join(out, "states.csv")))[1:] if l.split(",")[1] == "m1"]
+    headings = [float(r[4]) for r in rows[-20:]]
+    check(all(abs(abs(h) - 180) < 45 for h in headings), f"m1 ends heading west: {headings[-1]:.0f} deg")
+
+
+def test_late_boat():
+    code, summary = launch("late-boat.yaml", os.path.join(WORK, "late"), DOMAIN)
+    for c in summary["checks"]:
+        check(c["passed"], f"check '{c['name']}': {c['detail']}")
+    check(summary["boats"]["m2"].get("mission_revision") == 1, "the late boat runs the mission pushed before it was up")
+    check(code == 0, "launch exits 0")
+
+
+def test_deterministic():
+    a = os.path.join(WORK, "det-a")
+    b = os.path.join(WORK, "det-b")
+    launch("avoid.yaml", a, DOMAIN, ["--duration", "120"])
+    launch("avoid.yaml", b, DOMAIN + 50, ["--duration", "120"])
+    sa = open(os.path.join(a, "states.csv")).read()
+    sb = open(os.path.join(b, "states.csv")).read()
+    check(len(sa.splitlines()) > 3000, f"a long enough run to compare ({len(sa.splitlines())} rows)")
+    check(sa == sb, "two lock-step runs on different domains give identical states.csv")
+    if sa != sb:
+        for i, (x, y) in enumerate(zip(sa.splitlines(), sb.splitlines())):
+            if x != y:
+                print(f"first difference at row {i}:\n  {x}\n  {y}")
+                break
+
+
+def test_bad_profile():
+    boat = os.path.join(BIN, "vfleet-boat")
+    r = subprocess.run([boat, "--id", "x", "--domain", str(DOMAIN), "--dds-profile", "/nonexistent/profile.xml"],
+                       capture_output=True, text=True, timeout=30)
+    check(r.returncode == 2 and "refusing to start" in r.stderr, f"a missing profile: exit 2 ({r.stderr.strip()})")
+    broken = os.path.join(WORK, "broken.xml")
+    os.makedirs(WORK, exist_ok=True)
+    open(broken, "w").write("<dds><profiles><participant profile_name='x'")
+    r = subprocess.run([boat, "--id", "x", "--domain", str(DOMAIN), "--dds-profile", broken], capture_output=True,
+                       text=True, timeout=30)
+    check(r.returncode == 2 and "refusing to start" in r.stderr, f"a broken profile: exit 2 ({r.stderr.strip()})")
+    builtin = os.path.join(WORK, "builtin.xml")
+    open(builtin, "w").write("""<?xml version="1.0" encoding="UTF-8" ?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>
+  <participant profile_name="vfleet_loopback" is_default_profile="true"><rtps><name>defaults</name></rtps></participant>
+</profiles></dds>""")
+    r = subprocess.run([boat, "--id", "x", "--domain", str(DOMAIN), "--dds-profile", builtin], capture_output=True,
+                       text=True, timeout=30)
+    check(r.returncode == 2 and "refusing to start" in r.stderr,
+          f"a profile with the vendor's default (multicast, all interfaces) transport: exit 2 ({r.stderr.strip()})")
+
+
+def default_interface():
+    for line in open("/proc/net/route").read().splitlines()[1:]:
+        cols = line.split()
+        if cols[1] == "00000000":
+            return cols[0]
+    return None
+
+
+def test_loopback_only():
+    iface = default_interface()
+    tcpdump = shutil.which("tcpdump")
+    if not iface or not tcpdump or os.geteuid() != 0:
+        print(f"SKIPPED: needs root, tcpdump and a default route (iface={iface}, tcpdump={tcpdump})")
+        sys.exit(77)
+    pcap = os.path.join(WORK, "external.pcap")
+    os.makedirs(WORK, exist_ok=True)
+    cap = subprocess.Popen([tcpdump, "-U", "-n", "-i", iface, "-w", pcap, "udp and not port 53"],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    time.sleep(1.0)  # tcpdump has no readiness signal; it must be listening before the run starts
+    try:
+        code, summary = launch("avoid.yaml", os.path.join(WORK, "loopback"), DOMAIN, ["--duration", "60"])
+        check(summary["simulated_s"] >= 59, "the fleet ran while the external interface was watched")
+    finally:
+        cap.send_signal(signal.SIGINT)
+        err = cap.communicate(timeout=10)[1]
+    print(err)
+    counted = subprocess.run([tcpdump, "-n", "-r", pcap], capture_output=True, text=True).stdout.splitlines()
+    check(len(counted) == 0, f"no UDP packet on {iface} during the run ({len(counted)} captured)")
+    for line in counted[:10]:
+        print("  " + line)
+
+
+globals()["test_" + TEST]()
+print(f"{TEST}: {'FAILED' if failures else 'passed'}")
+sys.exit(1 if failures else 0)

@@ -1,0 +1,134 @@
+// The high-level controller: phases, transitions on conditions, actions, bindings.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "common/core/angles.hpp"
+#include "common/mission/controller.hpp"
+#include "common/mission/geometry.hpp"
+#include "common/mission/mission_yaml.hpp"
+
+namespace vfleet::mission {
+namespace {
+
+MissionController Make(const std::string& text) {
+  Result<msgs::Mission> m = ParseMission(YAML::Load(text), "");
+  if (!m) FAIL(ToString(m.errors()));
+  Result<MissionController> c = MissionController::Create(*m);
+  if (!c) FAIL(ToString(c.errors()));
+  return std::move(c).value();
+}
+
+Situation At(double t, double x, double y) {
+  Situation s;
+  s.t_s = t;
+  s.position = {x, y};
+  return s;
+}
+
+TEST_CASE("polygons: inside, and distance outside", "[mission][geometry]") {
+  const Polygon square{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  CHECK(Inside(square, {0, 0}));
+  CHECK_FALSE(Inside(square, {2, 0}));
+  CHECK(DistanceOutside(square, {0, 0}) == 0);
+  CHECK(DistanceOutside(square, {4, 0}) == Approx(3));
+  CHECK(DistanceOutside(square, {4, 5}) == Approx(5));  // to the corner (1, 1)
+}
+
+TEST_CASE("the first phase starts, and a waypoint reached moves to the next", "[mission][controller]") {
+  MissionController c = Make(R"(
+phases:
+  - {name: out, field: go_x, transitions: [{when: {within: {x: 100, y: 0, radius_m: 5}}, goto: back}]}
+  - {name: back, field: {rotate: {deg: 180, of: go_x}}}
+)");
+  Decision d = c.Step(At(0, 0, 0));
+  CHECK(d.phase == "out");
+  CHECK(d.phase_changed);
+  CHECK(d.field->Evaluate({0, 0}).x() > 0);
+  d = c.Step(At(1, 50, 0));
+  CHECK(d.phase == "out");
+  CHECK_FALSE(d.phase_changed);
+  d = c.Step(At(2, 97, 1));
+  CHECK(d.phase == "back");
+  CHECK(d.phase_changed);
+  CHECK(d.field->Evaluate({0, 0}).x() < 0);
+}
+
+TEST_CASE("time in phase counts from the phase's own start", "[mission][controller]") {
+  MissionController c = Make(R"(
+phases:
+  - {name: a, field: go_x, transitions: [{when: {time_in_phase_s: 10}, goto: b}]}
+  - {name: b, field: go_x, transitions: [{when: {time_in_phase_s: 10}, goto: c}]}
+  - {name: c, field: go_x}
+)");
+  CHECK(c.Step(At(100, 0, 0)).phase == "a");
+  CHECK(c.Step(At(109.9, 0, 0)).phase == "a");
+  CHECK(c.Step(At(110, 0, 0)).phase == "b");
+  CHECK(c.Step(At(119, 0, 0)).phase == "b");
+  CHECK(c.Step(At(120.5, 0, 0)).phase == "c");
+}
+
+TEST_CASE("a contact entering a polygon switches phase; the binding takes its course", "[mission][controller]") {
+  MissionController c = Make(R"(
+phases:
+  - name: hold
+    field: go_x
+    transitions:
+      - when: {contact_in_polygon: {contact: zodiac, polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]]}}
+        goto: leave
+  - name: leave
+    bind: {escape: {course_of: zodiac, offset_deg: 90}}
+    field: {rotate: {deg: $escape, of: go_x}}
+)");
+  Situation s = At(0, 0, 0);
+  s.contacts.push_back({"zodiac", {-150, 0}, 0.0, 3.0});  // outside, heading east
+  s.contacts.push_back({"buoy", {0, 10}, 0.0, 0.0});      // inside, but not the one watched
+  CHECK(c.Step(s).phase == "hold");
+  s.t_s = 10;
+  s.contacts[0].position = {-90, 0};
+  const Decision d = c.Step(s);
+  CHECK(d.phase == "leave");
+  // Course 0 (east) + 90 degrees: the line leads north, across the zodiac's path.
+  const Eigen::Vector2d v = d.field->Evaluate({0, 0});
+  CHECK(std::atan2(v.y(), v.x()) == Approx(kPi / 2));
+  REQUIRE_FALSE(d.notes.empty());
+}
+
+TEST_CASE("a stop-motor action fires once and holds; operator commands move on", "[mission][controller]") {
+  MissionController c = Make(R"(
+phases:
+  - name: run
+    field: go_x
+    transitions:
+      - when: {outside_polygon_by: {polygon: [[0, 0], [10, 0], [10, 10], [0, 10]], distance_m: 100}}
+        stop_motor: true
+      - when: {operator: resume}
+        goto: next
+  - {name: next, field: go_x}
+)");
+  CHECK_FALSE(c.Step(At(0, 5, 5)).stop_motor);
+  CHECK_FALSE(c.Step(At(1, 50, 5)).stop_motor);
+  CHECK(c.Step(At(2, 111, 5)).stop_motor);
+  CHECK(c.Step(At(3, 5, 5)).stop_motor);  // stays stopped in this phase
+  Situation s = At(4, 5, 5);
+  s.operator_commands = {"resume"};
+  const Decision d = c.Step(s);
+  CHECK(d.phase == "next");
+  CHECK_FALSE(d.stop_motor);
+}
+
+TEST_CASE("a binding whose contact is unknown keeps the placeholder and says so", "[mission][controller]") {
+  MissionController c = Make(R"(
+phases:
+  - name: only
+    bind: {a: {bearing_to: ghost}}
+    field: {rotate: {deg: $a, of: go_x}}
+)");
+  const Decision d = c.Step(At(0, 0, 0));
+  REQUIRE(d.notes.size() == 1);
+  CHECK_THAT(d.notes[0], Catch::Contains("ghost"));
+  CHECK(d.field->Evaluate({0, 0}).x() == Approx(10));  // deg placeholder 0
+}
+
+}  // namespace
+}  // namespace vfleet::mission

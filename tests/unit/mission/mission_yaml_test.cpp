@@ -1,0 +1,111 @@
+// Mission files: the format, its errors (with paths), and the wire checks a boat makes.
+#include <catch2/catch.hpp>
+
+#include "common/mission/mission_yaml.hpp"
+#include "common/mission/validate_mission.hpp"
+
+namespace vfleet::mission {
+namespace {
+
+Result<msgs::Mission> Parse(const std::string& text) { return ParseMission(YAML::Load(text), ""); }
+
+const char* kGood = R"(
+name: leave-square
+phases:
+  - name: hold
+    field: {add: [{repel_contacts: {k: 100, range_m: 150}}, {scale: {k: 50, of: {attract_circle: {rho: 0.5, r0: 1}}}}]}
+    transitions:
+      - when: {contact_in_polygon: {contact: zodiac, polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]]}}
+        goto: leave
+      - when: {time_in_phase_s: 600}
+        goto: leave
+  - name: leave
+    bind: {escape_deg: {course_of: zodiac, offset_deg: 90}}
+    field: {rotate: {deg: $escape_deg, of: {add: [attract_line, go_x]}}}
+    transitions:
+      - when: {outside_polygon_by: {polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]], distance_m: 100}}
+        goto: done
+  - name: done
+    stop_motor: true
+    field: go_x
+)";
+
+TEST_CASE("a mission file becomes phases, transitions and bindings", "[mission][yaml]") {
+  const Result<msgs::Mission> m = Parse(kGood);
+  if (!m) FAIL(ToString(m.errors()));
+  REQUIRE(m->phases.size() == 3);
+  CHECK(m->name == "leave-square");
+  CHECK(m->phases[0].transitions.size() == 2);
+  CHECK(m->phases[0].transitions[0].condition == msgs::ConditionKind::kContactInPolygon);
+  CHECK(m->phases[0].transitions[0].contact_id == "zodiac");
+  CHECK(m->phases[0].transitions[0].polygon.size() == 4);
+  CHECK(m->phases[0].transitions[1].seconds == 600);
+  REQUIRE(m->phases[1].bindings.size() == 1);
+  CHECK(m->phases[1].bindings[0].kind == msgs::BindingKind::kContactCourseDeg);
+  CHECK(m->phases[1].bindings[0].node == 0);   // the rotate is the root of that tree
+  CHECK(m->phases[1].bindings[0].param == 0);  // its deg
+  CHECK(m->phases[1].bindings[0].offset_deg == 90);
+  CHECK(m->phases[2].stop_motor);
+  CHECK(ValidateMission(*m).empty());
+}
+
+struct Bad {
+  const char* text;
+  const char* where;
+  const char* what;
+};
+
+const Bad kBad[] = {
+    {"phases: []", "phases", "one or more phases"},
+    {"name: x", "phases", "one or more phases"},
+    {"phases: [{name: a}]", "phases[0].field", "missing"},
+    {"phases: [{name: a, field: wobble}]", "phases[0].field", "unknown field 'wobble'"},
+    {"phases: [{name: a, field: go_x, transitions: [{when: {time_in_phase_s: 5}, goto: b}]}]", "phases[0].transitions[0].goto", "unknown phase 'b'"},
+    {"phases: [{name: a, field: go_x}, {name: a, field: go_x}]", "phases[1].name", "duplicate phase name"},
+    {"phases: [{name: a, field: go_x, transitions: [{when: {hovering: 1}, goto: a}]}]", "phases[0].transitions[0].when.hovering", "unknown condition"},
+    {"phases: [{name: a, field: go_x, transitions: [{when: {within: {x: 0, y: 0}}, goto: a}]}]", "phases[0].transitions[0].when.within.radius_m", "missing"},
+    {"phases: [{name: a, field: go_x, transitions: [{when: {time_in_phase_s: 5}}]}]", "phases[0].transitions[0]", "does nothing"},
+    {"phases: [{name: a, field: {rotate: {deg: $nope, of: go_x}}}]", "phases[0].field.rotate.deg", "not bound"},
+    {"phases: [{name: a, colour: red, field: go_x}]", "phases[0].colour", "unknown key 'colour'"},
+    {"phases: [{name: a, field: go_x, transitions: [{when: {contact_in_polygon: {polygon: [[0, 0], [1, 1]]}}, goto: a}]}]",
+     "phases[0].transitions[0].when.contact_in_polygon.polygon", "3 to"},
+};
+
+TEST_CASE("malformed missions are refused with the path of the mistake", "[mission][yaml][errors]") {
+  for (const Bad& b : kBad) {
+    INFO(b.text);
+    const Result<msgs::Mission> m = Parse(b.text);
+    REQUIRE_FALSE(m.ok());
+    INFO(ToString(m.errors()));
+    bool found = false;
+    for (const auto& e : m.errors()) found = found || (e.where == b.where && e.message.find(b.what) != std::string::npos);
+    CHECK(found);
+  }
+}
+
+TEST_CASE("the boat's wire checks refuse what no file would produce", "[mission][validate]") {
+  msgs::Mission m = Parse(kGood).value();
+  SECTION("a tree node of unknown kind") {
+    m.phases[0].field.nodes[0].kind = 200;
+    CHECK_FALSE(ValidateMission(m).empty());
+  }
+  SECTION("a binding aimed past the tree") {
+    m.phases[1].bindings[0].node = 40;
+    const Errors e = ValidateMission(m);
+    REQUIRE_FALSE(e.empty());
+    CHECK(e.front().where == "phases[1].bind.escape_deg");
+  }
+  SECTION("a non-finite radius") {
+    m.phases[0].transitions[1].condition = msgs::ConditionKind::kWithinRadius;
+    m.phases[0].transitions[1].radius_m = std::nan("");
+    CHECK_FALSE(ValidateMission(m).empty());
+  }
+  SECTION("an invalid tree parameter") {
+    m.phases[0].field.nodes[0].kind = 10;  // scale
+    m.phases[0].field.nodes[0].a = -1;
+    CHECK_FALSE(ValidateMission(m).empty());
+  }
+}
+
+}  // namespace
+}  // namespace vfleet::mission

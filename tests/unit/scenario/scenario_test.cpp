@@ -1,0 +1,84 @@
+// Scenario files: every shipped scenario loads; malformed ones are refused with the path.
+#include <catch2/catch.hpp>
+
+#include <dirent.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "common/scenario/scenario.hpp"
+
+namespace vfleet::scenario {
+namespace {
+
+std::string Write(const std::string& text) {
+  char name[] = "/tmp/vfleet-scenario-XXXXXX.yaml";
+  const int fd = mkstemps(name, 5);
+  REQUIRE(fd >= 0);
+  close(fd);
+  std::ofstream(name) << text;
+  return name;
+}
+
+TEST_CASE("every scenario in deploy/scenarios loads", "[scenario]") {
+  const std::string dir = std::string(VFLEET_SOURCE_DIR) + "/deploy/scenarios";
+  DIR* d = opendir(dir.c_str());
+  REQUIRE(d != nullptr);
+  int n = 0;
+  while (dirent* e = readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.size() < 6 || name.substr(name.size() - 5) != ".yaml") continue;
+    INFO(name);
+    const Result<Scenario> s = LoadScenario(dir + "/" + name);
+    if (!s) FAIL(ToString(s.errors()));
+    for (const auto& b : s->boats) CHECK(b.mission.has_value());
+    ++n;
+  }
+  closedir(d);
+  CHECK(n >= 1);
+}
+
+TEST_CASE("obstacles move at constant velocity or along timed waypoints", "[scenario]") {
+  ObstacleConfig line;
+  line.start = {1, 2};
+  line.velocity = {0.5, -1};
+  CHECK((line.PositionAt(10) - Eigen::Vector2d(6, -8)).norm() < 1e-12);
+  ObstacleConfig path;
+  path.waypoints = {{0, {0, 0}}, {10, {10, 0}}, {20, {10, 10}}};
+  CHECK((path.PositionAt(5) - Eigen::Vector2d(5, 0)).norm() < 1e-12);
+  CHECK((path.PositionAt(15) - Eigen::Vector2d(10, 5)).norm() < 1e-12);
+  CHECK((path.PositionAt(99) - Eigen::Vector2d(10, 10)).norm() < 1e-12);
+  CHECK((path.VelocityAt(12) - Eigen::Vector2d(0, 1)).norm() < 1e-12);
+}
+
+TEST_CASE("malformed scenarios are refused with the path of each mistake", "[scenario][errors]") {
+  const std::string path = Write(R"(
+name: broken
+clock: {mode: warp, period_s: 0}
+boats:
+  - {id: this-id-is-too-long, kind: submarine, start: {x: 0}}
+  - {id: b, start: {x: 0, y: 0}, mission: {phases: [{name: a, field: wobble}]}}
+  - {id: b, start: {x: 1, y: 1}}
+obstacles:
+  - {id: z, radius_m: -1, waypoints: [{t_s: 0, x: 0, y: 0}]}
+checks:
+  - {phase_reached: {boat: nobody, phase: x}}
+  - {teleport: {}}
+colour: blue
+)");
+  const Result<Scenario> s = LoadScenario(path);
+  std::remove(path.c_str());
+  REQUIRE_FALSE(s.ok());
+  const std::string all = ToString(s.errors());
+  INFO(all);
+  for (const char* fragment : {"clock.mode", "clock.period_s", "boats[0].id", "boats[0].kind", "boats[0].start.y",
+                               "boats[1].mission.phases[0].field: unknown field 'wobble'", "duplicate id 'b'",
+                               "obstacles[0].radius_m", "obstacles[0].waypoints", "unknown boat 'nobody'",
+                               "unknown check 'teleport'", "unknown key 'colour'"}) {
+    CHECK_THAT(all, Catch::Contains(fragment));
+  }
+}
+
+}  // namespace
+}  // namespace vfleet::scenario
