@@ -1,2 +1,8 @@
+add_subdirectory(common)
 add_subdirectory(field)
+add_subdirectory(ais_broadcast)
 add_subdirectory(ais)
+add_subdirectory(boat)
+add_subdirectory(physics)
+add_subdirectory(shore)
+add_subdirectory(launch)

@@ -14,5 +14,11 @@ phases:
       - when: {within: {x: 60, y: 220, radius_m: 25}}
         goto: arrived
   - name: arrived
-    stop_motor: true
-    field: go_x
+    # A sailboat cannot stop on the spot: it rounds up and circles the mark (30 m) instead.
+    field:
+      project_wind:
+        half_angle_deg: 45
+        of:
+          add:
+            - shift: {x: 60, y: 220, of: {scale: {k: 30, of: {add: [{attract_circle: {rho: 0.5, r0: 1}}, circular]}}}}
+            - repel_contacts: {k: 80, range_m: 60}

@@ -1,1 +1,5 @@
-# owned by its module; filled in by its author
+# vfleet-ais: the logic lives in vfleet_ais_cli (tested), main.cpp only parses arguments.
+vfleet_library(vfleet_ais_cli
+  SOURCES gpsd_json.cpp input.cpp summary.cpp decode_command.cpp contacts_command.cpp
+  DEPS vfleet_ais nlohmann_json::nlohmann_json)
+vfleet_executable(vfleet-ais SOURCES main.cpp DEPS vfleet_ais_cli vfleet_ais_broadcaster CLI11::CLI11)

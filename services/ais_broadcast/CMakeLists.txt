@@ -1,3 +1,3 @@
 # The contact broadcaster behind `vfleet-ais broadcast`.
-vfleet_library(vfleet_ais_broadcaster SOURCES broadcaster.cpp
-  DEPS vfleet_ais vfleet_scenario vfleet_transport vfleet_service_support)
+vfleet_library(vfleet_ais_broadcaster SOURCES broadcaster.cpp broadcast_command.cpp
+  DEPS vfleet_ais vfleet_scenario vfleet_transport vfleet_service_support CLI11::CLI11)

@@ -233,8 +233,10 @@ void BoatNode::Answer() {
     vehicle::SailboatState st{s.x_m, s.y_m, s.heading_rad, s.surge_mps, s.yaw_rate_radps};
     const vehicle::Wind wind{wind_ ? wind_->from_rad : 0.0, wind_ ? wind_->speed_mps : 0.0};
     if (idle || stop_motor || mode_ == msgs::BoatMode::kStopped || mode_ == msgs::BoatMode::kAborted) {
+      // Sail sheeted to the centreline: in Jaulin's model its force is then square to the hull
+      // (fs sin(delta_s) = 0), so nothing drives the boat and it coasts to rest, drifting.
       cmd.rudder_rad = 0;
-      cmd.sheet_rad = kPi / 2;  // sheets eased right out: the sail flaps, the boat slows down
+      cmd.sheet_rad = 0;
     } else {
       const vehicle::SailboatCommand out = sail_.Update(v, st, wind, t_s);
       cmd.rudder_rad = out.input.rudder_rad;

@@ -215,6 +215,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     }
   }
   info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  for (const auto& p : group.reaped()) info.processes.push_back({p.name, p.code, p.cpu_s, p.max_rss_kb});
 
   const std::vector<CheckResult> checks = EvaluateChecks(s, record);
   WriteCsvAndEvents(record, o.out_dir);

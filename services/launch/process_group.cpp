@@ -3,10 +3,13 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <thread>
 
@@ -16,6 +19,19 @@ namespace vfleet::launch {
 namespace {
 
 int Decode(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? -WTERMSIG(status) : -1; }
+
+// Reaps pid if it has ended (or waits for it when block), filling in its exit and resource use.
+bool Reap(pid_t pid, bool block, const std::string& name, ExitInfo& info) {
+  int status = 0;
+  rusage usage{};
+  if (wait4(pid, &status, block ? 0 : WNOHANG, &usage) != pid) return false;
+  info.name = name;
+  info.code = Decode(status);
+  info.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+               static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) * 1e-6;
+  info.max_rss_kb = usage.ru_maxrss;
+  return true;
+}
 
 }  // namespace
 
@@ -46,14 +62,33 @@ bool ProcessGroup::Start(const ProcessSpec& spec, std::string& error) {
   return true;
 }
 
+// rusage's ru_maxrss of a spawned child can report the parent's image from before exec, so the
+// peak is read from /proc while the child runs.
+void ProcessGroup::SampleMemory() {
+  for (auto& c : children_) {
+    if (!c.alive) continue;
+    std::FILE* f = std::fopen(("/proc/" + std::to_string(c.pid) + "/status").c_str(), "r");
+    if (!f) continue;
+    char line[256];
+    while (std::fgets(line, sizeof line, f)) {
+      long kb = 0;
+      if (std::sscanf(line, "VmHWM: %ld kB", &kb) == 1) c.peak_rss_kb = std::max(c.peak_rss_kb, kb);
+    }
+    std::fclose(f);
+  }
+}
+
 std::vector<ExitInfo> ProcessGroup::Poll() {
+  SampleMemory();
   std::vector<ExitInfo> ended;
   for (auto& c : children_) {
     if (!c.alive) continue;
-    int status = 0;
-    if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+    ExitInfo info;
+    if (Reap(c.pid, false, c.name, info)) {
+      info.max_rss_kb = c.peak_rss_kb;
       c.alive = false;
-      ended.push_back({c.name, Decode(status)});
+      reaped_.push_back(info);
+      ended.push_back(info);
     }
   }
   return ended;
@@ -77,10 +112,12 @@ std::optional<ExitInfo> ProcessGroup::WaitFor(const std::string& name, std::chro
   for (;;) {
     for (auto& c : children_) {
       if (c.name != name || !c.alive) continue;
-      int status = 0;
-      if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+      ExitInfo info;
+      if (Reap(c.pid, false, c.name, info)) {
+        info.max_rss_kb = c.peak_rss_kb;
         c.alive = false;
-        return ExitInfo{c.name, Decode(status)};
+        reaped_.push_back(info);
+        return info;
       }
     }
     if (!Running(name) || std::chrono::steady_clock::now() >= deadline) return std::nullopt;
@@ -90,6 +127,7 @@ std::optional<ExitInfo> ProcessGroup::WaitFor(const std::string& name, std::chro
 
 std::vector<ExitInfo> ProcessGroup::StopAll(std::chrono::milliseconds grace) {
   std::vector<ExitInfo> ended = Poll();
+  SampleMemory();
   for (auto& c : children_) {
     if (c.alive) kill(c.pid, SIGTERM);
   }
@@ -101,10 +139,13 @@ std::vector<ExitInfo> ProcessGroup::StopAll(std::chrono::milliseconds grace) {
   for (auto& c : children_) {
     if (!c.alive) continue;
     kill(c.pid, SIGKILL);
-    int status = 0;
-    waitpid(c.pid, &status, 0);
+    ExitInfo info;
+    Reap(c.pid, true, c.name, info);
+    info.max_rss_kb = c.peak_rss_kb;
     c.alive = false;
-    ended.push_back({c.name + " (killed after " + std::to_string(grace.count()) + " ms grace)", Decode(status)});
+    reaped_.push_back(info);
+    info.name += " (killed after " + std::to_string(grace.count()) + " ms grace)";
+    ended.push_back(info);
   }
   return ended;
 }

@@ -20,6 +20,8 @@ struct ProcessSpec {
 struct ExitInfo {
   std::string name;
   int code = 0;     // exit status, or -signal
+  double cpu_s = 0;         // user + system time the process used
+  long max_rss_kb = 0;      // its peak resident memory (VmHWM, sampled at every Poll)
   std::string Describe() const;
 };
 
@@ -42,8 +44,14 @@ class ProcessGroup {
     std::string name;
     pid_t pid;
     bool alive;
+    long peak_rss_kb = 0;  // VmHWM, sampled while it runs
   };
+  void SampleMemory();
   std::vector<Child> children_;
+  std::vector<ExitInfo> reaped_;  // every child that ended, with its resource use
+
+ public:
+  const std::vector<ExitInfo>& reaped() const noexcept { return reaped_; }
 };
 
 }  // namespace vfleet::launch

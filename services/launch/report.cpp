@@ -77,6 +77,11 @@ void WriteSummary(const scenario::Scenario& s, const Record& r, const std::vecto
   j["simulated_s"] = r.last_t_s;
   j["wall_s"] = info.wall_s;
   j["problems"] = info.problems;
+  nlohmann::json processes = nlohmann::json::object();
+  for (const auto& p : info.processes) {
+    processes[p.name] = {{"exit_code", p.exit_code}, {"cpu_s", p.cpu_s}, {"max_rss_kb", p.max_rss_kb}};
+  }
+  j["processes"] = processes;
   nlohmann::json boats = nlohmann::json::object();
   std::map<std::string, double> travelled;
   std::map<std::string, const StateRow*> last;

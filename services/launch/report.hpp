@@ -14,6 +14,13 @@ struct RunInfo {
   int domain_id = 0;
   double wall_s = 0;
   std::vector<std::string> problems;  // processes that died, timeouts, ...
+  struct Process {
+    std::string name;
+    int exit_code;
+    double cpu_s;
+    long max_rss_kb;
+  };
+  std::vector<Process> processes;
 };
 
 void WriteCsvAndEvents(const Record& record, const std::string& dir);

@@ -78,6 +78,9 @@ bool PhysicsNode::FleetReady() {
 }
 
 void PhysicsNode::ReportStart() {
+  // Every boat that is up now is waited for from step 0, so that lock-step runs start alike;
+  // the others join when they first answer.
+  for (auto& b : boats_) b.up = acked_revision_.count(b.config.id) > 0;
   std::string missing;
   for (const auto& b : boats_) {
     if (b.config.start_delay_s > 0) continue;

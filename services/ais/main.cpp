@@ -1,0 +1,123 @@
+// vfleet-ais: AIS input for the fleet. Decodes NMEA 0183 AIVDM/AIVDO feeds (files or standard
+// input), and broadcasts a scenario's contacts over DDS (`broadcast`).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "services/ais/contacts_command.hpp"
+#include "services/ais/decode_command.hpp"
+#include "services/ais_broadcast/broadcast_command.hpp"
+
+namespace {
+
+void AddReassemblyOptions(CLI::App* cmd, double& timeout_s, vfleet::ais::ReassemblyLimits& limits) {
+  cmd->add_option("--fragment-timeout", timeout_s,
+                  "Seconds a multi-sentence message may take to complete (default 10)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--fragment-window", limits.max_sentences_between,
+                  "Other sentences tolerated between two fragments of one message (default 40)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--max-pending", limits.max_pending,
+                  "Incomplete multi-sentence messages held at once (default 32)")
+      ->check(CLI::Range(1, 10000));
+}
+
+std::uint64_t SecondsToNs(double s) { return static_cast<std::uint64_t>(s * 1e9); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "vfleet-ais: decode NMEA 0183 AIS sentences (!--VDM/!--VDO, types 1-3, 5, 18, 19, 21, 24, 27).\n"
+      "Exit codes: 0 success (also when lines were rejected), 1 runtime failure, 2 bad usage or "
+      "unreadable input."};
+  app.require_subcommand(1);
+
+  vfleet::ais_cli::DecodeOptions decode;
+  double decode_timeout_s = 10.0;
+  bool split24 = false;
+  auto* decode_cmd = app.add_subcommand(
+      "decode", "Decode an NMEA log into JSON, one object per message, as 'gpsdecode -j' prints them");
+  decode_cmd->footer(
+      "\nOutput (stdout): one JSON object per line with gpsd's field names, units and rounding\n"
+      "(lat/lon in degrees, speed in knots, course and heading in compass degrees) and gpsd's\n"
+      "way of showing 'not available' (heading 511, course 360.0, lat 91.0, speed \"nan\").\n"
+      "Type 24 halves are printed as gpsdecode prints them: a part B merged with the part A heard\n"
+      "before it on the same channel; lone halves only with --split24. Other message types\n"
+      "(4, 6, 8, ...) are counted in the summary, not printed.\n"
+      "Diagnostics (stderr): every rejected line with its number and reason, then a summary by\n"
+      "type and by cause. Stricter than gpsd: lines without a valid checksum, with a damaged tag\n"
+      "block, or with text after the checksum other than ',receiver metadata' are rejected.");
+  decode_cmd->add_option("FILE", decode.input, "NMEA log to read, or - for standard input (default)");
+  decode_cmd->add_flag("--split24", split24,
+                       "Also print lone type 24 halves, with \"part\": \"A\"/\"B\" (gpsdecode --split24)");
+  decode_cmd->add_flag("--signed-turn", decode.json.signed_turn,
+                       "Print the rate of turn with its sign (negative to port); gpsd drops the sign");
+  decode_cmd->add_flag("--provenance", decode.json.origin,
+                       "Add an \"origin\" object: source lines, talker, channel, station and time");
+  decode_cmd->add_flag("-q,--quiet", decode.quiet, "Do not list rejected lines, only the summary");
+  AddReassemblyOptions(decode_cmd, decode_timeout_s, decode.reassembly);
+
+  vfleet::ais_cli::ContactsOptions contacts;
+  double contacts_timeout_s = 10.0;
+  std::vector<double> origin;
+  double stale_after_s = 180.0;
+  double forget_after_s = 900.0;
+  auto* contacts_cmd = app.add_subcommand(
+      "contacts", "Decode an NMEA log into contacts and print the contact table at end of input");
+  contacts_cmd->footer(
+      "\nOne JSON object per contact (position and static reports merged per MMSI), in the local\n"
+      "frame of --origin: x east and y north in metres, angles in degrees counter-clockwise from\n"
+      "east, speeds in m/s, null where unknown. Rejected lines and the summary go to stderr as\n"
+      "with 'decode'.");
+  contacts_cmd->add_option("FILE", contacts.input, "NMEA log to read, or - for standard input (default)");
+  contacts_cmd->add_option("--origin", origin, "Local frame origin: LAT,LON in degrees")
+      ->delimiter(',')
+      ->expected(2)
+      ->required();
+  contacts_cmd->add_option("--stale-after", stale_after_s,
+                           "Seconds without a position report before a contact is stale (default 180)")
+      ->check(CLI::PositiveNumber);
+  contacts_cmd->add_option("--forget-after", forget_after_s,
+                           "Seconds without any report before a contact is dropped (default 900)")
+      ->check(CLI::PositiveNumber);
+  contacts_cmd->add_flag("-q,--quiet", contacts.quiet, "Do not list rejected lines, only the summary");
+  AddReassemblyOptions(contacts_cmd, contacts_timeout_s, contacts.reassembly);
+
+  vfleet::ais_broadcast::BroadcastOptions broadcast;
+  auto* broadcast_cmd = vfleet::ais_broadcast::AddBroadcastCommand(app, broadcast);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*broadcast_cmd) return vfleet::ais_broadcast::RunBroadcast(broadcast);
+    if (*decode_cmd) {
+      decode.json.type24 = split24 ? vfleet::ais_cli::Type24Mode::kSplit : vfleet::ais_cli::Type24Mode::kMerged;
+      decode.reassembly.timeout_ns = SecondsToNs(decode_timeout_s);
+      return vfleet::ais_cli::RunDecode(decode, std::cout, std::cerr);
+    }
+    if (*contacts_cmd) {
+      if (origin[0] < -90.0 || origin[0] > 90.0 || origin[1] < -180.0 || origin[1] > 180.0) {
+        std::cerr << "--origin: latitude must be in [-90, 90] and longitude in [-180, 180]\n";
+        return 2;
+      }
+      if (forget_after_s < stale_after_s) {
+        std::cerr << "--forget-after must not be shorter than --stale-after\n";
+        return 2;
+      }
+      contacts.origin = {origin[0], origin[1]};
+      contacts.table.stale_after_ns = SecondsToNs(stale_after_s);
+      contacts.table.forget_after_ns = SecondsToNs(forget_after_s);
+      contacts.reassembly.timeout_ns = SecondsToNs(contacts_timeout_s);
+      return vfleet::ais_cli::RunContacts(contacts, std::cout, std::cerr);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "vfleet-ais: " << e.what() << '\n';
+    return 1;
+  }
+  return 2;
+}

@@ -1,0 +1,22 @@
+#pragma once
+// The closing summary of a run: lines, messages by type, rejections by cause.
+
+#include <cstddef>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "common/ais/decoder.hpp"
+
+namespace vfleet::ais_cli {
+
+void PrintSummary(const std::string& command, const std::string& input_name,
+                  const ais::DecoderStatistics& stats, std::size_t printed, std::ostream& err);
+
+// "line 12: checksum: mismatch: computed 4A, sentence says 4B"
+void PrintRejections(const ais::Rejections& rejections, std::ostream& err);
+
+// Nanoseconds of the process's monotonic clock.
+std::uint64_t MonotonicNowNs();
+
+}  // namespace vfleet::ais_cli
