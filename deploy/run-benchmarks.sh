@@ -1,9 +1,37 @@
 #!/usr/bin/env bash
-# Builds and runs every benchmark in tests/bench/ (not part of the test run); prints figures and
-# ratios against the baselines measured in the same process.
+# Builds and runs every benchmark (not part of the test run); prints figures and ratios against
+# baselines measured in the same run:
+#   1. field evaluation: compiled trees vs a naive spec interpreter (same process);
+#   2. control-loop latency through a real vfleet-boat vs a raw Fast DDS ping-pong, same QoS;
+#   3. lock-step throughput of fleets of 1, 10 and 30 boats, CPU and memory per process.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
 bash deploy/build.sh
-echo "== field evaluation =="
+mkdir -p out/bench
+
+echo "== 1. field evaluation =="
 build/tests/bench/vfleet-bench-field --benchmark_min_time="${VFLEET_BENCH_MIN_TIME:-0.5}"
+
+echo
+echo "== 2. control-loop latency (20000 round trips each) =="
+build/tests/bench/vfleet-bench-ddsping --rounds 20000 --domain 190 | tee out/bench/ddsping.txt
+build/tests/bench/vfleet-bench-ddsping --rounds 20000 --domain 191 --pong-thread | tee out/bench/ddsping-thread.txt
+build/tests/bench/vfleet-bench-loop --boat build/bin/vfleet-boat --round-trips 20000 --domain 192 2>/dev/null | tee out/bench/loop.txt
+python3 - <<'PY'
+import re
+def pct(path):
+    m = re.search(r"p50 ([0-9.]+) +p90 ([0-9.]+) +p99 ([0-9.]+)", open(path).read())
+    return float(m.group(1)), float(m.group(3))
+raw, thread, loop = pct("out/bench/ddsping.txt"), pct("out/bench/ddsping-thread.txt"), pct("out/bench/loop.txt")
+print(f"\n  {'path':<46} {'p50 us':>8} {'p99 us':>8}")
+print(f"  {'raw Fast DDS ping-pong (pong in its listener)':<46} {raw[0]:>8.1f} {raw[1]:>8.1f}")
+print(f"  {'raw Fast DDS ping-pong (pong in its main loop)':<46} {thread[0]:>8.1f} {thread[1]:>8.1f}")
+print(f"  {'physics -> vfleet-boat -> physics':<46} {loop[0]:>8.1f} {loop[1]:>8.1f}")
+print(f"  control loop / raw (listener): p50 {loop[0]/raw[0]:.2f}x, p99 {loop[1]/raw[1]:.2f}x;"
+      f" / raw (main loop): p50 {loop[0]/thread[0]:.2f}x  (target p50 <= 1.5x, p99 <= 1000 us)")
+PY
+
+echo
+echo "== 3. lock-step fleet throughput =="
+python3 tests/bench/fleet_throughput.py build/bin out/bench/throughput "${VFLEET_BENCH_SIM_S:-120}" 1 10 30

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   vfleet::ais_cli::ContactsOptions contacts;
   double contacts_timeout_s = 10.0;
   std::vector<double> origin;
-  double stale_after_s = 180.0;
+  double stale_after_s = 360.0;
   double forget_after_s = 900.0;
   auto* contacts_cmd = app.add_subcommand(
       "contacts", "Decode an NMEA log into contacts and print the contact table at end of input");
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
       ->expected(2)
       ->required();
   contacts_cmd->add_option("--stale-after", stale_after_s,
-                           "Seconds without a position report before a contact is stale (default 180)")
+                           "Seconds without a position report before a contact is stale (default 360)")
       ->check(CLI::PositiveNumber);
   contacts_cmd->add_option("--forget-after", forget_after_s,
                            "Seconds without any report before a contact is dropped (default 900)")

@@ -85,6 +85,8 @@ class Recorder {
     for (auto& c : clock_->Take()) r.finished = r.finished || c.finished;
   }
   bool Wait(std::chrono::nanoseconds t) { return bus_.Wait(t); }
+  // The boats' event and status writers it has matched (each boat has one of each).
+  int matched_boats() const { return std::min(events_->matched_writers(), status_->matched_writers()); }
 
  private:
   transport::Bus& bus_;
@@ -141,20 +143,38 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   std::vector<std::string> physics_argv = with_common({bin("physics", "vfleet-physics"), s.path});
   if (broadcaster) physics_argv.push_back("--expect-contacts");
   if (o.duration_s) physics_argv.insert(physics_argv.end(), {"--duration", std::to_string(*o.duration_s)});
+  // Readers of the states at the start: the boats due now, the broadcaster and the recorder.
+  const std::size_t state_readers = s.boats.size() - later.size() + (broadcaster ? 1 : 0) + 1;
+  physics_argv.insert(physics_argv.end(), {"--expect-readers", std::to_string(state_readers)});
   now.push_back({"physics", physics_argv, logs + "/physics.log"});
 
   out << "vfleet-launch: scenario '" << s.name << "' (" << s.boats.size() << " boats, " << s.obstacles.size()
       << " obstacles), DDS domain " << o.dds.domain_id << ", " << bus->transport_description() << "\n"
       << "  run folder " << o.out_dir << "\n";
   ProcessGroup group;
-  for (const auto& p : now) {
+  auto start = [&](const ProcessSpec& p) {
     std::string error;
     if (!group.Start(p, error)) {
       out << "vfleet-launch: " << error << "\n";
-      return 1;
+      return false;
     }
     if (!o.quiet) out << "  started " << p.name << " (log " << p.log_path << ")\n";
+    return true;
+  };
+  for (std::size_t i = 0; i + 1 < now.size(); ++i) {
+    if (!start(now[i])) return 1;
   }
+  // The recorder must hear the run from its first step: physics starts only once the recorder
+  // has matched the boats' writers, and then waits itself until its states have every reader.
+  const int boats_now = static_cast<int>(s.boats.size() - later.size());
+  const auto discovery_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (recorder.matched_boats() < boats_now && std::chrono::steady_clock::now() < discovery_deadline &&
+         !service::StopRequested()) {
+    recorder.Wait(std::chrono::milliseconds(50));
+    recorder.Take(record, nullptr);
+  }
+  if (recorder.matched_boats() < boats_now) out << "vfleet-launch: not every boat was discovered within 30 s; starting anyway\n";
+  if (!start(now.back())) return 1;
   out.flush();
 
   auto last_progress = std::chrono::steady_clock::now();
@@ -174,7 +194,8 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       it = later.erase(it);
     }
     for (const auto& ended : group.Poll()) {
-      if (ended.name == "physics" && ended.code == 0) continue;  // it ends the run
+      // Services exit 0 only once the clock says the run is over (or on a signal).
+      if (ended.code == 0) continue;
       info.problems.push_back(ended.Describe() + " before the run ended; see " + logs + "/" + ended.name + ".log");
       out << "vfleet-launch: " << info.problems.back() << "\n";
     }

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   app.add_option("--start-timeout", options.start_timeout_s, "Seconds to wait for boats and mission acks (default 30)");
   app.add_flag("--expect-contacts", options.expect_contacts, "A contact broadcaster runs: wait for it every lock-step");
   app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
+  app.add_option("--expect-readers", options.expect_readers,
+                 "Wait (within --start-timeout) until this many processes read the states (default 0)");
   vfleet::service::AddDdsOptions(app, dds);
   try {
     app.parse(argc, argv);

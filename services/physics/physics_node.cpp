@@ -74,7 +74,7 @@ bool PhysicsNode::FleetReady() {
     if (b.config.mission && it->second == 0) return false;
   }
   if (options_.expect_contacts && contacts_in_->matched_writers() == 0) return false;
-  return true;
+  return state_out_->matched_readers() >= options_.expect_readers;
 }
 
 void PhysicsNode::ReportStart() {
@@ -87,6 +87,9 @@ void PhysicsNode::ReportStart() {
     const auto it = acked_revision_.find(b.config.id);
     if (it == acked_revision_.end()) missing += " " + b.config.id + "(not up)";
     else if (b.config.mission && it->second == 0) missing += " " + b.config.id + "(no mission ack)";
+  }
+  if (state_out_->matched_readers() < options_.expect_readers) {
+    missing += " " + std::to_string(options_.expect_readers - state_out_->matched_readers()) + " state reader(s)";
   }
   if (!missing.empty()) service::Log(who_, "starting without:" + missing);
   service::Log(who_, "scenario '" + scenario_.name + "': " + std::to_string(boats_.size()) + " boats, " +

@@ -33,6 +33,7 @@ struct PhysicsOptions {
   double start_timeout_s = 30;   // how long to wait for the boats (and their mission acks)
   bool expect_contacts = false;  // a broadcaster runs: wait for its ContactList every step
   std::optional<double> duration_s;  // overrides the scenario's
+  int expect_readers = 0;  // wait until the states have this many readers (boats, broadcaster, recorder)
 };
 
 struct RunStats {
