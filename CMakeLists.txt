@@ -32,6 +32,16 @@ find_package(GeographicLib REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+if(VFLEET_DDS STREQUAL "fastdds")
+  find_package(fastcdr REQUIRED)
+  find_package(fastrtps REQUIRED)
+elseif(VFLEET_DDS STREQUAL "cyclonedds")
+  find_package(CycloneDDS REQUIRED)
+else()
+  message(FATAL_ERROR "VFLEET_DDS must be fastdds or cyclonedds, not '${VFLEET_DDS}'")
+endif()
+
+add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(services)
 

@@ -20,6 +20,7 @@ inline constexpr std::size_t kMaxTransitions = 16;  // per phase
 inline constexpr std::size_t kMaxPolygon = 32;      // vertices
 inline constexpr std::size_t kMaxContacts = 256;    // per ContactList
 inline constexpr std::size_t kMaxBindings = 16;     // per phase
+inline constexpr std::size_t kMaxFleet = 64;        // boats in one FleetState
 
 enum class VehicleKind : std::uint8_t { kSailboat = 0, kMotorboat = 1 };
 
@@ -37,6 +38,15 @@ struct VehicleState {
   double yaw_rate_radps = 0;      // CCW positive
   double vx_mps = 0, vy_mps = 0;  // velocity over ground (current and leeway included)
   double length_m = 2;            // hull length, for collisions and as a contact's size
+};
+
+// physics -> boats: every boat's state of one step in one sample, so that a boat hears the
+// whole fleet from one delivery instead of one per boat (the per-vehicle topic stays, keyed,
+// for everyone else). Not keyed: one sample per step.
+struct FleetState {
+  std::uint64_t stamp_ns = 0;
+  std::uint64_t step = 0;
+  std::vector<VehicleState> states;
 };
 
 // boat -> physics: the answer to the state of `step`. Keyed by vehicle_id.

@@ -88,7 +88,8 @@ int RunContacts(const ContactsOptions& options, std::ostream& out, std::ostream&
   const auto contacts = table.Snapshot();
   for (const auto& c : contacts) out << DumpLine(ContactJson(c, now)) << '\n';
   out.flush();
-  PrintSummary("contacts", input->name(), decoder.statistics(), contacts.size(), err);
+  PrintSummary("contacts", input->name(), decoder.statistics(),
+               std::to_string(contacts.size()) + " contacts printed", err);
   if (!out) {
     err << "vfleet-ais contacts: cannot write the output\n";
     return 1;

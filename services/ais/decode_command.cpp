@@ -47,7 +47,7 @@ int RunDecode(const DecodeOptions& options, std::ostream& out, std::ostream& err
   }
   emit(decoder.Finish());
   out.flush();
-  PrintSummary("decode", input->name(), decoder.statistics(), printed, err);
+  PrintSummary("decode", input->name(), decoder.statistics(), std::to_string(printed) + " printed", err);
   if (!out) {
     err << "vfleet-ais decode: cannot write the output\n";
     return 1;

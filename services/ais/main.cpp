@@ -2,7 +2,9 @@
 // input), and broadcasts a scenario's contacts over DDS (`broadcast`).
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "services/ais/contacts_command.hpp"
 #include "services/ais/decode_command.hpp"
@@ -23,6 +25,16 @@ void AddReassemblyOptions(CLI::App* cmd, double& timeout_s, vfleet::ais::Reassem
 }
 
 std::uint64_t SecondsToNs(double s) { return static_cast<std::uint64_t>(s * 1e9); }
+
+// "lat,lon" in degrees; CLI11's own list options would also swallow the FILE that follows.
+bool ParseLatLon(const std::string& text, vfleet::GeoPoint& out) {
+  double lat = 0, lon = 0;
+  char comma = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%lf %c %lf %c", &lat, &comma, &lon, &extra) != 3 || comma != ',') return false;
+  if (!(lat >= -90.0 && lat <= 90.0 && lon >= -180.0 && lon <= 180.0)) return false;
+  out = {lat, lon};
+  return true;
+}
 
 }  // namespace
 
@@ -60,7 +72,7 @@ int main(int argc, char** argv) {
 
   vfleet::ais_cli::ContactsOptions contacts;
   double contacts_timeout_s = 10.0;
-  std::vector<double> origin;
+  std::string origin_text;
   double stale_after_s = 360.0;
   double forget_after_s = 900.0;
   auto* contacts_cmd = app.add_subcommand(
@@ -71,10 +83,7 @@ int main(int argc, char** argv) {
       "east, speeds in m/s, null where unknown. Rejected lines and the summary go to stderr as\n"
       "with 'decode'.");
   contacts_cmd->add_option("FILE", contacts.input, "NMEA log to read, or - for standard input (default)");
-  contacts_cmd->add_option("--origin", origin, "Local frame origin: LAT,LON in degrees")
-      ->delimiter(',')
-      ->expected(2)
-      ->required();
+  contacts_cmd->add_option("--origin", origin_text, "Local frame origin: LAT,LON in degrees")->required();
   contacts_cmd->add_option("--stale-after", stale_after_s,
                            "Seconds without a position report before a contact is stale (default 360)")
       ->check(CLI::PositiveNumber);
@@ -101,15 +110,17 @@ int main(int argc, char** argv) {
       return vfleet::ais_cli::RunDecode(decode, std::cout, std::cerr);
     }
     if (*contacts_cmd) {
-      if (origin[0] < -90.0 || origin[0] > 90.0 || origin[1] < -180.0 || origin[1] > 180.0) {
-        std::cerr << "--origin: latitude must be in [-90, 90] and longitude in [-180, 180]\n";
+      vfleet::GeoPoint origin;
+      if (!ParseLatLon(origin_text, origin)) {
+        std::cerr << "--origin: expected LAT,LON with latitude in [-90, 90] and longitude in "
+                     "[-180, 180] degrees, got '" << origin_text << "'\n";
         return 2;
       }
       if (forget_after_s < stale_after_s) {
         std::cerr << "--forget-after must not be shorter than --stale-after\n";
         return 2;
       }
-      contacts.origin = {origin[0], origin[1]};
+      contacts.origin = origin;
       contacts.table.stale_after_ns = SecondsToNs(stale_after_s);
       contacts.table.forget_after_ns = SecondsToNs(forget_after_s);
       contacts.reassembly.timeout_ns = SecondsToNs(contacts_timeout_s);

@@ -25,9 +25,9 @@ void PrintRejections(const ais::Rejections& rejections, std::ostream& err) {
 }
 
 void PrintSummary(const std::string& command, const std::string& input_name,
-                  const ais::DecoderStatistics& s, std::size_t printed, std::ostream& err) {
+                  const ais::DecoderStatistics& s, const std::string& output, std::ostream& err) {
   err << "vfleet-ais " << command << ": " << input_name << ": " << s.lines << " lines, " << s.messages
-      << " messages decoded (" << printed << " printed), " << s.skipped
+      << " messages decoded (" << output << "), " << s.skipped
       << " of types not decoded here, " << s.rejected_lines << " lines rejected, " << s.ignored_lines
       << " blank or comment\n";
   PrintCounts("decoded by type", s.decoded_by_type, err);

@@ -10,8 +10,9 @@
 
 namespace vfleet::ais_cli {
 
+// `output` says what went to stdout, e.g. "348 printed" or "244 contacts printed".
 void PrintSummary(const std::string& command, const std::string& input_name,
-                  const ais::DecoderStatistics& stats, std::size_t printed, std::ostream& err);
+                  const ais::DecoderStatistics& stats, const std::string& output, std::ostream& err);
 
 // "line 12: checksum: mismatch: computed 4A, sentence says 4B"
 void PrintRejections(const ais::Rejections& rejections, std::ostream& err);

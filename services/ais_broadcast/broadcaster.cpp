@@ -24,7 +24,8 @@ Broadcaster::Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::
       bus_(bus),
       source_id_(std::move(source_id)),
       clock_in_(transport::MakeReader(bus, transport::kSimClockTopic)),
-      states_in_(transport::MakeReader(bus, transport::kVehicleStateTopic)),
+      run_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
+      fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
       contacts_out_(transport::MakeWriter(bus, transport::kContactListTopic)),
       table_(LocalFrame(scenario_.origin),
              ais::ContactTableOptions{static_cast<std::uint64_t>(scenario_.ais.stale_after_s * 1e9),
@@ -147,18 +148,28 @@ void Broadcaster::Publish(const msgs::SimClock& clock) {
 bool Broadcaster::Spin(std::chrono::nanoseconds max_wait) {
   bus_.Wait(max_wait);
   ReadUdp();
-  for (auto& s : states_in_->Take()) {
-    const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
-    fleet_[id] = std::move(s);
+  for (auto& fleet : fleet_in_->Take()) {
+    for (auto& s : fleet.states) {
+      const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
+      fleet_[id] = std::move(s);
+    }
   }
+  for (auto& r : run_in_->Take()) finished_ = finished_ || r.finished;
   for (auto& c : clock_in_->Take()) {
     if (c.finished) {
       finished_ = true;
       continue;
     }
-    if (last_step_ && c.step <= *last_step_) continue;
-    last_step_ = c.step;
-    Publish(c);
+    // Publish this step's list if not yet done, and the next step's at once: scripted obstacles
+    // are known ahead, so physics finds the next list waiting instead of asking for it.
+    for (std::uint64_t step = c.step; step <= c.step + 1; ++step) {
+      if (last_step_ && step <= *last_step_) continue;
+      msgs::SimClock at = c;
+      at.step = step;
+      at.stamp_ns = c.stamp_ns + (step - c.step) * c.period_ns;
+      Publish(at);
+      last_step_ = step;
+    }
   }
   return !finished_;
 }

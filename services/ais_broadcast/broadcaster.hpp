@@ -1,6 +1,6 @@
 #pragma once
 // `vfleet-ais broadcast`: publishes one ContactList per simulation step, following the physics
-// clock: the scenario's scripted obstacles at that step's time (constant velocity or waypoint
+// clock (one step ahead: on step k's clock it publishes the lists of k and k + 1): the scenario's scripted obstacles at that step's time (constant velocity or waypoint
 // paths), the fleet's own boats from their states (as AIS class B would report them), and real
 // traffic decoded from NMEA files and a UDP port on 127.0.0.1.
 
@@ -39,7 +39,8 @@ class Broadcaster {
   std::string source_id_;
   std::string who_ = "vfleet-ais";
   std::unique_ptr<transport::Reader<msgs::SimClock>> clock_in_;
-  std::unique_ptr<transport::Reader<msgs::VehicleState>> states_in_;
+  std::unique_ptr<transport::Reader<msgs::SimClock>> run_in_;
+  std::unique_ptr<transport::Reader<msgs::FleetState>> fleet_in_;
   std::unique_ptr<transport::Writer<msgs::ContactList>> contacts_out_;
   std::map<std::string, msgs::VehicleState> fleet_;
   ais::Decoder decoder_;

@@ -26,12 +26,12 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus)
     : config_(std::move(config)),
       who_("vfleet-boat " + config_.id),
       bus_(bus),
-      states_in_(transport::MakeReader(bus, transport::kVehicleStateTopic)),
+      fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
       wind_in_(transport::MakeReader(bus, transport::kWindTopic)),
       contacts_in_(transport::MakeReader(bus, transport::kContactListTopic)),
       missions_in_(transport::MakeReader(bus, transport::kMissionTopic)),
       commands_in_(transport::MakeReader(bus, transport::kFleetCommandTopic)),
-      clock_in_(transport::MakeReader(bus, transport::kSimClockTopic)),
+      run_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
       command_out_(transport::MakeWriter(bus, transport::kActuatorCommandTopic)),
       status_out_(transport::MakeWriter(bus, transport::kBoatStatusTopic)),
       events_out_(transport::MakeWriter(bus, transport::kEventTopic)),
@@ -48,20 +48,23 @@ bool BoatNode::Spin(std::chrono::nanoseconds max_wait) {
   Receive();
   if (pending_ && StepReady()) Answer();
   if (status_dirty_) PublishStatus(pending_ ? pending_->stamp_ns : last_status_ns_);
-  if (clock_ && clock_->finished) return false;
+  if (finished_) return false;
   // With a state pending, wake up soon to re-check the wait deadline.
   bus_.Wait(pending_ ? std::min<std::chrono::nanoseconds>(max_wait, std::chrono::milliseconds(5)) : max_wait);
   Receive();
   if (pending_ && StepReady()) Answer();
-  return !(clock_ && clock_->finished);
+  return !finished_;
 }
 
 void BoatNode::Receive() {
-  for (auto& c : clock_in_->Take()) clock_ = c;
+  for (auto& c : run_in_->Take()) finished_ = finished_ || c.finished;
   for (auto& w : wind_in_->Take()) wind_ = w;
   for (auto& list : contacts_in_->Take()) {
     const std::string source = list.source_id;  // before the move: `a[k] = move(v)` evaluates v first
-    contact_lists_[source] = std::move(list);
+    const std::uint64_t step = list.step;
+    auto& lists = contact_lists_[source];
+    lists[step] = std::move(list);
+    while (lists.size() > 4) lists.erase(lists.begin());
   }
   for (auto& m : missions_in_->Take()) {
     if (m.vehicle_id == config_.id) OnMission(m);
@@ -69,20 +72,17 @@ void BoatNode::Receive() {
   for (auto& c : commands_in_->Take()) {
     if (c.target == config_.id || c.target == "*") OnCommand(c);
   }
-  for (auto& s : states_in_->Take()) {
-    const std::uint64_t step = s.step;
-    if (s.vehicle_id == config_.id) {
+  for (auto& fleet : fleet_in_->Take()) {
+    for (const auto& s : fleet.states) {
+      if (s.vehicle_id != config_.id) continue;
       if (!home_) home_ = Eigen::Vector2d(s.x_m, s.y_m);
-      if (!pending_ || step > pending_->step) {
+      if (!pending_ || s.step > pending_->step) {
         pending_ = s;
+        pending_fleet_ = fleet;
         pending_since_ = std::chrono::steady_clock::now();
       }
     }
-    const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
-    states_by_step_[step][id] = std::move(s);
   }
-  // Keep only the steps that may still be answered.
-  while (states_by_step_.size() > 4) states_by_step_.erase(states_by_step_.begin());
 }
 
 void BoatNode::OnMission(const msgs::Mission& m) {
@@ -136,12 +136,9 @@ void BoatNode::OnCommand(const msgs::FleetCommand& c) {
 
 bool BoatNode::StepReady() const {
   if (std::chrono::steady_clock::now() - pending_since_ >= config_.wait_for_step) return true;
-  const std::uint64_t step = pending_->step;
-  const auto it = states_by_step_.find(step);
-  if (it == states_by_step_.end() || it->second.size() < pending_->fleet_count) return false;
-  // Every contact source we know of must have reported this step.
-  for (const auto& [source, list] : contact_lists_) {
-    if (list.step < step) return false;
+  // Every contact source heard of must have published this step's list.
+  for (const auto& [source, lists] : contact_lists_) {
+    if (!lists.count(pending_->step)) return false;
   }
   return true;
 }
@@ -152,38 +149,31 @@ void BoatNode::Answer() {
   const double t_s = static_cast<double>(s.stamp_ns) * 1e-9;
   const Eigen::Vector2d position(s.x_m, s.y_m);
 
-  // Contacts: scripted/AIS ones from the lists, and the rest of the fleet from its states.
+  // Contacts: stale reports and the boat itself are left out.
   mission::Situation situation;
   situation.t_s = t_s;
   situation.position = position;
   situation.operator_commands = std::move(operator_commands_);
   operator_commands_.clear();
-  for (const auto& [source, list] : contact_lists_) {
-    for (const auto& c : list.contacts) {
+  // The fleet first, from the same step's FleetState, so that a boat's exact position wins over
+  // its AIS report; then every broadcaster's list of this step.
+  for (const auto& other : pending_fleet_.states) {
+    if (other.vehicle_id == config_.id) continue;
+    situation.contacts.push_back({other.vehicle_id, {other.x_m, other.y_m}, std::atan2(other.vy_mps, other.vx_mps),
+                                  std::hypot(other.vx_mps, other.vy_mps)});
+  }
+  for (const auto& [source, by_step] : contact_lists_) {
+    auto at = by_step.upper_bound(s.step);
+    if (at == by_step.begin()) continue;
+    for (const auto& c : std::prev(at)->second.contacts) {  // this step's list, or the latest before
       if (c.contact_id == config_.id || c.stale) continue;
       bool duplicate = false;
       for (const auto& known : situation.contacts) duplicate = duplicate || known.id == c.contact_id;
       if (!duplicate) situation.contacts.push_back({c.contact_id, {c.x_m, c.y_m}, c.course_rad, c.speed_mps});
     }
   }
-  if (auto it = states_by_step_.find(s.step); it != states_by_step_.end()) {
-    for (const auto& [id, other] : it->second) {
-      if (id == config_.id) continue;
-      bool duplicate = false;
-      for (auto& known : situation.contacts) {
-        if (known.id == id) {  // the fleet's own state is fresher than its AIS report
-          known.position = {other.x_m, other.y_m};
-          duplicate = true;
-        }
-      }
-      if (!duplicate) {
-        situation.contacts.push_back({id, {other.x_m, other.y_m}, std::atan2(other.vy_mps, other.vx_mps),
-                                      std::hypot(other.vx_mps, other.vy_mps)});
-      }
-    }
-  }
   if (!warned_late_ && std::chrono::steady_clock::now() - pending_since_ >= config_.wait_for_step) {
-    service::Log(who_, "step " + std::to_string(s.step) + ": answered without the whole fleet's states or contacts "
+    service::Log(who_, "step " + std::to_string(s.step) + ": answered without every contact list of the step "
                        "after waiting " + std::to_string(config_.wait_for_step.count()) + " ms (reported once)");
     warned_late_ = true;
   }

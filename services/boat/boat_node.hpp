@@ -27,8 +27,8 @@ namespace vfleet::boat {
 struct BoatConfig {
   std::string id;
   msgs::VehicleKind kind = msgs::VehicleKind::kMotorboat;
-  // Wait up to this long (wall time) for the step's contacts and the rest of the fleet's
-  // states before answering with what is known. Lock-step runs rely on it.
+  // Wait up to this long (wall time) for the step's contact lists (the fleet's, from physics,
+  // and every broadcaster's) before answering with what is known. Lock-step runs rely on it.
   std::chrono::milliseconds wait_for_step{2000};
   double status_period_s = 1.0;   // status at least this often (simulated time)
   double home_attraction_k = 30;  // return-home field: a long-range point at the start, enlarged
@@ -58,23 +58,25 @@ class BoatNode {
   BoatConfig config_;
   std::string who_;
   transport::Bus& bus_;
-  std::unique_ptr<transport::Reader<msgs::VehicleState>> states_in_;
+  std::unique_ptr<transport::Reader<msgs::FleetState>> fleet_in_;
   std::unique_ptr<transport::Reader<msgs::Wind>> wind_in_;
   std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_in_;
   std::unique_ptr<transport::Reader<msgs::Mission>> missions_in_;
   std::unique_ptr<transport::Reader<msgs::FleetCommand>> commands_in_;
-  std::unique_ptr<transport::Reader<msgs::SimClock>> clock_in_;
+  std::unique_ptr<transport::Reader<msgs::SimClock>> run_in_;
   std::unique_ptr<transport::Writer<msgs::ActuatorCommand>> command_out_;
   std::unique_ptr<transport::Writer<msgs::BoatStatus>> status_out_;
   std::unique_ptr<transport::Writer<msgs::Event>> events_out_;
 
   // Sensors.
-  std::map<std::uint64_t, std::map<std::string, msgs::VehicleState>> states_by_step_;
   std::optional<msgs::VehicleState> pending_;  // own state awaiting an answer
+  msgs::FleetState pending_fleet_;             // the fleet at that step
   std::chrono::steady_clock::time_point pending_since_;
   std::optional<msgs::Wind> wind_;
-  std::map<std::string, msgs::ContactList> contact_lists_;  // latest per source
-  std::optional<msgs::SimClock> clock_;
+  // Contact lists by source and step (broadcasters publish a step ahead): a step is answered
+  // with the lists of that very step, so lock-step runs repeat exactly.
+  std::map<std::string, std::map<std::uint64_t, msgs::ContactList>> contact_lists_;
+  bool finished_ = false;
   std::optional<Eigen::Vector2d> home_;
 
   // High- and low-level control.

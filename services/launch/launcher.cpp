@@ -51,17 +51,19 @@ class Recorder {
  public:
   explicit Recorder(transport::Bus& bus)
       : bus_(bus),
-        states_(transport::MakeReader(bus, transport::kVehicleStateTopic)),
+        states_(transport::MakeReader(bus, transport::kFleetStateTopic)),
         contacts_(transport::MakeReader(bus, transport::kContactListTopic)),
         events_(transport::MakeReader(bus, transport::kEventTopic)),
         status_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
-        clock_(transport::MakeReader(bus, transport::kSimClockTopic)) {}
+        clock_(transport::MakeReader(bus, transport::kRunStateTopic)) {}
 
   void Take(Record& r, std::ostream* log) {
-    for (auto& s : states_->Take()) {
-      const double t = static_cast<double>(s.stamp_ns) * 1e-9;
-      r.states.push_back({t, s.step, s.vehicle_id, s.x_m, s.y_m, s.heading_rad, std::hypot(s.vx_mps, s.vy_mps)});
-      r.last_t_s = std::max(r.last_t_s, t);
+    for (auto& fleet : states_->Take()) {
+      for (const auto& s : fleet.states) {
+        const double t = static_cast<double>(s.stamp_ns) * 1e-9;
+        r.states.push_back({t, s.step, s.vehicle_id, s.x_m, s.y_m, s.heading_rad, std::hypot(s.vx_mps, s.vy_mps)});
+        r.last_t_s = std::max(r.last_t_s, t);
+      }
     }
     for (auto& list : contacts_->Take()) {
       const double t = static_cast<double>(list.stamp_ns) * 1e-9;
@@ -90,7 +92,7 @@ class Recorder {
 
  private:
   transport::Bus& bus_;
-  std::unique_ptr<transport::Reader<msgs::VehicleState>> states_;
+  std::unique_ptr<transport::Reader<msgs::FleetState>> states_;
   std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_;
   std::unique_ptr<transport::Reader<msgs::Event>> events_;
   std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_;

@@ -8,6 +8,7 @@
 #include "services/common/service_support.hpp"
 
 namespace vfleet::physics {
+
 namespace {
 
 vehicle::GustParams GustsOf(const scenario::WindConfig& w) {
@@ -31,6 +32,8 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
       options_(options),
       bus_(bus),
       clock_out_(transport::MakeWriter(bus, transport::kSimClockTopic)),
+      run_out_(transport::MakeWriter(bus, transport::kRunStateTopic)),
+      fleet_out_(transport::MakeWriter(bus, transport::kFleetStateTopic)),
       wind_out_(transport::MakeWriter(bus, transport::kWindTopic)),
       state_out_(transport::MakeWriter(bus, transport::kVehicleStateTopic)),
       event_out_(transport::MakeWriter(bus, transport::kEventTopic)),
@@ -74,10 +77,14 @@ bool PhysicsNode::FleetReady() {
     if (b.config.mission && it->second == 0) return false;
   }
   if (options_.expect_contacts && contacts_in_->matched_writers() == 0) return false;
-  return state_out_->matched_readers() >= options_.expect_readers;
+  return fleet_out_->matched_readers() >= options_.expect_readers;
 }
 
 void PhysicsNode::ReportStart() {
+  msgs::SimClock start;
+  start.period_ns = period_ns_;
+  start.mode = scenario_.clock.mode;
+  (void)run_out_->Write(start);
   // Every boat that is up now is waited for from step 0, so that lock-step runs start alike;
   // the others join when they first answer.
   for (auto& b : boats_) b.up = acked_revision_.count(b.config.id) > 0;
@@ -88,8 +95,8 @@ void PhysicsNode::ReportStart() {
     if (it == acked_revision_.end()) missing += " " + b.config.id + "(not up)";
     else if (b.config.mission && it->second == 0) missing += " " + b.config.id + "(no mission ack)";
   }
-  if (state_out_->matched_readers() < options_.expect_readers) {
-    missing += " " + std::to_string(options_.expect_readers - state_out_->matched_readers()) + " state reader(s)";
+  if (fleet_out_->matched_readers() < options_.expect_readers) {
+    missing += " " + std::to_string(options_.expect_readers - fleet_out_->matched_readers()) + " state reader(s)";
   }
   if (!missing.empty()) service::Log(who_, "starting without:" + missing);
   service::Log(who_, "scenario '" + scenario_.name + "': " + std::to_string(boats_.size()) + " boats, " +
@@ -143,14 +150,25 @@ msgs::VehicleState PhysicsNode::StateOf(const Boat& boat) const {
 }
 
 void PhysicsNode::PublishStates() {
-  msgs::Wind w;
-  w.stamp_ns = step_ * period_ns_;
-  const vehicle::Wind now = wind_.At(static_cast<double>(step_) * scenario_.clock.period_s);
-  w.from_rad = now.from_rad;
-  w.speed_mps = now.speed_mps;
-  (void)wind_out_->Write(w);
-  for (const auto& b : boats_) {
-    if (Result<bool> r = state_out_->Write(StateOf(b)); !r) service::Log(who_, ToString(r.errors()));
+  // The measured wind at 1 Hz (a filtered anemometer reading), and at the first step.
+  const std::uint64_t steps_per_second = std::max<std::uint64_t>(1, 1'000'000'000ULL / std::max<std::uint64_t>(period_ns_, 1));
+  if (step_ % steps_per_second == 0) {
+    msgs::Wind w;
+    w.stamp_ns = step_ * period_ns_;
+    const vehicle::Wind now = wind_.At(static_cast<double>(step_) * scenario_.clock.period_s);
+    w.from_rad = now.from_rad;
+    w.speed_mps = now.speed_mps;
+    (void)wind_out_->Write(w);
+  }
+  // The whole fleet in one sample for the boats (one delivery each, not one per boat), then
+  // each state on the keyed per-vehicle topic for every other reader.
+  msgs::FleetState fleet;
+  fleet.stamp_ns = step_ * period_ns_;
+  fleet.step = step_;
+  for (const auto& b : boats_) fleet.states.push_back(StateOf(b));
+  if (Result<bool> r = fleet_out_->Write(fleet); !r) service::Log(who_, ToString(r.errors()));
+  for (const auto& s : fleet.states) {
+    if (Result<bool> r = state_out_->Write(s); !r) service::Log(who_, ToString(r.errors()));
   }
 }
 
@@ -165,7 +183,11 @@ void PhysicsNode::DetectCollisions() {
     std::visit([&](const auto& m) { bodies.push_back({b.config.id, {m.state().x_m, m.state().y_m}, b.config.length_m / 2}); }, b.model);
   }
   const std::size_t boat_count = bodies.size();
-  for (const auto& [source, list] : contacts_) {
+  for (const auto& [source, lists] : contacts_) {
+    if (lists.empty()) continue;
+    const auto at = lists.upper_bound(step_);
+    if (at == lists.begin()) continue;
+    const msgs::ContactList& list = std::prev(at)->second;  // this step's, or the latest before
     for (const auto& c : list.contacts) {
       bool is_boat = false;
       for (const auto& b : boats_) is_boat = is_boat || b.config.id == c.contact_id;
@@ -229,17 +251,21 @@ void PhysicsNode::DoStep(std::chrono::steady_clock::time_point start) {
   auto take_contacts = [&] {
     for (auto& list : contacts_in_->Take()) {
       const std::string source = list.source_id;  // before the move: `a[k] = move(v)` evaluates v first
-      contacts_[source] = std::move(list);
+      const std::uint64_t step = list.step;
+      auto& lists = contacts_[source];
+      lists[step] = std::move(list);
+      while (lists.size() > 4) lists.erase(lists.begin());
     }
   };
   if (lock_step && options_.expect_contacts) {
     WaitUntil([&] {
       take_contacts();
-      if (contacts_.empty()) return false;
-      for (const auto& [source, list] : contacts_) {
-        if (list.step < step_) return false;
+      bool any = false;
+      for (const auto& [source, lists] : contacts_) {
+        any = true;
+        if (lists.empty() || lists.rbegin()->first < step_) return false;
       }
-      return true;
+      return any;
     }, "contacts");
   } else {
     take_contacts();
@@ -288,6 +314,7 @@ void PhysicsNode::Finish() {
   clock.mode = scenario_.clock.mode;
   clock.finished = true;
   (void)clock_out_->Write(clock);
+  (void)run_out_->Write(clock);
   service::Log(who_, "finished at t=" + Seconds(static_cast<double>(clock.stamp_ns) * 1e-9) + " s, " +
                          std::to_string(stats_.collisions) + " collisions, " + std::to_string(stats_.late_steps) +
                          " late steps");

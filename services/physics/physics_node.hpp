@@ -4,7 +4,8 @@
 // (boat-boat and boat-contact, with sizes) and publishes them as events.
 //
 // Lock-step protocol, one control period per step k:
-//   Clock(k) -> [ContactList(k) from every broadcaster] -> Wind, VehicleState(k) for each boat
+//   Clock(k) -> [ContactList(k) from every broadcaster] -> Wind (1 Hz), FleetState(k) (and each
+//   VehicleState(k) on the keyed topic)
 //   -> ActuatorCommand(k) from every boat that is up -> integrate one period -> k + 1.
 // A wait that runs past step_timeout_s is reported and the step goes on with what is known, so
 // a dead process slows a run down but never hangs it. Real-time and scaled modes pace the
@@ -95,6 +96,8 @@ class PhysicsNode {
   std::string who_ = "vfleet-physics";
   transport::Bus& bus_;
   std::unique_ptr<transport::Writer<msgs::SimClock>> clock_out_;
+  std::unique_ptr<transport::Writer<msgs::SimClock>> run_out_;
+  std::unique_ptr<transport::Writer<msgs::FleetState>> fleet_out_;
   std::unique_ptr<transport::Writer<msgs::Wind>> wind_out_;
   std::unique_ptr<transport::Writer<msgs::VehicleState>> state_out_;
   std::unique_ptr<transport::Writer<msgs::Event>> event_out_;
@@ -104,7 +107,9 @@ class PhysicsNode {
 
   std::vector<Boat> boats_;
   vehicle::WindModel wind_;
-  std::map<std::string, msgs::ContactList> contacts_;  // latest per source
+  // Contact lists by source and step: broadcasters publish a step ahead, so the list of the
+  // step being simulated is picked by its number (the latest is not always the right one).
+  std::map<std::string, std::map<std::uint64_t, msgs::ContactList>> contacts_;
   std::map<std::string, std::uint32_t> acked_revision_;
   std::set<std::pair<std::string, std::string>> touching_;  // pairs in contact now
   std::uint64_t step_ = 0;

@@ -27,7 +27,7 @@ ShoreStation::ShoreStation(transport::Bus& bus)
       missions_out_(transport::MakeWriter(bus, transport::kMissionTopic)),
       commands_out_(transport::MakeWriter(bus, transport::kFleetCommandTopic)),
       status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
-      clock_in_(transport::MakeReader(bus, transport::kSimClockTopic)) {}
+      clock_in_(transport::MakeReader(bus, transport::kRunStateTopic)) {}
 
 void ShoreStation::Update(std::ostream* out) {
   for (auto& c : clock_in_->Take()) finished_ = finished_ || c.finished;

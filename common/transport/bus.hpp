@@ -1,0 +1,71 @@
+#pragma once
+// The typed bus: what services see of the middleware. One Bus is one DDS participant; its
+// writers and readers are typed by the plain messages of common/msgs. A backend
+// (common/transport/fastdds/, later cyclonedds/) implements it; nothing else includes DDS.
+//
+// Threading: readers buffer samples from middleware threads; Take() and Wait() are called from
+// the service's own loop, so service logic is single-threaded and deterministic.
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/core/result.hpp"
+#include "common/transport/topics.hpp"
+
+namespace vfleet::transport {
+
+struct BusOptions {
+  int domain_id = 0;                  // tests pick their own so that parallel runs don't meet
+  std::string participant_name = "vfleet";
+  // The middleware profile (Fast DDS XML); empty: $VFLEET_DDS_PROFILE, else
+  // <install>/deploy/dds/fastdds-loopback.xml next to the executables' tree.
+  std::string profile_path;
+  // Only an explicit LAN profile may use non-loopback interfaces; otherwise the bus refuses to
+  // start unless its transport is provably loopback-only.
+  bool allow_lan = false;
+};
+
+template <typename T>
+class Writer {
+ public:
+  virtual ~Writer() = default;
+  // Refuses (returns an error, sends nothing) a value that breaks a wire bound.
+  virtual Result<bool> Write(const T& value) = 0;
+  virtual int matched_readers() const = 0;
+};
+
+template <typename T>
+class Reader {
+ public:
+  virtual ~Reader() = default;
+  // Every sample received since the last Take(), oldest first. Samples that could not be
+  // converted are dropped and counted in rejected().
+  virtual std::vector<T> Take() = 0;
+  virtual int matched_writers() const = 0;
+  virtual std::uint64_t rejected() const = 0;
+};
+
+class Bus {
+ public:
+  virtual ~Bus() = default;
+  // Blocks until any reader of this bus has received a sample since the last call returned,
+  // or until timeout; true if woken by data.
+  virtual bool Wait(std::chrono::nanoseconds timeout) = 0;
+  // Human-readable description of the verified transport, e.g. "UDPv4 127.0.0.1, unicast only".
+  virtual std::string transport_description() const = 0;
+};
+
+// Creates the bus, verifying in code that the loaded profile keeps traffic on loopback (unless
+// options.allow_lan): a missing or broken profile is an error, never a silent fallback.
+Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& options);
+
+// One writer/reader per topic; explicitly instantiated by the backend for every topic of
+// topics.hpp. The bus must outlive them.
+template <typename T>
+std::unique_ptr<Writer<T>> MakeWriter(Bus& bus, const Topic<T>& topic);
+template <typename T>
+std::unique_ptr<Reader<T>> MakeReader(Bus& bus, const Topic<T>& topic);
+
+}  // namespace vfleet::transport

@@ -1,0 +1,112 @@
+#include "common/transport/fastdds/convert_vehicle.hpp"
+
+#include "common/transport/fastdds/field_count.hpp"
+#include "common/transport/fastdds/wire_bounds.hpp"
+
+namespace vfleet::transport::fastdds {
+namespace {
+
+// The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
+// that must equal messages.hpp's.
+VFLEET_ASSERT_MEMBERS(VehicleState, 14);
+VFLEET_ASSERT_MEMBERS(ActuatorCommand, 8);
+VFLEET_ASSERT_MEMBERS(FleetState, 3);
+static_assert(msgs::kMaxFleet == wire::MAX_FLEET);
+VFLEET_ASSERT_WIRE_STRING(VehicleState, vehicle_id, msgs::kMaxIdLength);
+VFLEET_ASSERT_WIRE_STRING(ActuatorCommand, vehicle_id, msgs::kMaxIdLength);
+static_assert(static_cast<std::uint32_t>(msgs::VehicleKind::kMotorboat) == wire::VEHICLE_MOTORBOAT);
+static_assert(msgs::kMaxIdLength == wire::MAX_ID);
+
+void PutState(const msgs::VehicleState& in, wire::VehicleState& out, const FieldPath& path, Errors& errors) {
+  PutString(in.vehicle_id, out.vehicle_id(), path.Field("vehicle_id"), errors);
+  out.stamp_ns(in.stamp_ns);
+  out.step(in.step);
+  out.fleet_count(in.fleet_count);
+  ConvertEnum(in.kind, msgs::VehicleKind::kMotorboat, out.kind(), path.Field("kind"), errors);
+  out.x_m(in.x_m);
+  out.y_m(in.y_m);
+  out.heading_rad(in.heading_rad);
+  out.surge_mps(in.surge_mps);
+  out.sway_mps(in.sway_mps);
+  out.yaw_rate_radps(in.yaw_rate_radps);
+  out.vx_mps(in.vx_mps);
+  out.vy_mps(in.vy_mps);
+  out.length_m(in.length_m);
+}
+
+void GetState(const wire::VehicleState& in, msgs::VehicleState& out, const FieldPath& path, Errors& errors) {
+  out.vehicle_id = GetString(in.vehicle_id());
+  out.stamp_ns = in.stamp_ns();
+  out.step = in.step();
+  out.fleet_count = in.fleet_count();
+  ConvertEnum(in.kind(), wire::VEHICLE_MOTORBOAT, out.kind, path.Field("kind"), errors);
+  out.x_m = in.x_m();
+  out.y_m = in.y_m();
+  out.heading_rad = in.heading_rad();
+  out.surge_mps = in.surge_mps();
+  out.sway_mps = in.sway_mps();
+  out.yaw_rate_radps = in.yaw_rate_radps();
+  out.vx_mps = in.vx_mps();
+  out.vy_mps = in.vy_mps();
+  out.length_m = in.length_m();
+}
+
+void PutFleet(const msgs::FleetState& in, wire::FleetState& out, const FieldPath& path, Errors& errors) {
+  out.stamp_ns(in.stamp_ns);
+  out.step(in.step);
+  ConvertSequence(in.states, msgs::kMaxFleet, "states", out.states(), path.Field("states"), errors, PutState);
+}
+
+void GetFleet(const wire::FleetState& in, msgs::FleetState& out, const FieldPath& path, Errors& errors) {
+  out.stamp_ns = in.stamp_ns();
+  out.step = in.step();
+  ConvertSequence(in.states(), msgs::kMaxFleet, "states", out.states, path.Field("states"), errors, GetState);
+}
+
+void PutCommand(const msgs::ActuatorCommand& in, wire::ActuatorCommand& out, const FieldPath& path,
+                Errors& errors) {
+  PutString(in.vehicle_id, out.vehicle_id(), path.Field("vehicle_id"), errors);
+  out.stamp_ns(in.stamp_ns);
+  out.step(in.step);
+  out.rudder_rad(in.rudder_rad);
+  out.sheet_rad(in.sheet_rad);
+  out.thrust_n(in.thrust_n);
+  out.steering_rad(in.steering_rad);
+  out.motor_on(in.motor_on);
+}
+
+void GetCommand(const wire::ActuatorCommand& in, msgs::ActuatorCommand& out, const FieldPath& /*path*/,
+                Errors& /*errors*/) {
+  out.vehicle_id = GetString(in.vehicle_id());
+  out.stamp_ns = in.stamp_ns();
+  out.step = in.step();
+  out.rudder_rad = in.rudder_rad();
+  out.sheet_rad = in.sheet_rad();
+  out.thrust_n = in.thrust_n();
+  out.steering_rad = in.steering_rad();
+  out.motor_on = in.motor_on();
+}
+
+}  // namespace
+
+Result<wire::FleetState> ToWire(const msgs::FleetState& in) {
+  return ConvertMessage<wire::FleetState>(in, "FleetState", PutFleet);
+}
+Result<msgs::FleetState> FromWire(const wire::FleetState& in) {
+  return ConvertMessage<msgs::FleetState>(in, "FleetState", GetFleet);
+}
+
+Result<wire::VehicleState> ToWire(const msgs::VehicleState& in) {
+  return ConvertMessage<wire::VehicleState>(in, "VehicleState", PutState);
+}
+Result<msgs::VehicleState> FromWire(const wire::VehicleState& in) {
+  return ConvertMessage<msgs::VehicleState>(in, "VehicleState", GetState);
+}
+Result<wire::ActuatorCommand> ToWire(const msgs::ActuatorCommand& in) {
+  return ConvertMessage<wire::ActuatorCommand>(in, "ActuatorCommand", PutCommand);
+}
+Result<msgs::ActuatorCommand> FromWire(const wire::ActuatorCommand& in) {
+  return ConvertMessage<msgs::ActuatorCommand>(in, "ActuatorCommand", GetCommand);
+}
+
+}  // namespace vfleet::transport::fastdds

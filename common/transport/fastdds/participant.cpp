@@ -1,0 +1,154 @@
+#include "common/transport/fastdds/participant.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "common/transport/fastdds/profile.hpp"
+#include "common/transport/fastdds/transport_check.hpp"
+
+namespace vfleet::transport::fastdds {
+namespace {
+
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+// RTPS ports are 7400 + 250 * domain + offsets and must stay below 65536.
+constexpr int kMaxDomainId = 232;
+
+// Destructors cannot return errors: they say what failed on stderr.
+void Report(const char* what, const ReturnCode& code) noexcept {
+  std::fprintf(stderr, "vfleet transport: %s failed: Fast DDS return code %u\n", what, code());
+}
+
+}  // namespace
+
+std::string ReturnCodeName(const ReturnCode& code) {
+  static constexpr const char* kNames[] = {"RETCODE_OK",
+                                           "RETCODE_ERROR",
+                                           "RETCODE_UNSUPPORTED",
+                                           "RETCODE_BAD_PARAMETER",
+                                           "RETCODE_PRECONDITION_NOT_MET",
+                                           "RETCODE_OUT_OF_RESOURCES",
+                                           "RETCODE_NOT_ENABLED",
+                                           "RETCODE_IMMUTABLE_POLICY",
+                                           "RETCODE_INCONSISTENT_POLICY",
+                                           "RETCODE_ALREADY_DELETED",
+                                           "RETCODE_TIMEOUT",
+                                           "RETCODE_NO_DATA",
+                                           "RETCODE_ILLEGAL_OPERATION",
+                                           "RETCODE_NOT_ALLOWED_BY_SECURITY"};
+  const auto value = code();
+  return value < std::size(kNames) ? kNames[value] : "return code " + std::to_string(value);
+}
+
+Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& options) {
+  if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
+    return Error{"BusOptions.domain_id",
+                 std::to_string(options.domain_id) + " is outside 0.." + std::to_string(kMaxDomainId)};
+  }
+  auto loaded = LoadProfile(ResolveProfilePath(options));
+  if (!loaded) return loaded.errors();
+  auto description = VerifyTransport(*loaded, options.allow_lan);
+  if (!description) return description.errors();
+
+  std::shared_ptr<Participant> self(new Participant());
+  self->transport_description_ = std::move(description).value();
+  dds::DomainParticipantQos qos = loaded->qos;
+  qos.name(options.participant_name);
+  self->factory_ = dds::DomainParticipantFactory::get_shared_instance();
+  self->participant_ = self->factory_->create_participant(static_cast<dds::DomainId_t>(options.domain_id),
+                                                          qos, nullptr, dds::StatusMask::none());
+  if (self->participant_ == nullptr) {
+    return Error{loaded->path, "Fast DDS could not create a participant from profile '" +
+                                   loaded->profile_name + "' on domain " + std::to_string(options.domain_id) +
+                                   " (its log above says why)"};
+  }
+  // Fresh QoS objects, not PUBLISHER_QOS_DEFAULT: an XML default profile (a partition, say)
+  // must not change what the bus matches.
+  self->publisher_ =
+      self->participant_->create_publisher(dds::PublisherQos(), nullptr, dds::StatusMask::none());
+  self->subscriber_ =
+      self->participant_->create_subscriber(dds::SubscriberQos(), nullptr, dds::StatusMask::none());
+  if (self->publisher_ == nullptr || self->subscriber_ == nullptr) {
+    return Error{loaded->path, "Fast DDS could not create the publisher or subscriber"};
+  }
+  return self;
+}
+
+Participant::~Participant() {
+  if (participant_ == nullptr) return;
+  // Endpoints delete themselves before releasing this object; what is left are the topics,
+  // the publisher and the subscriber.
+  if (const auto rc = participant_->delete_contained_entities(); rc != ReturnCode::RETCODE_OK) {
+    Report("deleting the participant's entities", rc);
+  }
+  if (const auto rc = factory_->delete_participant(participant_); rc != ReturnCode::RETCODE_OK) {
+    Report("deleting the participant", rc);
+  }
+}
+
+dds::Topic* Participant::TopicFor(std::string_view name, const std::string& type_name,
+                                  const std::function<dds::TypeSupport()>& make_type) {
+  const std::string topic_name(name);
+  std::lock_guard<std::mutex> lock(topics_mutex_);
+  if (auto it = topics_.find(topic_name); it != topics_.end()) {
+    if (it->second->get_type_name() != type_name) {
+      throw std::invalid_argument("vfleet transport: topic '" + topic_name + "' carries " +
+                                  it->second->get_type_name() + ", not " + type_name);
+    }
+    return it->second;
+  }
+  if (participant_->find_type(type_name).empty()) {
+    dds::TypeSupport type = make_type();
+    if (const auto rc = type.register_type(participant_); rc != ReturnCode::RETCODE_OK) {
+      throw std::runtime_error("vfleet transport: registering type " + type_name +
+                               " failed: " + ReturnCodeName(rc));
+    }
+  }
+  dds::Topic* topic =
+      participant_->create_topic(topic_name, type_name, dds::TopicQos(), nullptr, dds::StatusMask::none());
+  if (topic == nullptr) {
+    throw std::runtime_error("vfleet transport: creating topic '" + topic_name + "' of type " + type_name +
+                             " failed (Fast DDS's log says why)");
+  }
+  topics_.emplace(topic_name, topic);
+  return topic;
+}
+
+std::uint32_t Participant::TypeSize(const dds::Topic* topic) const {
+  const dds::TypeSupport type = participant_->find_type(topic->get_type_name());
+  return type.empty() ? 0 : type->m_typeSize;
+}
+
+dds::DataWriter* Participant::CreateWriter(dds::Topic* topic, const dds::DataWriterQos& qos) {
+  dds::DataWriter* writer = publisher_->create_datawriter(topic, qos, nullptr, dds::StatusMask::none());
+  if (writer == nullptr) {
+    throw std::runtime_error("vfleet transport: creating a writer on '" + topic->get_name() +
+                             "' failed (Fast DDS's log says why, e.g. inconsistent QoS)");
+  }
+  return writer;
+}
+
+dds::DataReader* Participant::CreateReader(dds::Topic* topic, const dds::DataReaderQos& qos,
+                                           dds::DataReaderListener* listener) {
+  dds::DataReader* reader =
+      subscriber_->create_datareader(topic, qos, listener, dds::StatusMask::data_available());
+  if (reader == nullptr) {
+    throw std::runtime_error("vfleet transport: creating a reader on '" + topic->get_name() +
+                             "' failed (Fast DDS's log says why, e.g. inconsistent QoS)");
+  }
+  return reader;
+}
+
+void Participant::Delete(dds::DataWriter* writer) noexcept {
+  if (const auto rc = publisher_->delete_datawriter(writer); rc != ReturnCode::RETCODE_OK) {
+    Report("deleting a writer", rc);
+  }
+}
+
+void Participant::Delete(dds::DataReader* reader) noexcept {
+  if (const auto rc = subscriber_->delete_datareader(reader); rc != ReturnCode::RETCODE_OK) {
+    Report("deleting a reader", rc);
+  }
+}
+
+}  // namespace vfleet::transport::fastdds

@@ -1,0 +1,56 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  OPT-IN LAN profile: lets vfleet processes on several hosts talk. Never used by default. A bus
+  accepts it only when asked explicitly (BusOptions::allow_lan, i.e. a service's LAN option);
+  otherwise it refuses to start, listing what is not loopback-only.
+
+  Before using it, edit the three marked places for your network:
+    1. interfaceWhiteList: this host's LAN address (keep 127.0.0.1 so that local processes still
+       meet over loopback).
+    2. initialPeersList: one locator per host of the fleet (its LAN address, no port: Fast DDS
+       tries the ports of participant ids 0..maxInitialPeersRange-1 on each).
+    3. metatrafficUnicastLocatorList / defaultUnicastLocatorList: this host's LAN address.
+  Discovery stays unicast (no multicast locators), so it also works on networks that drop
+  multicast, and only the listed hosts are contacted.
+
+  Then start every process with  VFLEET_DDS_PROFILE=/abs/path/deploy/dds/fastdds-lan.xml  and its
+  LAN option. Run a capture (tcpdump -ni <iface> udp) once to see that only the listed hosts are
+  contacted.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>vfleet_udp_lan</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+          <address>192.168.1.10</address>   <!-- 1. this host's LAN address -->
+        </interfaceWhiteList>
+        <maxInitialPeersRange>128</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="vfleet_lan">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>vfleet_udp_lan</transport_id>
+        </userTransports>
+        <builtin>
+          <metatrafficUnicastLocatorList>   <!-- 3. this host's LAN address -->
+            <locator><udpv4><address>192.168.1.10</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>                <!-- 2. every host of the fleet -->
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+            <locator><udpv4><address>192.168.1.10</address></udpv4></locator>
+            <locator><udpv4><address>192.168.1.11</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+        <defaultUnicastLocatorList>         <!-- 3. this host's LAN address -->
+          <locator><udpv4><address>192.168.1.10</address></udpv4></locator>
+        </defaultUnicastLocatorList>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

@@ -1,0 +1,44 @@
+# Paper Fig. 6, WRSC 2013 "mobile obstacle of known position avoidance": the motorboat stays in
+# the 200 m square DEFG ([-100, 100] x [-100, 100]); when the zodiac (a contact whose position
+# is broadcast) enters the square, it leaves the square on a line chosen so as not to cross the
+# zodiac's path, and stops its motor 100 m beyond the borders.
+name: paper-wrsc2013-obstacle
+phases:
+  # The paper's first field: the four borders as repulsive lines (magnitude 100/d; together
+  # they push the boat to the middle of the square) and the zodiac as a repulsive point.
+  - name: hold
+    field:
+      add:
+        - shift: {y: 100, of: {scale: {k: 100, of: repel_line}}}
+        - shift: {y: -100, of: {scale: {k: 100, of: repel_line}}}
+        - shift: {x: 100, of: {rotate: {deg: 90, of: {scale: {k: 100, of: repel_line}}}}}
+        - shift: {x: -100, of: {rotate: {deg: 90, of: {scale: {k: 100, of: repel_line}}}}}
+        - repel_contacts: {k: 100, range_m: 100}
+    transitions:
+      - when: {contact_in_polygon: {contact: zodiac, polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]]}}
+        goto: leave
+  # The paper's second field: line following with the zodiac as a repulsive point. The line is
+  # fixed when the phase starts: it runs through the zodiac and the boat, directed away from
+  # the zodiac (bearing to the zodiac + 180 deg). That line meets the zodiac's straight path
+  # only at the zodiac itself, so the boat never crosses the path ahead of it. The zodiac's
+  # path (its position and course at the switch) is also a repulsive line, magnitude 300/d:
+  # when the zodiac comes straight at the boat, running away along the line would mean
+  # running ahead of it, and this pushes the boat off to the side instead.
+  - name: leave
+    bind:
+      zx: {x_of: zodiac}
+      zy: {y_of: zodiac}
+      away: {bearing_to: zodiac, offset_deg: 180}
+      zcourse: {course_of: zodiac}
+    field:
+      add:
+        - shift: {x: $zx, y: $zy, of: {rotate: {deg: $away, of: {add: [attract_line, go_x]}}}}
+        - shift: {x: $zx, y: $zy, of: {rotate: {deg: $zcourse, of: {scale: {k: 1000, of: repel_line}}}}}
+        - repel_contacts: {k: 300, range_m: 100}
+    transitions:
+      - when: {outside_polygon_by: {polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]], distance_m: 100}}
+        goto: stopped
+  # 100 m beyond the borders: motor off, so that the boat is easy to pick up.
+  - name: stopped
+    stop_motor: true
+    field: go_x

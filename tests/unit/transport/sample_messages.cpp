@@ -1,0 +1,255 @@
+#include "tests/unit/transport/sample_messages.hpp"
+
+#include <tuple>
+
+namespace vfleet::transport::test {
+namespace {
+
+auto Tie(const msgs::Contact& c) {
+  return std::tie(c.contact_id, c.source, c.name, c.x_m, c.y_m, c.course_rad, c.speed_mps, c.radius_m,
+                  c.seen_ns, c.stale);
+}
+auto Tie(const msgs::FieldNode& n) { return std::tie(n.kind, n.a, n.b, n.children); }
+auto Tie(const msgs::Point2& p) { return std::tie(p.x, p.y); }
+auto Tie(const msgs::Transition& t) {
+  return std::tie(t.condition, t.x, t.y, t.radius_m, t.distance_m, t.seconds, t.contact_id, t.command,
+                  t.target_phase, t.stop_motor);
+}
+auto Tie(const msgs::Binding& b) {
+  return std::tie(b.name, b.kind, b.contact_id, b.offset_deg, b.node, b.param);
+}
+
+bool Same(const msgs::Contact& a, const msgs::Contact& b);
+bool Same(const msgs::FieldNode& a, const msgs::FieldNode& b);
+bool Same(const msgs::Point2& a, const msgs::Point2& b);
+bool Same(const msgs::Transition& a, const msgs::Transition& b);
+bool Same(const msgs::Binding& a, const msgs::Binding& b);
+bool Same(const msgs::Phase& a, const msgs::Phase& b);
+
+template <typename T>
+bool SameElements(const std::vector<T>& a, const std::vector<T>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!Same(a[i], b[i])) return false;
+  }
+  return true;
+}
+
+bool Same(const msgs::Contact& a, const msgs::Contact& b) { return Tie(a) == Tie(b); }
+bool Same(const msgs::FieldNode& a, const msgs::FieldNode& b) { return Tie(a) == Tie(b); }
+bool Same(const msgs::Point2& a, const msgs::Point2& b) { return Tie(a) == Tie(b); }
+bool Same(const msgs::Transition& a, const msgs::Transition& b) {
+  return Tie(a) == Tie(b) && SameElements(a.polygon, b.polygon);
+}
+bool Same(const msgs::Binding& a, const msgs::Binding& b) { return Tie(a) == Tie(b); }
+bool Same(const msgs::Phase& a, const msgs::Phase& b) {
+  return a.name == b.name && a.stop_motor == b.stop_motor && SameElements(a.field.nodes, b.field.nodes) &&
+         SameElements(a.transitions, b.transitions) && SameElements(a.bindings, b.bindings);
+}
+
+}  // namespace
+
+msgs::VehicleState SampleVehicleState() {
+  msgs::VehicleState s;
+  s.vehicle_id = "boat-07";
+  s.stamp_ns = 123'456'789'012ULL;
+  s.step = 4242;
+  s.fleet_count = 31;
+  s.kind = msgs::VehicleKind::kSailboat;
+  s.x_m = -12.5;
+  s.y_m = 1e6 + 0.125;
+  s.heading_rad = 2.9;
+  s.surge_mps = 1.75;
+  s.sway_mps = -0.03;
+  s.yaw_rate_radps = 0.01;
+  s.vx_mps = -1.5;
+  s.vy_mps = 0.5;
+  s.length_m = 4.2;
+  return s;
+}
+
+msgs::ActuatorCommand SampleActuatorCommand() {
+  msgs::ActuatorCommand c;
+  c.vehicle_id = "boat-07";
+  c.stamp_ns = 123'456'789'013ULL;
+  c.step = 4242;
+  c.rudder_rad = -0.3;
+  c.sheet_rad = 0.7;
+  c.thrust_n = 120.5;
+  c.steering_rad = 0.2;
+  c.motor_on = false;
+  return c;
+}
+
+msgs::Wind SampleWind() { return msgs::Wind{99, -2.5, 7.25}; }
+
+msgs::SimClock SampleSimClock() {
+  msgs::SimClock c;
+  c.stamp_ns = 5'000'000'000ULL;
+  c.step = 50;
+  c.period_ns = 50'000'000;
+  c.mode = msgs::ClockMode::kScaled;
+  c.finished = true;
+  return c;
+}
+
+msgs::ContactList SampleContactList() {
+  msgs::ContactList l;
+  l.source_id = "ais-1";
+  l.stamp_ns = 77;
+  l.step = 8;
+  for (int i = 0; i < 5; ++i) {
+    msgs::Contact c;
+    c.contact_id = i == 0 ? "227006760" : "buoy-" + std::to_string(i);
+    c.source = i == 0 ? msgs::ContactSource::kAis
+                      : (i == 1 ? msgs::ContactSource::kFleet : msgs::ContactSource::kScripted);
+    c.name = i == 0 ? "MARIE GALANTE" : "";
+    c.x_m = 10.0 * i;
+    c.y_m = -3.0 * i;
+    c.course_rad = 0.1 * i;
+    c.speed_mps = 2.0 + i;
+    c.radius_m = 1.5;
+    c.seen_ns = 1000 + i;
+    c.stale = i % 2 == 1;
+    l.contacts.push_back(c);
+  }
+  return l;
+}
+
+msgs::Mission SampleMission() {
+  msgs::Mission m;
+  m.vehicle_id = "boat-07";
+  m.revision = 3;
+  m.name = "survey north";
+  for (int p = 0; p < 4; ++p) {
+    msgs::Phase phase;
+    phase.name = "phase-" + std::to_string(p);
+    phase.stop_motor = p == 3;
+    // Node i has children i+1 and i+2 where they exist: a valid-looking flat table.
+    const int nodes = 600;
+    for (int i = 0; i < nodes; ++i) {
+      msgs::FieldNode n;
+      n.kind = static_cast<std::uint8_t>(i % 14);
+      n.a = 0.5 * i;
+      n.b = -1.0 / (i + 1);
+      for (int c = i + 1; c <= i + 2 && c < nodes; ++c) n.children.push_back(static_cast<std::uint16_t>(c));
+      phase.field.nodes.push_back(n);
+    }
+    msgs::Transition t;
+    t.condition = msgs::ConditionKind::kContactInPolygon;
+    t.x = 1;
+    t.y = 2;
+    t.radius_m = 3;
+    t.distance_m = 4;
+    t.seconds = 5;
+    t.polygon = {{0, 0}, {100, 0}, {100, 50}, {0, 50}};
+    t.contact_id = "227006760";
+    t.command = "resume";
+    t.target_phase = "phase-" + std::to_string((p + 1) % 4);
+    t.stop_motor = true;
+    phase.transitions.push_back(t);
+    msgs::Transition timeout;
+    timeout.condition = msgs::ConditionKind::kTimeInPhase;
+    timeout.seconds = 600;
+    phase.transitions.push_back(timeout);
+    phase.bindings.push_back({"ship_course", msgs::BindingKind::kContactCourseDeg, "227006760", 90, 3, 0});
+    phase.bindings.push_back({"ship_bearing", msgs::BindingKind::kBearingToContactDeg, "buoy-2", -15, 7, 1});
+    phase.bindings.push_back({"buoy_x", msgs::BindingKind::kContactX, "buoy-2", 2.5, 599, 0});
+    phase.bindings.push_back({"buoy_y", msgs::BindingKind::kContactY, "buoy-2", -2.5, 599, 1});
+    m.phases.push_back(phase);
+  }
+  return m;
+}
+
+msgs::BoatStatus SampleBoatStatus() {
+  msgs::BoatStatus s;
+  s.vehicle_id = "boat-07";
+  s.stamp_ns = 31;
+  s.mission_revision = 3;
+  s.mission_name = "survey north";
+  s.phase = "phase-1";
+  s.mode = msgs::BoatMode::kHome;
+  s.desired_heading_rad = -1.25;
+  s.field_x = 0.5;
+  s.field_y = -0.25;
+  s.nearest_contact = "227006760";
+  s.nearest_contact_m = 42.5;
+  s.rejected_revision = 2;
+  s.rejection = std::string(200, 'r') + ": add[1].rotate.of: unknown field 'repel_pont'";
+  return s;
+}
+
+msgs::FleetCommand SampleFleetCommand() {
+  msgs::FleetCommand c;
+  c.target = "*";
+  c.sequence = 17;
+  c.kind = msgs::FleetCommandKind::kOperator;
+  c.argument = "resume";
+  return c;
+}
+
+msgs::Event SampleEvent() {
+  msgs::Event e;
+  e.stamp_ns = 64;
+  e.kind = msgs::EventKind::kCollision;
+  e.source = "physics";
+  e.subject = "boat-07";
+  e.other = "227006760";
+  e.detail = "hulls overlap by 0.4 m";
+  e.x_m = 3.5;
+  e.y_m = -7.25;
+  return e;
+}
+
+bool Same(const msgs::VehicleState& a, const msgs::VehicleState& b) {
+  return std::tie(a.vehicle_id, a.stamp_ns, a.step, a.fleet_count, a.kind, a.x_m, a.y_m, a.heading_rad,
+                  a.surge_mps, a.sway_mps, a.yaw_rate_radps, a.vx_mps, a.vy_mps, a.length_m) ==
+         std::tie(b.vehicle_id, b.stamp_ns, b.step, b.fleet_count, b.kind, b.x_m, b.y_m, b.heading_rad,
+                  b.surge_mps, b.sway_mps, b.yaw_rate_radps, b.vx_mps, b.vy_mps, b.length_m);
+}
+
+bool Same(const msgs::ActuatorCommand& a, const msgs::ActuatorCommand& b) {
+  return std::tie(a.vehicle_id, a.stamp_ns, a.step, a.rudder_rad, a.sheet_rad, a.thrust_n, a.steering_rad,
+                  a.motor_on) == std::tie(b.vehicle_id, b.stamp_ns, b.step, b.rudder_rad, b.sheet_rad,
+                                          b.thrust_n, b.steering_rad, b.motor_on);
+}
+
+bool Same(const msgs::Wind& a, const msgs::Wind& b) {
+  return std::tie(a.stamp_ns, a.from_rad, a.speed_mps) == std::tie(b.stamp_ns, b.from_rad, b.speed_mps);
+}
+
+bool Same(const msgs::SimClock& a, const msgs::SimClock& b) {
+  return std::tie(a.stamp_ns, a.step, a.period_ns, a.mode, a.finished) ==
+         std::tie(b.stamp_ns, b.step, b.period_ns, b.mode, b.finished);
+}
+
+bool Same(const msgs::ContactList& a, const msgs::ContactList& b) {
+  return std::tie(a.source_id, a.stamp_ns, a.step) == std::tie(b.source_id, b.stamp_ns, b.step) &&
+         SameElements(a.contacts, b.contacts);
+}
+
+bool Same(const msgs::Mission& a, const msgs::Mission& b) {
+  return std::tie(a.vehicle_id, a.revision, a.name) == std::tie(b.vehicle_id, b.revision, b.name) &&
+         SameElements(a.phases, b.phases);
+}
+
+bool Same(const msgs::BoatStatus& a, const msgs::BoatStatus& b) {
+  return std::tie(a.vehicle_id, a.stamp_ns, a.mission_revision, a.mission_name, a.phase, a.mode,
+                  a.desired_heading_rad, a.field_x, a.field_y, a.nearest_contact, a.nearest_contact_m,
+                  a.rejected_revision, a.rejection) ==
+         std::tie(b.vehicle_id, b.stamp_ns, b.mission_revision, b.mission_name, b.phase, b.mode,
+                  b.desired_heading_rad, b.field_x, b.field_y, b.nearest_contact, b.nearest_contact_m,
+                  b.rejected_revision, b.rejection);
+}
+
+bool Same(const msgs::FleetCommand& a, const msgs::FleetCommand& b) {
+  return std::tie(a.target, a.sequence, a.kind, a.argument) ==
+         std::tie(b.target, b.sequence, b.kind, b.argument);
+}
+
+bool Same(const msgs::Event& a, const msgs::Event& b) {
+  return std::tie(a.stamp_ns, a.kind, a.source, a.subject, a.other, a.detail, a.x_m, a.y_m) ==
+         std::tie(b.stamp_ns, b.kind, b.source, b.subject, b.other, b.detail, b.x_m, b.y_m);
+}
+
+}  // namespace vfleet::transport::test
