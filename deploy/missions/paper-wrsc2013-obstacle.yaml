@@ -34,7 +34,7 @@ phases:
       add:
         - shift: {x: $zx, y: $zy, of: {rotate: {deg: $away, of: {add: [attract_line, go_x]}}}}
         - shift: {x: $zx, y: $zy, of: {rotate: {deg: $zcourse, of: {scale: {k: 1000, of: repel_line}}}}}
-        - repel_contacts: {k: 300, range_m: 100}
+        - repel_contacts: {k: 200, range_m: 200}
     transitions:
       - when: {outside_polygon_by: {polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]], distance_m: 100}}
         goto: stopped

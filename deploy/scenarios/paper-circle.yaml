@@ -9,7 +9,9 @@ boats:
   - {id: m2, kind: motorboat, start: {x: 170, y: 60, heading_deg: 180}, mission: ../missions/paper-circle-m2.yaml}
 checks:
   - no_collision: {}
-  - min_separation: {min_m: 5}
-  - radial_error: {boat: m1, centre: [0, 0], radius_m: 50, max_m: 3, from_s: 20, to_s: 230, name: "m1 on the circle before the encounter (|r - 50| <= 3 m, 20-230 s)"}
-  - radial_error: {boat: m1, centre: [0, 0], radius_m: 50, max_m: 3, from_s: 330, to_s: 450, name: "m1 back on the circle after the encounter (|r - 50| <= 3 m from 330 s)"}
+  - min_separation: {min_m: 10}
+  # Before the encounter (after the first 20 s of speeding up): on the circle.
+  - radial_error: {boat: m1, centre: [0, 0], radius_m: 50, max_m: 2, from_s: 20, to_s: 240, name: "m1 within 2 m of the circle before the encounter (20-240 s)"}
+  # The encounter: m2 closest to m1 at about 277 s. From 340 s (about 60 s later) m1 is back.
+  - radial_error: {boat: m1, centre: [0, 0], radius_m: 50, max_m: 2, from_s: 340, to_s: 450, name: "m1 back within 2 m of the circle from 340 s (about 60 s after the encounter)"}
 plot: {extent: [-140, 190, -110, 130]}

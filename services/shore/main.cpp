@@ -103,10 +103,18 @@ int main(int argc, char** argv) {
                                     : verb == "home" ? FleetCommandKind::kReturnHome
                                     : verb == "abort" ? FleetCommandKind::kAbort
                                                       : FleetCommandKind::kOperator;
-      // Wait for the boats' readers, so the (volatile) command is not sent into the void.
-      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-      while (shore.connected_writers() == 0 && std::chrono::steady_clock::now() < until) shore.Spin(std::chrono::milliseconds(50), nullptr);
-      shore.Spin(std::chrono::milliseconds(500), nullptr);
+      // Wait until every boat that reports (statuses are transient local, so all of them show up
+      // at once after discovery) also reads the commands: a volatile command sent earlier would
+      // not reach it.
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      auto covered = [&] {
+        return !shore.fleet().empty() && shore.command_readers() >= shore.fleet().size() &&
+               (target == "*" || shore.fleet().count(target));
+      };
+      while (!covered() && std::chrono::steady_clock::now() < until) shore.Spin(std::chrono::milliseconds(50), nullptr);
+      if (!covered()) std::cerr << "vfleet-shore: not every boat was reached within 10 s; sending anyway\n";
+      // The reader matched may not yet know this writer (discovery is two-sided): a short settle.
+      shore.Spin(std::chrono::milliseconds(300), nullptr);
       shore.Command(target, kind, argument);
       shore.Spin(std::chrono::milliseconds(500), nullptr);  // lets reliable delivery complete before exit
       std::cout << "sent '" << verb << (argument.empty() ? "" : " " + argument) << "' to " << target << "\n";

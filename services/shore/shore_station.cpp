@@ -135,6 +135,7 @@ void ShoreStation::Command(const std::string& target, msgs::FleetCommandKind kin
 }
 
 std::size_t ShoreStation::connected_writers() const { return static_cast<std::size_t>(status_in_->matched_writers()); }
+std::size_t ShoreStation::command_readers() const { return static_cast<std::size_t>(commands_out_->matched_readers()); }
 
 void ShoreStation::PrintTable(std::ostream& out) const {
   char line[256];

@@ -40,6 +40,9 @@ class ShoreStation {
   void PrintTable(std::ostream& out) const;
   const std::map<std::string, Seen>& fleet() const noexcept { return fleet_; }
   std::size_t connected_writers() const;
+  // Readers of the (volatile) fleet commands: a command sent before a boat's reader has matched
+  // is lost to it, so senders wait for these to cover the fleet.
+  std::size_t command_readers() const;
 
  private:
   transport::Bus& bus_;

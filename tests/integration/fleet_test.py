@@ -109,6 +109,11 @@ def test_push_and_reject():
         check(r.returncode == 0 and "acknowledged mission 'm1-west' revision 3" in r.stdout,
               "the mid-run push is acknowledged as revision 3")
         wait_for(lambda: (status_row("m1")[1] or [None] * 5)[2] == "westward", 30, "m1 enters the new mission's phase")
+        # Fleet commands: stop and resume one boat, send another home.
+        for verb, boat, mode in (("stop", "m2", "stopped"), ("resume", "m2", "auto"), ("home", "m1", "home")):
+            r = shore("command", verb, "--id", boat)
+            check(r.returncode == 0, f"'vfleet-shore command {verb} --id {boat}' exits 0 ({r.stdout.strip()})")
+            wait_for(lambda: (status_row(boat)[1] or [None] * 2)[1] == mode, 30, f"{boat} reports mode '{mode}'")
     finally:
         run.send_signal(signal.SIGINT)
         try:
@@ -120,9 +125,12 @@ def test_push_and_reject():
     check(any(e["kind"] == "mission_rejected" and e["subject"] == "m1" for e in events), "a mission_rejected event")
     check(any(e["kind"] == "phase_change" and e["subject"] == "m1" and e["other"] == "westward" for e in events),
           "a phase_change event into the pushed mission")
+    # 20 to 30 s after entering the pushed mission, m1 heads west (before it was sent home).
+    entered = [e["t_s"] for e in events if e["kind"] == "phase_change" and e["subject"] == "m1" and e["other"] == "westward"]
     rows = [l.split(",") for l in list(open(os.path.join(out, "states.csv")))[1:] if l.split(",")[1] == "m1"]
-    headings = [float(r[4]) for r in rows[-20:]]
-    check(all(abs(abs(h) - 180) < 45 for h in headings), f"m1 ends heading west: {headings[-1]:.0f} deg")
+    headings = [float(r[4]) for r in rows if entered and entered[0] + 20 <= float(r[0]) <= entered[0] + 30]
+    check(bool(headings) and all(abs(abs(h) - 180) < 45 for h in headings),
+          f"m1 heads west after the push: {headings[-1] if headings else float('nan'):.0f} deg")
 
 
 def test_late_boat():
