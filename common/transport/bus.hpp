@@ -19,8 +19,8 @@ namespace vfleet::transport {
 struct BusOptions {
   int domain_id = 0;                  // tests pick their own so that parallel runs don't meet
   std::string participant_name = "vfleet";
-  // The middleware profile (Fast DDS XML); empty: $VFLEET_DDS_PROFILE, else
-  // <install>/deploy/dds/fastdds-loopback.xml next to the executables' tree.
+  // The middleware profile (Fast DDS XML); empty: $VFLEET_DDS_PROFILE, else the source tree's
+  // deploy/dds/fastdds-loopback.xml (compiled in).
   std::string profile_path;
   // Only an explicit LAN profile may use non-loopback interfaces; otherwise the bus refuses to
   // start unless its transport is provably loopback-only.
@@ -34,6 +34,9 @@ class Writer {
   // Refuses (returns an error, sends nothing) a value that breaks a wire bound.
   virtual Result<bool> Write(const T& value) = 0;
   virtual int matched_readers() const = 0;
+  // Blocks until every matched reliable reader has acknowledged what was written, or timeout;
+  // true if all did. Call before deleting a writer whose last samples must arrive.
+  virtual bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) = 0;
 };
 
 template <typename T>
@@ -41,7 +44,8 @@ class Reader {
  public:
   virtual ~Reader() = default;
   // Every sample received since the last Take(), oldest first. Samples that could not be
-  // converted are dropped and counted in rejected().
+  // deserialized or converted, or that overflowed an unread buffer of 4096, are dropped and
+  // counted in rejected().
   virtual std::vector<T> Take() = 0;
   virtual int matched_writers() const = 0;
   virtual std::uint64_t rejected() const = 0;
@@ -62,7 +66,9 @@ class Bus {
 Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& options);
 
 // One writer/reader per topic; explicitly instantiated by the backend for every topic of
-// topics.hpp. The bus must outlive them.
+// topics.hpp. The bus must outlive them. They throw (std::runtime_error) if the middleware
+// refuses the endpoint, and std::invalid_argument for a bus of another backend or a topic name
+// already used with another message type: both are programming or set-up errors.
 template <typename T>
 std::unique_ptr<Writer<T>> MakeWriter(Bus& bus, const Topic<T>& topic);
 template <typename T>

@@ -315,6 +315,12 @@ void PhysicsNode::Finish() {
   clock.finished = true;
   (void)clock_out_->Write(clock);
   (void)run_out_->Write(clock);
+  // The end of the run must reach everyone before this process (and its writers) go away.
+  if (!run_out_->WaitForAcknowledgments(std::chrono::seconds(5)) ||
+      !state_out_->WaitForAcknowledgments(std::chrono::seconds(5)) ||
+      !fleet_out_->WaitForAcknowledgments(std::chrono::seconds(5))) {
+    service::Log(who_, "not every reader acknowledged the end of the run within 5 s");
+  }
   service::Log(who_, "finished at t=" + Seconds(static_cast<double>(clock.stamp_ns) * 1e-9) + " s, " +
                          std::to_string(stats_.collisions) + " collisions, " + std::to_string(stats_.late_steps) +
                          " late steps");

@@ -3,7 +3,7 @@
 over Fast DDS on loopback, each test on a DDS domain of its own.
 
 Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST
-Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only
+Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
 """
 import json
@@ -19,7 +19,7 @@ SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
 MISSIONS = os.path.join(SRC, "tests/integration/missions")
 # A domain per test (and per build folder), so parallel ctest runs never meet.
 DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143,
-          "bad_profile": 145, "loopback_only": 146}[TEST]
+          "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147}[TEST]
 failures = []
 
 
@@ -177,6 +177,34 @@ def test_bad_profile():
                        text=True, timeout=30)
     check(r.returncode == 2 and "refusing to start" in r.stderr,
           f"a profile with the vendor's default (multicast, all interfaces) transport: exit 2 ({r.stderr.strip()})")
+
+
+def test_ais_feeds():
+    import socket
+    out = os.path.join(WORK, "ais")
+    shutil.rmtree(out, ignore_errors=True)
+    run = subprocess.Popen([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "ais-feeds.yaml"), "--out", out,
+                            "--domain", str(DOMAIN), "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    # A class A report (MMSI 440348000) sent as a UDP datagram, as a receiver on the LAN would, but
+    # to 127.0.0.1; repeated, since nothing says when the broadcaster has opened its port.
+    line = b"!AIVDM,1,1,,A,16SteH0P00Jt63hHaa6SagvJ087r,0*42\r\n"
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    deadline = time.monotonic() + 60
+    while run.poll() is None and time.monotonic() < deadline:
+        sock.sendto(line, ("127.0.0.1", 29110))
+        time.sleep(0.5)  # a feed's pace, not a synchronisation
+    out_text = run.communicate(timeout=60)[0]
+    print(out_text[-2000:])
+    check(run.returncode == 0, "the run completes and its checks pass")
+    rows = [l.strip().split(",") for l in list(open(os.path.join(out, "contacts.csv")))[1:]]
+    ais = {r[1] for r in rows if r[2] == "ais"}
+    check("371798000" in ais, "the logged NMEA file's vessel is broadcast as an AIS contact")
+    check("440348000" in ais, "the vessel heard on the UDP port is broadcast as an AIS contact")
+    first = next((r for r in rows if r[1] == "371798000"), None)
+    check(first is not None and abs(float(first[3])) < 50 and abs(float(first[4])) < 50,
+          f"its position is in the scenario's local frame, near the origin: {first[3:5] if first else None}")
+    log = open(os.path.join(out, "logs", "ais.log")).read()
+    check("1 messages decoded" in log, "the broadcaster reports what it decoded from the file")
 
 
 def default_interface():

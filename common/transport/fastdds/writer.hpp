@@ -39,6 +39,15 @@ class FastWriter final : public Writer<T> {
     return true;
   }
 
+  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) override {
+    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+    const auto nanos = timeout - seconds;
+    return writer_->wait_for_acknowledgments(
+               eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(seconds.count()),
+                                              static_cast<std::uint32_t>(nanos.count()))) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
   int matched_readers() const override {
     dds::PublicationMatchedStatus status;
     if (writer_->get_publication_matched_status(status) !=
