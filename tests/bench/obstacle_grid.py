@@ -1,20 +1,23 @@
 #!/usr/bin/env python3
 """Robustness of the WRSC 2013 obstacle task (paper Fig. 6, deploy/scenarios/paper-wrsc2013-obstacle.yaml)
 over a grid of zodiac entries: entry point on the square DEFG (each side, at -60, 0 and +60 m
-along it), heading relative to the side's inward normal (-45, 0, +45 deg), speed (1, 2 and
-3 m/s) and entry time (25 s, while the boat is still on its way from where it was put in the
-water, (-55, -70), to the middle; 100 s, when it holds the middle): 4 x 3 x 3 x 3 x 2 = 216
+along it), heading relative to the side's inward normal (-45, 0, +45 deg), speed (1, 2, 3 and
+5 m/s) and entry time (25 s, while the boat is still on its way from where it was put in the
+water, (-55, -70), to the middle; 100 s, when it holds the middle): 4 x 3 x 3 x 4 x 2 = 288
 lock-step runs of the unchanged mission file deploy/missions/paper-wrsc2013-obstacle.yaml, one
 after the other (2 cores), each run until 300 s after the entry.
 
 A run succeeds when every check of the paper scenario passes: no collision, m1 inside the
 square until its phase 'leave', never closer than SAFETY_M to the zodiac, out of the square,
 phase 'stopped' reached and >= 100 m beyond the borders at the end. A run whose record is
-incomplete because of the launcher (its recorder missed the end-of-run message, or heard no
-contact at all, although physics and the boat did: see docs-paper-experiments.md) is run again,
-up to twice, and counted in the report.
+incomplete or foreign because of the launcher (its recorder missed the end-of-run message, or
+heard no contact at all, although physics and the boat did, or recorded an event of some other
+process on the same DDS domain: see docs-paper-experiments.md) is run again, up to twice, and
+counted in the report.
 
-Usage: obstacle_grid.py BIN_DIR WORK_DIR [--doc FILE] [--only SUBSTRING] [--no-doc]
+Usage: obstacle_grid.py BIN_DIR WORK_DIR [--doc FILE] [--only SUBSTRING] [--no-doc] [--speeds V,V,...]
+                        [--mission FILE]
+(--only, --speeds and --mission explore beyond the grid; their reports are only printed.)
 Prints a Markdown report and writes it into FILE (default: docs-paper-experiments.md at the
 repository root) between the markers <!-- obstacle-grid:begin --> and <!-- obstacle-grid:end -->.
 Per-run folders (tracks.png, states.csv, ...) are left in WORK_DIR/runs/, the table in
@@ -40,7 +43,7 @@ SIDES = {  # name: (a point of the side at offset s, inward normal in degrees)
 }
 OFFSETS = [-60.0, 0.0, 60.0]
 HEADINGS = [-45.0, 0.0, 45.0]
-SPEEDS = [1.0, 2.0, 3.0]
+SPEEDS = [1.0, 2.0, 3.0, 5.0]
 ENTRY_TIMES = [25.0, 100.0]
 AFTER_ENTRY_S = 300.0
 SAFETY_M = 25.0
@@ -93,7 +96,7 @@ def analyse(out, c):
     zod = {r["step"]: r for r in csv.DictReader(open(os.path.join(out, "contacts.csv"))) if r["contact"] == "zodiac"}
     events = [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
     phase = {e["other"]: e for e in events if e["kind"] == "phase_change" and e["subject"] == "m1"}
-    best, best_t, best_phase = float("inf"), 0.0, "hold"
+    best, best_t, best_phase, best_offset = float("inf"), 0.0, "hold", 0.0
     t_leave = phase["leave"]["t_s"] if "leave" in phase else None
     ex, ey = c["entry"]
     ux, uy = math.cos(math.radians(c["course_deg"])), math.sin(math.radians(c["course_deg"]))
@@ -107,6 +110,7 @@ def analyse(out, c):
         if d < best:
             best, best_t = d, t
             best_phase = "hold" if t_leave is None or t < t_leave else "leave"
+            best_offset = abs((x - ex) * uy - (y - ey) * ux)  # the boat's distance from the zodiac's path
         if t_leave is not None and t >= t_leave + 5.0:
             # signed distance of the boat from the zodiac's straight path, and whether that
             # point of the path is still ahead of the zodiac
@@ -124,7 +128,8 @@ def analyse(out, c):
     if t_leave is not None and stop is None:
         late = [r for r in states if float(r["t_s"]) > c["duration"] - 60]
         stalled = bool(late) and max(float(r["speed_mps"]) for r in late) < 0.3
-    return {"min_sep": best, "min_sep_t": best_t, "min_sep_phase": best_phase, "t_leave": t_leave,
+    return {"min_sep": best, "min_sep_t": best_t, "min_sep_phase": best_phase, "min_sep_offset": best_offset,
+            "t_leave": t_leave,
             "t_stop": stop["t_s"] if stop else None, "crossed": crossed, "stalled": stalled, "end": end,
             "start_side": sides[0][0] if sides else 0.0}
 
@@ -141,9 +146,14 @@ def reason(c, summary, m):
     elif m["t_leave"] - c["t_entry"] > 1.0:
         why.append(f"late switch ({m['t_leave'] - c['t_entry']:.1f} s after the entry)")
     if "separation" in failed:
-        where = "before the switch (hold phase)" if m["min_sep_phase"] == "hold" else "after the switch"
-        why.append(f"closest {m['min_sep']:.1f} m at t={m['min_sep_t']:.0f} s, {where}" +
-                   (", the boat crossed the zodiac's path ahead of it" if m["crossed"] else ""))
+        if m["min_sep_phase"] == "hold":
+            why.append(f"closest {m['min_sep']:.1f} m at t={m['min_sep_t']:.0f} s, before the switch (hold phase)")
+        elif m["crossed"]:
+            why.append(f"closest {m['min_sep']:.1f} m at t={m['min_sep_t']:.0f} s: the boat crossed the zodiac's "
+                       "path ahead of it")
+        else:
+            why.append(f"too late a switch for a zodiac this fast: it was closest {m['min_sep_t'] - c['t_entry']:.0f} s "
+                       f"after entering, by which time the boat had got {m['min_sep_offset']:.0f} m off its path")
     if "inside" in failed:
         why.append("pushed out of the square before the zodiac entered")
     if m["stalled"]:
@@ -161,6 +171,10 @@ def record_glitch(out, summary):
         return "the recorder missed the end-of-run message that physics sent"
     if sum(1 for _ in open(os.path.join(out, "contacts.csv"))) <= 1:
         return "the recorder heard no contact list at all"
+    for line in open(os.path.join(out, "events.jsonl")):
+        e = json.loads(line)
+        if e["subject"] not in ("m1", "zodiac"):
+            return f"an event of another process on the same DDS domain ({e['kind']} {e['subject']} / {e['other']})"
     return ""
 
 
@@ -208,8 +222,8 @@ def report(rows, retries, wall_s):
     ok = sum(r["passed"] for r in rows)
     worst = min(rows, key=lambda r: r["min_sep"])
     crossed = [r["name"] for r in rows if r["crossed"]]
-    lines = [f"{n} lock-step runs of `deploy/missions/paper-wrsc2013-obstacle.yaml`: zodiac entry on each side at "
-             "-60, 0, +60 m along it, heading -45/0/+45 deg off the side's inward normal, 1/2/3 m/s, entering at "
+    lines = [f"{n} lock-step runs of `{os.path.relpath(MISSION, SRC)}`: zodiac entry on each side at "
+             "-60, 0, +60 m along it, heading -45/0/+45 deg off the side's inward normal, 1/2/3/5 m/s, entering at "
              f"t = 25 s (the boat still on its way to the middle) or t = 100 s (the boat holding the middle); "
              f"safety distance {SAFETY_M:.0f} m; {wall_s / 60:.0f} min wall in all.", "",
              f"**Success: {ok}/{n} ({100.0 * ok / n:.1f} %)**; smallest separation {worst['min_sep']:.1f} m "
@@ -241,8 +255,8 @@ def report(rows, retries, wall_s):
             lines.append(f"| {r['name']} | ({r['entry'][0]:.0f}, {r['entry'][1]:.0f}) | {r['course_deg']:.0f} deg | "
                          f"{r['speed']:.0f} m/s | {r['t_entry']:.0f} s | {r['min_sep']:.1f} | {r['reason']} |")
     if retries:
-        lines += ["", f"Runs repeated because the launcher's record was incomplete ({len(retries)}; the guidance "
-                  "is deterministic in lock-step, the repeat only completes the record):", ""]
+        lines += ["", f"Runs repeated because the launcher's record was incomplete or foreign ({len(retries)}; "
+                  "the repeat only completes the record):", ""]
         lines += [f"- {name}: {why}" for name, why in retries]
     return "\n".join(lines) + "\n"
 
@@ -274,6 +288,13 @@ def main():
         elif a == "--only":
             only = rest.pop(0)
         elif a == "--no-doc":
+            write = False
+        elif a == "--mission":  # a variant of the mission (the report is not written into the doc)
+            global MISSION
+            MISSION = os.path.abspath(rest.pop(0))
+            write = False
+        elif a == "--speeds":  # exploring beyond the grid, e.g. --speeds 5,8 (the report is not written)
+            SPEEDS[:] = [float(v) for v in rest.pop(0).split(",")]
             write = False
         else:
             sys.exit(f"unknown argument {a}")

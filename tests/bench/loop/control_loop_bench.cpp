@@ -1,4 +1,4 @@
-// Control-loop latency: a VehicleState published "by physics" -> the ActuatorCommand for that
+// Control-loop latency: a FleetState published "by physics" -> the ActuatorCommand for that
 // step back, through a real vfleet-boat process running a mission (field evaluation, high- and
 // low-level control included). Prints p50/p90/p99/max in microseconds over N round trips after a
 // warm-up. The raw Fast DDS ping-pong baseline with the same QoS is vfleet-bench-ddsping; the
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   auto& bus = *bus_result.value();
-  auto states = vfleet::transport::MakeWriter(bus, vfleet::transport::kVehicleStateTopic);
+  auto states = vfleet::transport::MakeWriter(bus, vfleet::transport::kFleetStateTopic);
   auto missions = vfleet::transport::MakeWriter(bus, vfleet::transport::kMissionTopic);
   auto wind = vfleet::transport::MakeWriter(bus, vfleet::transport::kWindTopic);
   auto commands = vfleet::transport::MakeReader(bus, vfleet::transport::kActuatorCommandTopic);
@@ -113,8 +113,12 @@ int main(int argc, char** argv) {
     s.x_m = 0.5 * k;
     s.y_m = 3.0 * std::sin(0.01 * k);
     s.surge_mps = 1.0;
+    vfleet::msgs::FleetState fleet;  // what physics sends the boats: the whole fleet, here of one
+    fleet.stamp_ns = s.stamp_ns;
+    fleet.step = s.step;
+    fleet.states.push_back(s);
     const auto t0 = Clock::now();
-    (void)states->Write(s);
+    (void)states->Write(fleet);
     bool answered = false;
     while (!answered) {
       if (!bus.Wait(std::chrono::seconds(2))) break;
