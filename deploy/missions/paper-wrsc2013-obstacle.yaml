@@ -18,12 +18,12 @@ phases:
       - when: {contact_in_polygon: {contact: zodiac, polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]]}}
         goto: leave
   # The paper's second field: line following with the zodiac as a repulsive point. The line is
-  # fixed when the phase starts: it runs through the zodiac and the boat, directed away from
-  # the zodiac (bearing to the zodiac + 180 deg). That line meets the zodiac's straight path
-  # only at the zodiac itself, so the boat never crosses the path ahead of it. The zodiac's
-  # path (its position and course at the switch) is also a repulsive line, magnitude 300/d:
-  # when the zodiac comes straight at the boat, running away along the line would mean
-  # running ahead of it, and this pushes the boat off to the side instead.
+  # fixed when the phase starts (bind): it runs through the zodiac and the boat, directed away
+  # from the zodiac (bearing to the zodiac + 180 deg). That line meets the zodiac's straight
+  # path only at the zodiac itself, so following it never crosses the path ahead of the zodiac.
+  # It does run along the path when the zodiac comes straight at the boat; for that case the
+  # zodiac's path at the switch (its position and course) is also a repulsive line, magnitude
+  # 1000/d, which sends the boat off to whichever side of the path it is on.
   - name: leave
     bind:
       zx: {x_of: zodiac}

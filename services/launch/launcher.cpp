@@ -89,6 +89,7 @@ class Recorder {
   bool Wait(std::chrono::nanoseconds t) { return bus_.Wait(t); }
   // The boats' event and status writers it has matched (each boat has one of each).
   int matched_boats() const { return std::min(events_->matched_writers(), status_->matched_writers()); }
+  int matched_broadcasters() const { return contacts_->matched_writers(); }
 
  private:
   transport::Bus& bus_;
@@ -170,12 +171,14 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   // has matched the boats' writers, and then waits itself until its states have every reader.
   const int boats_now = static_cast<int>(s.boats.size() - later.size());
   const auto discovery_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (recorder.matched_boats() < boats_now && std::chrono::steady_clock::now() < discovery_deadline &&
-         !service::StopRequested()) {
+  const auto heard_everyone = [&] {
+    return recorder.matched_boats() >= boats_now && (!broadcaster || recorder.matched_broadcasters() >= 1);
+  };
+  while (!heard_everyone() && std::chrono::steady_clock::now() < discovery_deadline && !service::StopRequested()) {
     recorder.Wait(std::chrono::milliseconds(50));
     recorder.Take(record, nullptr);
   }
-  if (recorder.matched_boats() < boats_now) out << "vfleet-launch: not every boat was discovered within 30 s; starting anyway\n";
+  if (!heard_everyone()) out << "vfleet-launch: not every boat and broadcaster was discovered within 30 s; starting anyway\n";
   if (!start(now.back())) return 1;
   out.flush();
 

@@ -8,3 +8,12 @@ foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_
   # RUN_SERIAL: the fleet tests each start a dozen processes on a 2-core machine.
   set_tests_properties("${name}" PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 endforeach()
+
+# The paper's experiments (Fig. 5-7) as scenarios: tests/integration/paper_test.py.
+foreach(case circle obstacle sailboats)
+  set(name "integration: paper ${case}")
+  add_test(NAME "${name}"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/paper_test.py ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs ${case})
+  set_tests_properties("${name}" PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+endforeach()

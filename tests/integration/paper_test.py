@@ -33,9 +33,10 @@ def check(condition, what):
 
 
 def record_glitch(out, summary):
-    """The launcher's record is incomplete although the run itself went through (a launcher
-    problem, not the guidance's: its recorder missed physics' end-of-run message, or matched
-    the broadcaster's contact writer too late to hear any contact list)."""
+    """The launcher's record is incomplete or foreign although the run itself went through (a
+    launcher problem, not the guidance's: its recorder missed physics' end-of-run message, or
+    matched the broadcaster's contact writer too late to hear any contact list, or recorded an
+    event that some other process published on the same DDS domain)."""
     physics = open(os.path.join(out, "logs", "physics.log")).read()
     names = [c["name"] for c in summary["checks"] if not c["passed"]]
     if "run completed" in names and "finished at t=" in physics:
@@ -43,6 +44,10 @@ def record_glitch(out, summary):
     scripted = "obstacles:" in open(summary["scenario_file"]).read()
     if scripted and sum(1 for _ in open(os.path.join(out, "contacts.csv"))) <= 1:
         return "the recorder heard no contact list at all"
+    known = set(summary["boats"]) | {r["contact"] for r in csv.DictReader(open(os.path.join(out, "contacts.csv")))}
+    for e in events(out):
+        if e["subject"] not in known:
+            return f"an event of another process on the same DDS domain ({e['kind']} {e['subject']} / {e['other']})"
     return ""
 
 
@@ -57,9 +62,9 @@ def launch(scenario):
         glitch = record_glitch(out, summary)
         if not glitch or attempt == 2:
             break
-        # Lock-step runs are deterministic: the repeat only completes the record. Loud, so that
-        # the launcher problem stays visible in the test log.
-        print(f"RETRY: incomplete record of the run ({glitch}); running it once more", flush=True)
+        # Not the guidance's failure: run it once more. Loud, so that the launcher problem stays
+        # visible in the test log.
+        print(f"RETRY: incomplete or foreign record of the run ({glitch}); running it once more", flush=True)
     check(run.returncode == 0, f"vfleet-launch exits 0 (got {run.returncode})")
     check(summary["passed"], "summary.json says passed")
     for c in summary["checks"]:
