@@ -37,6 +37,8 @@ inline constexpr Topic<msgs::ContactList> kContactListTopic{"vf_contacts", {Reli
 inline constexpr Topic<msgs::Mission> kMissionTopic{"vf_mission", {Reliability::kReliable, Durability::kTransientLocal, 1}};
 inline constexpr Topic<msgs::BoatStatus> kBoatStatusTopic{"vf_boat_status", {Reliability::kReliable, Durability::kTransientLocal, 1}};
 inline constexpr Topic<msgs::FleetCommand> kFleetCommandTopic{"vf_fleet_command", {Reliability::kReliable, Durability::kVolatile, 16}};
-inline constexpr Topic<msgs::Event> kEventTopic{"vf_event", {Reliability::kReliable, Durability::kVolatile, 64}};
+// Events: transient local (last 64 per writer), so a recorder that matches a boat late (a boat
+// started late, a slow discovery) still hears its phase changes.
+inline constexpr Topic<msgs::Event> kEventTopic{"vf_event", {Reliability::kReliable, Durability::kTransientLocal, 64}};
 
 }  // namespace vfleet::transport

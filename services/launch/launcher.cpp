@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <thread>
 
 #include "common/transport/bus.hpp"
@@ -72,6 +73,8 @@ class Recorder {
       }
     }
     for (auto& e : events_->Take()) {
+      // Only this run's: a stray process on the same domain must not put events in its record.
+      if (!known_.empty() && !known_.count(e.subject)) continue;
       if (log && (e.kind == msgs::EventKind::kCollision || e.kind == msgs::EventKind::kMissionRejected)) {
         char t[32];
         std::snprintf(t, sizeof t, "t=%.1f s", static_cast<double>(e.stamp_ns) * 1e-9);
@@ -87,6 +90,7 @@ class Recorder {
     for (auto& c : clock_->Take()) r.finished = r.finished || c.finished;
   }
   bool Wait(std::chrono::nanoseconds t) { return bus_.Wait(t); }
+  void Know(const std::string& id) { known_.insert(id); }
   // The boats' event and status writers it has matched (each boat has one of each).
   int matched_boats() const { return std::min(events_->matched_writers(), status_->matched_writers()); }
   int matched_broadcasters() const { return contacts_->matched_writers(); }
@@ -98,6 +102,7 @@ class Recorder {
   std::unique_ptr<transport::Reader<msgs::Event>> events_;
   std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_;
   std::unique_ptr<transport::Reader<msgs::SimClock>> clock_;
+  std::set<std::string> known_;  // the scenario's boats and obstacles
 };
 
 }  // namespace
@@ -115,6 +120,8 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   auto bus = service::MakeBus(o.dds, "launch", "vfleet-launch");
   if (!bus) return 2;
   Recorder recorder(*bus);
+  for (const auto& b : s.boats) recorder.Know(b.id);
+  for (const auto& ob : s.obstacles) recorder.Know(ob.id);
   Record record;
   RunInfo info;
   info.domain_id = o.dds.domain_id;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <thread>
 
 #include "common/core/angles.hpp"
@@ -58,6 +59,8 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
               false,
               b.start};
     boat.command.vehicle_id = b.id;
+    // No step answered yet: a placeholder numbered 0 would pass for the answer to step 0.
+    boat.command.step = std::numeric_limits<std::uint64_t>::max();
     boat.command.motor_on = false;
     boat.command.sheet_rad = kPi / 2;
     boats_.push_back(std::move(boat));
