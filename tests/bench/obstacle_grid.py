@@ -12,13 +12,13 @@ square until its phase 'leave', never closer than SAFETY_M to the zodiac, out of
 phase 'stopped' reached and >= 100 m beyond the borders at the end. A run whose record is
 incomplete or foreign because of the launcher (its recorder missed the end-of-run message, or
 heard no contact at all, although physics and the boat did, or recorded an event of some other
-process on the same DDS domain: see docs-paper-experiments.md) is run again, up to twice, and
+process on the same DDS domain: see README.md, "Problems found on the way") is run again, up to twice, and
 counted in the report.
 
 Usage: obstacle_grid.py BIN_DIR WORK_DIR [--doc FILE] [--only SUBSTRING] [--no-doc] [--speeds V,V,...]
                         [--mission FILE]
 (--only, --speeds and --mission explore beyond the grid; their reports are only printed.)
-Prints a Markdown report and writes it into FILE (default: docs-paper-experiments.md at the
+Prints a Markdown report and writes it into FILE (default: README.md at the
 repository root) between the markers <!-- obstacle-grid:begin --> and <!-- obstacle-grid:end -->.
 Per-run folders (tracks.png, states.csv, ...) are left in WORK_DIR/runs/, the table in
 WORK_DIR/grid.csv. Exit 0 when every run succeeded, 1 otherwise.
@@ -277,7 +277,7 @@ def main():
         print(__doc__)
         sys.exit(0 if args and args[0] in ("-h", "--help") else 2)
     bin_dir, work = args[0], args[1]
-    doc = os.path.join(SRC, "docs-paper-experiments.md")
+    doc = os.path.join(SRC, "README.md")
     only = ""
     write = True
     rest = args[2:]
