@@ -36,7 +36,11 @@ if(VFLEET_DDS STREQUAL "fastdds")
   find_package(fastcdr REQUIRED)
   find_package(fastrtps REQUIRED)
 elseif(VFLEET_DDS STREQUAL "cyclonedds")
+  # idlc generates C; the generated types are compiled as C (idl/CMakeLists.txt).
+  enable_language(C)
   find_package(CycloneDDS REQUIRED)
+  # The Cyclone backend reads its XML configuration itself to verify it (cyclonedds/config.cpp).
+  find_package(tinyxml2 REQUIRED)
 else()
   message(FATAL_ERROR "VFLEET_DDS must be fastdds or cyclonedds, not '${VFLEET_DDS}'")
 endif()

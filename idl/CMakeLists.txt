@@ -25,3 +25,23 @@ if(VFLEET_DDS STREQUAL "fastdds")
   target_link_libraries(vfleet_wire_fastdds PUBLIC fastrtps fastcdr)
   set_target_properties(vfleet_wire_fastdds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
+
+if(VFLEET_DDS STREQUAL "cyclonedds")
+  # Generated into <build>/idl/cyclonedds/vfleet_wire_c/, included as "vfleet_wire_c/vfleet.h".
+  # -t: no type information (it delays Cyclone -> Fast DDS matching by 1 s, and Fast DDS 2.9 does
+  # not use it); -x final: the extensibility both vendors agree on (shared/dds-notes.md §2).
+  find_program(IDLC_EXECUTABLE idlc REQUIRED)  # Debian: cyclonedds-tools
+  set(gen_root ${CMAKE_CURRENT_BINARY_DIR}/cyclonedds)
+  set(gen ${gen_root}/vfleet_wire_c)
+  add_custom_command(
+    OUTPUT ${gen}/vfleet.c ${gen}/vfleet.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
+    COMMAND ${IDLC_EXECUTABLE} -t -x final -Wno-implicit-extensibility -o ${gen} ${VFLEET_IDL}
+    DEPENDS ${VFLEET_IDL}
+    COMMENT "idlc: generating the Cyclone DDS wire types from vfleet.idl"
+    VERBATIM)
+  add_library(vfleet_wire_cyclonedds STATIC ${gen}/vfleet.c)
+  target_include_directories(vfleet_wire_cyclonedds SYSTEM PUBLIC ${gen_root})
+  target_link_libraries(vfleet_wire_cyclonedds PUBLIC CycloneDDS::ddsc)
+  set_target_properties(vfleet_wire_cyclonedds PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()

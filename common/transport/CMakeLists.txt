@@ -10,7 +10,7 @@ if(VFLEET_DDS STREQUAL "fastdds")
       fastdds/profile.cpp
       fastdds/transport_check.cpp
       fastdds/endpoint_qos.cpp
-      fastdds/field_path.cpp
+      wire_support/field_path.cpp
       fastdds/convert_vehicle.cpp
       fastdds/convert_environment.cpp
       fastdds/convert_contacts.cpp
@@ -24,7 +24,30 @@ if(VFLEET_DDS STREQUAL "fastdds")
   # $VFLEET_DDS_PROFILE override it).
   target_compile_definitions(vfleet_transport PRIVATE
     VFLEET_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/fastdds-loopback.xml")
+elseif(VFLEET_DDS STREQUAL "cyclonedds")
+  # The conversions alone, so that their tests need no participant.
+  vfleet_library(vfleet_wire_convert_cyclonedds
+    SOURCES
+      wire_support/field_path.cpp
+      cyclonedds/convert_vehicle.cpp
+      cyclonedds/convert_environment.cpp
+      cyclonedds/convert_contacts.cpp
+      cyclonedds/convert_mission.cpp
+      cyclonedds/convert_fleet.cpp
+    DEPS vfleet_msgs vfleet_core vfleet_wire_cyclonedds)
+  vfleet_library(vfleet_transport
+    SOURCES
+      cyclonedds/bus.cpp
+      cyclonedds/participant.cpp
+      cyclonedds/config.cpp
+      cyclonedds/endpoint_qos.cpp
+    DEPS vfleet_msgs vfleet_core)
+  target_link_libraries(vfleet_transport PRIVATE vfleet_wire_convert_cyclonedds vfleet_wire_cyclonedds
+                                                 CycloneDDS::ddsc tinyxml2::tinyxml2)
+  # The default configuration: the loopback one of this source tree (BusOptions::profile_path and
+  # $VFLEET_CYCLONEDDS_CONFIG override it).
+  target_compile_definitions(vfleet_transport PRIVATE
+    VFLEET_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
 else()
-  message(FATAL_ERROR "VFLEET_DDS=${VFLEET_DDS}: the transport backend for it is not written yet "
-                      "(common/transport/ has only fastdds/)")
+  message(FATAL_ERROR "VFLEET_DDS=${VFLEET_DDS}: no transport backend of that name")
 endif()

@@ -1,7 +1,8 @@
 #pragma once
 // The typed bus: what services see of the middleware. One Bus is one DDS participant; its
 // writers and readers are typed by the plain messages of common/msgs. A backend
-// (common/transport/fastdds/, later cyclonedds/) implements it; nothing else includes DDS.
+// (common/transport/fastdds/ or cyclonedds/, chosen by VFLEET_DDS at configure time) implements
+// it; nothing else includes DDS.
 //
 // Threading: readers buffer samples from middleware threads; Take() and Wait() are called from
 // the service's own loop, so service logic is single-threaded and deterministic.
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/core/result.hpp"
@@ -19,8 +21,9 @@ namespace vfleet::transport {
 struct BusOptions {
   int domain_id = 0;                  // tests pick their own so that parallel runs don't meet
   std::string participant_name = "vfleet";
-  // The middleware profile (Fast DDS XML); empty: $VFLEET_DDS_PROFILE, else the source tree's
-  // deploy/dds/fastdds-loopback.xml (compiled in).
+  // The middleware profile: Fast DDS XML (empty: $VFLEET_DDS_PROFILE, else the source tree's
+  // deploy/dds/fastdds-loopback.xml) or Cyclone DDS XML (empty: $VFLEET_CYCLONEDDS_CONFIG, else
+  // deploy/dds/cyclonedds-loopback.xml), whichever backend the build uses.
   std::string profile_path;
   // Only an explicit LAN profile may use non-loopback interfaces; otherwise the bus refuses to
   // start unless its transport is provably loopback-only.
@@ -60,6 +63,11 @@ class Bus {
   // Human-readable description of the verified transport, e.g. "UDPv4 127.0.0.1, unicast only".
   virtual std::string transport_description() const = 0;
 };
+
+// The middleware this build runs on ("Fast DDS", "Cyclone DDS") and, for --help texts, what its
+// profile option takes and where the default comes from.
+std::string_view BackendName();
+std::string ProfileOptionHelp();
 
 // Creates the bus, verifying in code that the loaded profile keeps traffic on loopback (unless
 // options.allow_lan): a missing or broken profile is an error, never a silent fallback.

@@ -20,8 +20,7 @@ extern "C" void OnStopSignal(int) { g_stop.store(true); }
 void AddDdsOptions(CLI::App& app, DdsOptions& options) {
   app.add_option("--domain", options.domain_id, "DDS domain id (default 0; each test run picks its own)")
       ->check(CLI::Range(0, 232));
-  app.add_option("--dds-profile", options.profile,
-                 "Fast DDS XML profile (default: $VFLEET_DDS_PROFILE, else deploy/dds/fastdds-loopback.xml)");
+  app.add_option("--dds-profile", options.profile, transport::ProfileOptionHelp());
   app.add_flag("--lan", options.lan, "Allow a LAN profile (traffic beyond loopback); off by default");
 }
 

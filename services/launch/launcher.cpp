@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -111,6 +112,16 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
   if (o.bin_dir.empty()) o.bin_dir = SelfDir();
   if (!o.domain_given) o.dds.domain_id = s.domain_id.value_or(static_cast<int>(getpid() % 200) + 20);
+  for (const auto& [process, path] : o.bins) {
+    const bool known = process == "physics" || process == "ais" || process == "shore" ||
+                       std::any_of(s.boats.begin(), s.boats.end(),
+                                   [&](const scenario::BoatConfig& b) { return process == "boat-" + b.id; });
+    if (!known) {
+      out << "vfleet-launch: --bin " << process << "=" << path << ": scenario '" << s.name
+          << "' has no process of that name (physics, ais, shore, boat-ID)\n";
+      return 2;
+    }
+  }
   const std::string logs = o.out_dir + "/logs";
   if (!MakeDirs(logs)) {
     out << "vfleet-launch: cannot create " << logs << "\n";
@@ -130,27 +141,29 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     auto it = o.bins.find(process);
     return it != o.bins.end() ? it->second : o.bin_dir + "/" + program;
   };
-  std::vector<std::string> common{"--domain", std::to_string(o.dds.domain_id)};
-  if (!o.dds.profile.empty()) common.insert(common.end(), {"--dds-profile", o.dds.profile});
-  if (o.dds.lan) common.push_back("--lan");
-  auto with_common = [&](std::vector<std::string> argv) {
-    argv.insert(argv.end(), common.begin(), common.end());
+  // A process taken from another build (--bin) may run on the other DDS backend: it gets the
+  // domain but not this build's --dds-profile, and finds its own vendor's default (or its
+  // environment variable: $VFLEET_DDS_PROFILE or $VFLEET_CYCLONEDDS_CONFIG).
+  auto with_common = [&](const std::string& process, std::vector<std::string> argv) {
+    argv.insert(argv.end(), {"--domain", std::to_string(o.dds.domain_id)});
+    if (!o.dds.profile.empty() && o.bins.count(process) == 0) argv.insert(argv.end(), {"--dds-profile", o.dds.profile});
+    if (o.dds.lan) argv.push_back("--lan");
     return argv;
   };
 
   const bool broadcaster = !s.obstacles.empty() || !s.ais.files.empty() || s.ais.udp_port != 0;
   std::vector<ProcessSpec> now;
   std::vector<std::pair<double, ProcessSpec>> later;
-  if (broadcaster) now.push_back({"ais", with_common({bin("ais", "vfleet-ais"), "broadcast", s.path}), logs + "/ais.log"});
+  if (broadcaster) now.push_back({"ais", with_common("ais", {bin("ais", "vfleet-ais"), "broadcast", s.path}), logs + "/ais.log"});
   for (const auto& b : s.boats) {
     ProcessSpec p{"boat-" + b.id,
-                  with_common({bin("boat-" + b.id, "vfleet-boat"), "--id", b.id, "--kind",
+                  with_common("boat-" + b.id, {bin("boat-" + b.id, "vfleet-boat"), "--id", b.id, "--kind",
                                b.kind == msgs::VehicleKind::kSailboat ? "sailboat" : "motorboat"}),
                   logs + "/boat-" + b.id + ".log"};
     if (b.start_delay_s > 0) later.emplace_back(b.start_delay_s, p); else now.push_back(p);
   }
-  now.push_back({"shore", with_common({bin("shore", "vfleet-shore"), "run", s.path}), logs + "/shore.log"});
-  std::vector<std::string> physics_argv = with_common({bin("physics", "vfleet-physics"), s.path});
+  now.push_back({"shore", with_common("shore", {bin("shore", "vfleet-shore"), "run", s.path}), logs + "/shore.log"});
+  std::vector<std::string> physics_argv = with_common("physics", {bin("physics", "vfleet-physics"), s.path});
   if (broadcaster) physics_argv.push_back("--expect-contacts");
   if (o.duration_s) physics_argv.insert(physics_argv.end(), {"--duration", std::to_string(*o.duration_s)});
   // Readers of the states at the start: the boats due now, the broadcaster and the recorder.

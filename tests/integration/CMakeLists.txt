@@ -1,4 +1,5 @@
-# Integration tests: real processes over Fast DDS on loopback (tests/integration/fleet_test.py).
+# Integration tests: real processes over DDS (this build's backend) on loopback
+# (tests/integration/fleet_test.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_only ais_feeds)
   set(name "integration: ${case}")
@@ -8,6 +9,15 @@ foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_
   # RUN_SERIAL: the fleet tests each start a dozen processes on a 2-core machine.
   set_tests_properties("${name}" PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 endforeach()
+
+# A fleet whose processes come from both backends' builds (VFLEET_INTEROP_BUILD, tests/CMakeLists.txt).
+if(VFLEET_INTEROP_BUILD)
+  add_test(NAME "integration: mixed_vendors"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.py ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs mixed_vendors ${VFLEET_INTEROP_BUILD}/bin)
+  set_tests_properties("integration: mixed_vendors" PROPERTIES
+                       LABELS "integration;interop" SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
 
 # The paper's experiments (Fig. 5-7) as scenarios: tests/integration/paper_test.py.
 foreach(case circle obstacle sailboats)

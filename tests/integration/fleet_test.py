@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Integration tests of the fleet: real processes (physics, boats, shore, ais, launch) talking
-over Fast DDS on loopback, each test on a DDS domain of its own.
+over DDS (the build's backend) on loopback, each test on a DDS domain of its own.
 
-Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST
-Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds
+Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST [OTHER_BIN_DIR]
+Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds,
+       mixed_vendors (needs OTHER_BIN_DIR: the services of a build on the other DDS backend)
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
 """
 import json
@@ -15,11 +16,12 @@ import sys
 import time
 
 BIN, SRC, WORK, TEST = sys.argv[1:5]
+OTHER_BIN = sys.argv[5] if len(sys.argv) > 5 else None
 SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
 MISSIONS = os.path.join(SRC, "tests/integration/missions")
 # A domain per test (and per build folder), so parallel ctest runs never meet.
 DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143,
-          "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147}[TEST]
+          "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148}[TEST]
 failures = []
 
 
@@ -61,6 +63,14 @@ def wait_for(predicate, seconds, what):
             return value
     check(False, f"{what} within {seconds} s")
     return None
+
+
+def status_time(boat):
+    """The simulated time (s) of the boat's last status, from 'vfleet-shore status'."""
+    line, _ = status_row(boat)
+    if line is None or "t=" not in line:
+        return None
+    return float(line.split("t=", 1)[1].split()[0])
 
 
 def test_avoid():
@@ -109,6 +119,11 @@ def test_push_and_reject():
         check(r.returncode == 0 and "acknowledged mission 'm1-west' revision 3" in r.stdout,
               "the mid-run push is acknowledged as revision 3")
         wait_for(lambda: (status_row("m1")[1] or [None] * 5)[2] == "westward", 30, "m1 enters the new mission's phase")
+        # The heading check below looks at 20..30 s of simulated time after the switch: let that
+        # much pass before m1 is sent home (a fast run gets through the commands in less).
+        entered_at = status_time("m1")
+        wait_for(lambda: entered_at is not None and (status_time("m1") or 0) >= entered_at + 31, 120,
+                 "31 s of simulated time pass in the pushed mission")
         # Fleet commands: stop and resume one boat, send another home.
         for verb, boat, mode in (("stop", "m2", "stopped"), ("resume", "m2", "auto"), ("home", "m1", "home")):
             r = shore("command", verb, "--id", boat)
@@ -225,7 +240,9 @@ def test_loopback_only():
     os.makedirs(WORK, exist_ok=True)
     cap = subprocess.Popen([tcpdump, "-U", "-n", "-i", iface, "-w", pcap, "udp and not port 53"],
                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    time.sleep(1.0)  # tcpdump has no readiness signal; it must be listening before the run starts
+    # tcpdump says "listening on IFACE" on stderr once it captures: the run starts after that.
+    ready = cap.stderr.readline()
+    check("listening on" in ready, f"tcpdump is capturing on {iface} ({ready.strip()})")
     try:
         code, summary = launch("avoid.yaml", os.path.join(WORK, "loopback"), DOMAIN, ["--duration", "60"])
         check(summary["simulated_s"] >= 59, "the fleet ran while the external interface was watched")
@@ -237,6 +254,56 @@ def test_loopback_only():
     check(len(counted) == 0, f"no UDP packet on {iface} during the run ({len(counted)} captured)")
     for line in counted[:10]:
         print("  " + line)
+
+
+def process_vendor(log_path):
+    """Which DDS vendor a service ran on, from the transport line it logs at start."""
+    text = open(log_path).read()
+    if "Fast DDS profile" in text:
+        return "Fast DDS"
+    if "Cyclone DDS configuration" in text:
+        return "Cyclone DDS"
+    return None
+
+
+def test_mixed_vendors():
+    """One fleet on both DDS vendors: physics, shore and boat m1 from the other backend's build;
+    the launcher (its recorder), the AIS broadcaster and boats m2 and s1 from this one."""
+    if not OTHER_BIN:
+        print("SKIPPED: needs the bin folder of a build on the other DDS backend")
+        sys.exit(77)
+    out = os.path.join(WORK, "mixed")
+    borrowed = {"physics": "vfleet-physics", "shore": "vfleet-shore", "boat-m1": "vfleet-boat"}
+    extra = [arg for process, program in borrowed.items()
+             for arg in ("--bin", f"{process}={os.path.join(OTHER_BIN, program)}")]
+    code, summary = launch("avoid.yaml", out, DOMAIN, extra)
+    check(code == 0, "launch exits 0 when every check passes")
+    for c in summary["checks"]:
+        check(c["passed"], f"check '{c['name']}': {c['detail']}")
+    vendors = {p: process_vendor(os.path.join(out, "logs", p + ".log"))
+               for p in ("physics", "boat-m1", "boat-m2", "boat-s1", "ais")}
+    check(None not in vendors.values() and vendors["physics"] == vendors["boat-m1"] and
+          vendors["boat-m2"] == vendors["boat-s1"] == vendors["ais"] and vendors["physics"] != vendors["boat-m2"],
+          f"the fleet ran on both vendors: {vendors}")
+    shore_log = open(os.path.join(out, "logs", "shore.log")).read()
+    for boat in ("m1", "m2", "s1"):
+        check(f"{boat}: acknowledged mission" in shore_log, f"{boat} acknowledged the shore's mission")
+    events = [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
+    check(not any(e["kind"] == "collision" for e in events), "no collision event recorded")
+    check({e["subject"] for e in events if e["kind"] == "phase_change"} >= {"m1", "m2", "s1"},
+          "every boat changed phase (its events crossed to the recorder)")
+    vehicles = {l.split(",")[1] for l in list(open(os.path.join(out, "states.csv")))[1:]}
+    check(vehicles == {"m1", "m2", "s1"}, f"states of all three boats recorded: {sorted(vehicles)}")
+    contacts = {l.split(",")[1] for l in list(open(os.path.join(out, "contacts.csv")))[1:]}
+    check({"zodiac", "tender"} <= contacts, "both obstacles broadcast as contacts")
+    # Lock-step makes the outcome independent of the middleware: the same run on this build alone
+    # must give the same states, byte for byte.
+    single = os.path.join(WORK, "mixed-single-vendor")
+    launch("avoid.yaml", single, DOMAIN + 50)
+    mixed_states = open(os.path.join(out, "states.csv")).read()
+    single_states = open(os.path.join(single, "states.csv")).read()
+    check(len(mixed_states.splitlines()) > 3000 and mixed_states == single_states,
+          f"the mixed fleet's states.csv equals a single-vendor run's ({len(mixed_states.splitlines())} rows)")
 
 
 globals()["test_" + TEST]()

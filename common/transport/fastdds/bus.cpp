@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <typeinfo>
 
+#include "common/transport/fastdds/profile.hpp"
 #include "common/transport/fastdds/participant.hpp"
 #include "common/transport/fastdds/reader.hpp"
 #include "common/transport/fastdds/writer.hpp"
@@ -38,6 +39,12 @@ const std::shared_ptr<Participant>& ParticipantOf(Bus& bus) {
 
 }  // namespace
 }  // namespace fastdds
+
+std::string_view BackendName() { return "Fast DDS"; }
+
+std::string ProfileOptionHelp() {
+  return "Fast DDS XML configuration (default: $VFLEET_DDS_PROFILE, else " + fastdds::DefaultProfilePath() + ")";
+}
 
 Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& options) {
   auto participant = fastdds::Participant::Create(options);

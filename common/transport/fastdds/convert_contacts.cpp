@@ -1,6 +1,6 @@
 #include "common/transport/fastdds/convert_contacts.hpp"
 
-#include "common/transport/fastdds/field_count.hpp"
+#include "common/transport/wire_support/member_count.hpp"
 #include "common/transport/fastdds/wire_bounds.hpp"
 
 namespace vfleet::transport::fastdds {

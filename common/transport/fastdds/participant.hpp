@@ -25,7 +25,7 @@
 
 #include "common/core/result.hpp"
 #include "common/transport/bus.hpp"
-#include "common/transport/fastdds/data_notifier.hpp"
+#include "common/transport/data_notifier.hpp"
 
 namespace vfleet::transport::fastdds {
 

@@ -1,6 +1,6 @@
 #pragma once
-// Copying values between the plain messages and the generated wire types while enforcing the
-// IDL's bounds, each problem reported with the field's path.
+// Copying strings and sequences between the plain messages and fastddsgen's wire types while
+// enforcing the IDL's bounds (the vendor-neutral checks are in wire_support/checks.hpp).
 //  - Outgoing: fastddsgen's fixed_string silently truncates a longer string (and stops at a NUL),
 //    and an oversized sequence fails deep inside serialization or, for keys, throws inside
 //    DataWriter::write; so everything is checked before a sample is handed to Fast DDS.
@@ -18,7 +18,8 @@
 
 #include "common/core/error.hpp"
 #include "common/core/result.hpp"
-#include "common/transport/fastdds/field_path.hpp"
+#include "common/transport/wire_support/checks.hpp"
+#include "common/transport/wire_support/field_path.hpp"
 
 namespace vfleet::transport::fastdds {
 
@@ -52,28 +53,6 @@ std::string GetString(const eprosima::fastrtps::fixed_string<N>& in) {
   return std::string(in.c_str(), in.size());
 }
 
-// True if `count` elements fit `bound`; otherwise records why ("33 vertices exceed ...").
-inline bool CheckCount(std::size_t count, std::size_t bound, const char* elements, const FieldPath& path,
-                       Errors& errors) {
-  if (count <= bound) return true;
-  errors.push_back({path.ToString(), std::to_string(count) + " " + elements + " exceed the wire bound of " +
-                                         std::to_string(bound)});
-  return false;
-}
-
-// Converts between a message enum and its wire enum by value. Both sides list their enumerators
-// 0..last in the same order (checked with static_assert where each pair is converted).
-template <typename To, typename From>
-void ConvertEnum(From in, From last, To& out, const FieldPath& path, Errors& errors) {
-  const auto value = static_cast<std::uint32_t>(in);
-  if (value > static_cast<std::uint32_t>(last)) {
-    errors.push_back({path.ToString(), "enumerator value " + std::to_string(value) + " is out of range (0.." +
-                                           std::to_string(static_cast<std::uint32_t>(last)) + ")"});
-    return;
-  }
-  out = static_cast<To>(value);
-}
-
 // Converts every element of a bounded sequence with `convert(in, out, path, errors)`.
 template <typename Out, typename In, typename Convert>
 void ConvertSequence(const std::vector<In>& in, std::size_t bound, const char* elements,
@@ -81,16 +60,6 @@ void ConvertSequence(const std::vector<In>& in, std::size_t bound, const char* e
   if (!CheckCount(in.size(), bound, elements, path, errors)) return;
   out.resize(in.size());
   for (std::size_t i = 0; i < in.size(); ++i) convert(in[i], out[i], path.Item(i), errors);
-}
-
-// Runs `convert(in, out, path, errors)` on a whole message: the value, or every problem found.
-template <typename Out, typename In, typename Convert>
-Result<Out> ConvertMessage(const In& in, const char* type_name, Convert convert) {
-  Errors errors;
-  Out out;
-  convert(in, out, FieldPath(type_name), errors);
-  if (!errors.empty()) return errors;
-  return Result<Out>(std::move(out));
 }
 
 }  // namespace vfleet::transport::fastdds

@@ -1,13 +1,15 @@
-# Tests of the transport (the Fast DDS backend): conversions and profile checks (unit), and the
-# bus over real loopback DDS between processes (integration: they use a domain id of their own,
-# see peer_process.hpp).
-if(NOT VFLEET_DDS STREQUAL "fastdds")
-  return()
-endif()
+# Tests of the transport: conversions and profile checks (unit), and the bus over real loopback DDS
+# between processes (integration: they use a domain id of their own, see peer_process.hpp). The
+# same bus tests run on either backend; with VFLEET_INTEROP_BUILD (a build folder of the other
+# backend, see tests/CMakeLists.txt) the interop tests exchange every topic across vendors.
 
-# Shared by the test program and the peer process it starts.
-add_library(vfleet_transport_test_support STATIC sample_messages.cpp topic_exchange.cpp peer_process.cpp)
-target_link_libraries(vfleet_transport_test_support PUBLIC vfleet_transport vfleet_msgs)
+# One distinctive value of every message, shared by the tests and the peer process.
+add_library(vfleet_transport_samples STATIC sample_messages.cpp)
+target_link_libraries(vfleet_transport_samples PUBLIC vfleet_msgs)
+vfleet_warnings(vfleet_transport_samples)
+
+add_library(vfleet_transport_test_support STATIC topic_exchange.cpp peer_process.cpp)
+target_link_libraries(vfleet_transport_test_support PUBLIC vfleet_transport vfleet_transport_samples)
 vfleet_warnings(vfleet_transport_test_support)
 
 add_executable(transport_peer transport_peer.cpp)
@@ -15,18 +17,39 @@ target_link_libraries(transport_peer PRIVATE vfleet_transport_test_support)
 set_target_properties(transport_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VFLEET_TEST_BIN_DIR})
 vfleet_warnings(transport_peer)
 
-# The backend's own headers (conversions, profile loading) see the generated types and Fast DDS.
-set(backend_deps vfleet_transport_test_support vfleet_wire_fastdds fastrtps fastcdr)
-
-vfleet_catch_test(transport_tests
-  SOURCES convert_test.cpp profile_test.cpp
-  DEPS ${backend_deps})
+if(VFLEET_DDS STREQUAL "fastdds")
+  # The backend's own headers (conversions, profile loading) see the generated types and Fast DDS.
+  set(backend_deps vfleet_transport_test_support vfleet_wire_fastdds fastrtps fastcdr)
+  vfleet_catch_test(transport_tests
+    SOURCES convert_test.cpp profile_test.cpp
+    DEPS ${backend_deps})
+  set(backend_bus_tests bus_fastdds_test.cpp)
+else()
+  vfleet_catch_test(transport_convert_tests
+    SOURCES cyclonedds_convert_test.cpp
+    DEPS vfleet_wire_convert_cyclonedds vfleet_transport_samples)
+  set(backend_deps vfleet_transport_test_support vfleet_wire_convert_cyclonedds vfleet_wire_cyclonedds
+                   CycloneDDS::ddsc tinyxml2::tinyxml2)
+  vfleet_catch_test(transport_tests
+    SOURCES cyclonedds_config_test.cpp
+    DEPS ${backend_deps})
+  set(backend_bus_tests bus_cyclonedds_test.cpp)
+endif()
 target_compile_definitions(transport_tests PRIVATE
   VFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VFLEET_TRANSPORT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 vfleet_catch_test(transport_dds_tests
-  SOURCES bus_test.cpp
+  SOURCES bus_test.cpp ${backend_bus_tests}
   DEPS ${backend_deps}
   LABELS integration)
 add_dependencies(transport_dds_tests transport_peer)
 target_compile_definitions(transport_dds_tests PRIVATE VFLEET_TRANSPORT_PEER="$<TARGET_FILE:transport_peer>")
+
+if(VFLEET_INTEROP_BUILD)
+  vfleet_catch_test(transport_interop_tests
+    SOURCES interop_test.cpp
+    DEPS vfleet_transport_test_support
+    LABELS "integration;interop")
+  target_compile_definitions(transport_interop_tests PRIVATE
+    VFLEET_TRANSPORT_PEER="$<TARGET_FILE:transport_peer>" VFLEET_INTEROP_PEER="${VFLEET_INTEROP_BUILD}/tests/transport_peer")
+endif()

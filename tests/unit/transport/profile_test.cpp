@@ -2,13 +2,12 @@
 // that fails (or is not meant to pass) the check, so nothing here can send a packet.
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
-#include <optional>
 #include <string>
 
 #include "common/transport/bus.hpp"
 #include "common/transport/fastdds/profile.hpp"
 #include "common/transport/fastdds/transport_check.hpp"
+#include "tests/unit/transport/scoped_env.hpp"
 
 namespace vfleet::transport::test {
 namespace {
@@ -21,32 +20,6 @@ std::string Fixture(const std::string& name) {
   return std::string(VFLEET_TRANSPORT_TEST_DIR "/profiles/") + name;
 }
 std::string Deployed(const std::string& name) { return std::string(VFLEET_SOURCE_DIR "/deploy/dds/") + name; }
-
-// Sets an environment variable for one test and restores it afterwards.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    if (value != nullptr) {
-      ::setenv(name, value, 1);
-    } else {
-      ::unsetenv(name);
-    }
-  }
-  ~ScopedEnv() {
-    if (old_) {
-      ::setenv(name_, old_->c_str(), 1);
-    } else {
-      ::unsetenv(name_);
-    }
-  }
-  ScopedEnv(const ScopedEnv&) = delete;
-  ScopedEnv& operator=(const ScopedEnv&) = delete;
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
 
 // Why the profile at `path` may not be used (empty if it may).
 std::string Refusal(const std::string& path, bool allow_lan = false) {

@@ -3,6 +3,9 @@
 //       prints "matched" once every writer has matched a reader, writes every topic's sample
 //       when stdin says "go" (the test's readers have matched too), prints "published", then
 //       stays until stdin closes so that reliable delivery can finish;
+//   transport_peer offer DOMAIN all|transient-local
+//       writes every topic's sample at once, before anyone listens (a late joiner's source),
+//       prints "published", then stays until stdin closes;
 //   transport_peer expect DOMAIN all|transient-local
 //       prints "ready" once every reader has matched a writer, then waits for every topic's
 //       sample and exits.
@@ -51,6 +54,18 @@ int Publish(vfleet::transport::Bus& bus, Topics which) {
   return 0;
 }
 
+int Offer(vfleet::transport::Bus& bus, Topics which) {
+  SampleWriters writers(bus, which);
+  if (const std::string error = writers.WriteAll(); !error.empty()) {
+    std::cout << "write failed: " << error << std::endl;
+    return 5;
+  }
+  std::cout << "published" << std::endl;
+  for (int c = std::getchar(); c != EOF; c = std::getchar()) {
+  }
+  return 0;
+}
+
 int Expect(vfleet::transport::Bus& bus, Topics which) {
   SampleReaders readers(bus, which);
   if (!readers.WaitMatched(bus, std::chrono::steady_clock::now() + kPatience)) {
@@ -72,8 +87,9 @@ int main(int argc, char** argv) {
   try {
     const std::string mode = argc == 4 ? argv[1] : "";
     const std::string topics = argc == 4 ? argv[3] : "";
-    if ((mode != "publish" && mode != "expect") || (topics != "all" && topics != "transient-local")) {
-      std::cerr << "usage: transport_peer publish|expect DOMAIN all|transient-local\n";
+    if ((mode != "publish" && mode != "offer" && mode != "expect") ||
+        (topics != "all" && topics != "transient-local")) {
+      std::cerr << "usage: transport_peer publish|offer|expect DOMAIN all|transient-local\n";
       return 2;
     }
     vfleet::transport::BusOptions options;
@@ -84,8 +100,12 @@ int main(int argc, char** argv) {
       std::cout << "CreateBus: " << vfleet::ToString(bus.errors()) << std::endl;
       return 3;
     }
+    std::cout << "bus: " << vfleet::transport::BackendName() << ", " << (*bus)->transport_description()
+              << std::endl;
     const Topics which = topics == "all" ? Topics::kAll : Topics::kTransientLocal;
-    return mode == "publish" ? Publish(**bus, which) : Expect(**bus, which);
+    if (mode == "publish") return Publish(**bus, which);
+    if (mode == "offer") return Offer(**bus, which);
+    return Expect(**bus, which);
   } catch (const std::exception& e) {
     std::cout << "error: " << e.what() << std::endl;
     return 1;

@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-namespace vfleet::transport::fastdds {
+namespace vfleet::transport {
 namespace detail {
 
 struct AnyMember {
@@ -30,7 +30,7 @@ template <typename T>
 inline constexpr std::size_t kMemberCount = detail::CountMembers<T>(0);
 
 #define VFLEET_ASSERT_MEMBERS(Type, count)                                         \
-  static_assert(::vfleet::transport::fastdds::kMemberCount<msgs::Type> == (count), \
+  static_assert(::vfleet::transport::kMemberCount<msgs::Type> == (count), \
                 "msgs::" #Type " changed: mirror it in idl/vfleet.idl and convert it here")
 
-}  // namespace vfleet::transport::fastdds
+}  // namespace vfleet::transport

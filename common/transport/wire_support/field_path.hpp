@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <string>
 
-namespace vfleet::transport::fastdds {
+namespace vfleet::transport {
 
 class FieldPath {
  public:
@@ -28,4 +28,4 @@ class FieldPath {
   std::size_t index_ = kNoIndex;
 };
 
-}  // namespace vfleet::transport::fastdds
+}  // namespace vfleet::transport

@@ -1,6 +1,6 @@
-#include "common/transport/fastdds/field_path.hpp"
+#include "common/transport/wire_support/field_path.hpp"
 
-namespace vfleet::transport::fastdds {
+namespace vfleet::transport {
 
 std::string FieldPath::ToString() const {
   std::string out = parent_ != nullptr ? parent_->ToString() : std::string();
@@ -13,4 +13,4 @@ std::string FieldPath::ToString() const {
   return out;
 }
 
-}  // namespace vfleet::transport::fastdds
+}  // namespace vfleet::transport

@@ -1,12 +1,12 @@
 #pragma once
-// The one condition variable of a bus: reader listeners raise it from Fast DDS's threads and
-// Bus::Wait consumes it on the service's thread.
+// The one condition variable of a bus, for every backend: reader listeners raise it from the
+// middleware's threads and Bus::Wait consumes it on the service's thread.
 
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
 
-namespace vfleet::transport::fastdds {
+namespace vfleet::transport {
 
 class DataNotifier {
  public:
@@ -41,4 +41,4 @@ class DataNotifier {
   bool pending_ = false;
 };
 
-}  // namespace vfleet::transport::fastdds
+}  // namespace vfleet::transport

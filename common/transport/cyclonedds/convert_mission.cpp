@@ -1,0 +1,162 @@
+#include "common/transport/cyclonedds/convert_mission.hpp"
+
+#include "common/transport/cyclonedds/wire_bounds.hpp"
+#include "common/transport/wire_support/member_count.hpp"
+
+namespace vfleet::transport::cyclonedds {
+namespace {
+
+// The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
+// that must equal messages.hpp's.
+VFLEET_ASSERT_MEMBERS(FieldNode, 4);
+VFLEET_ASSERT_MEMBERS(FieldTree, 1);
+VFLEET_ASSERT_MEMBERS(Point2, 2);
+VFLEET_ASSERT_MEMBERS(Transition, 11);
+VFLEET_ASSERT_MEMBERS(Binding, 6);
+VFLEET_ASSERT_MEMBERS(Phase, 5);
+VFLEET_ASSERT_MEMBERS(Mission, 4);
+VFLEET_ASSERT_WIRE_STRING(Mission, vehicle_id, msgs::kMaxIdLength);
+VFLEET_ASSERT_WIRE_STRING(Mission, name, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(Phase, name, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(Transition, contact_id, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(Transition, command, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(Transition, target_phase, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(Binding, name, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(Binding, contact_id, msgs::kMaxNameLength);
+static_assert(static_cast<std::uint32_t>(msgs::ConditionKind::kOperatorCommand) ==
+              vfleet_wire_CONDITION_OPERATOR_COMMAND);
+static_assert(static_cast<std::uint32_t>(msgs::BindingKind::kContactY) == vfleet_wire_BINDING_CONTACT_Y);
+static_assert(msgs::kMaxFieldNodes == vfleet_wire_MAX_FIELD_NODES);
+static_assert(msgs::kMaxNodeChildren == vfleet_wire_MAX_NODE_CHILDREN);
+static_assert(msgs::kMaxPhases == vfleet_wire_MAX_PHASES);
+static_assert(msgs::kMaxTransitions == vfleet_wire_MAX_TRANSITIONS);
+static_assert(msgs::kMaxPolygon == vfleet_wire_MAX_POLYGON);
+static_assert(msgs::kMaxBindings == vfleet_wire_MAX_BINDINGS);
+
+// Node kinds and child indices are the field library's business (Validate on the boat); the
+// transport only enforces the wire bounds.
+void PutNode(const msgs::FieldNode& in, vfleet_wire_FieldNode& out, WireArena& arena, const FieldPath& path,
+             Errors& errors) {
+  out.kind = in.kind;
+  out.a = in.a;
+  out.b = in.b;
+  PutSequence(in.children, msgs::kMaxNodeChildren, "children", out.children, arena, path.Field("children"), errors,
+              [](std::uint16_t child, std::uint16_t& wire, WireArena& /*arena*/, const FieldPath& /*path*/,
+                 Errors& /*errors*/) { wire = child; });
+}
+
+void GetNode(const vfleet_wire_FieldNode& in, msgs::FieldNode& out, const FieldPath& path, Errors& errors) {
+  out.kind = in.kind;
+  out.a = in.a;
+  out.b = in.b;
+  GetSequence(
+      in.children, msgs::kMaxNodeChildren, "children", out.children, path.Field("children"), errors,
+      [](std::uint16_t wire, std::uint16_t& child, const FieldPath& /*path*/, Errors& /*errors*/) { child = wire; });
+}
+
+void PutPoint(const msgs::Point2& in, vfleet_wire_Point2& out, WireArena& /*arena*/, const FieldPath& /*path*/,
+              Errors& /*errors*/) {
+  out.x = in.x;
+  out.y = in.y;
+}
+
+void GetPoint(const vfleet_wire_Point2& in, msgs::Point2& out, const FieldPath& /*path*/, Errors& /*errors*/) {
+  out.x = in.x;
+  out.y = in.y;
+}
+
+void PutTransition(const msgs::Transition& in, vfleet_wire_Transition& out, WireArena& arena, const FieldPath& path,
+                   Errors& errors) {
+  ConvertEnum(in.condition, msgs::ConditionKind::kOperatorCommand, out.condition, path.Field("condition"), errors);
+  out.x = in.x;
+  out.y = in.y;
+  out.radius_m = in.radius_m;
+  out.distance_m = in.distance_m;
+  out.seconds = in.seconds;
+  PutSequence(in.polygon, msgs::kMaxPolygon, "vertices", out.polygon, arena, path.Field("polygon"), errors, PutPoint);
+  PutString(in.contact_id, out.contact_id, path.Field("contact_id"), errors);
+  PutString(in.command, out.command, path.Field("command"), errors);
+  PutString(in.target_phase, out.target_phase, path.Field("target_phase"), errors);
+  out.stop_motor = in.stop_motor;
+}
+
+void GetTransition(const vfleet_wire_Transition& in, msgs::Transition& out, const FieldPath& path, Errors& errors) {
+  ConvertEnum(in.condition, vfleet_wire_CONDITION_OPERATOR_COMMAND, out.condition, path.Field("condition"), errors);
+  out.x = in.x;
+  out.y = in.y;
+  out.radius_m = in.radius_m;
+  out.distance_m = in.distance_m;
+  out.seconds = in.seconds;
+  GetSequence(in.polygon, msgs::kMaxPolygon, "vertices", out.polygon, path.Field("polygon"), errors, GetPoint);
+  out.contact_id = GetString(in.contact_id);
+  out.command = GetString(in.command);
+  out.target_phase = GetString(in.target_phase);
+  out.stop_motor = in.stop_motor;
+}
+
+void PutBinding(const msgs::Binding& in, vfleet_wire_Binding& out, WireArena& /*arena*/, const FieldPath& path,
+                Errors& errors) {
+  PutString(in.name, out.name, path.Field("name"), errors);
+  ConvertEnum(in.kind, msgs::BindingKind::kContactY, out.kind, path.Field("kind"), errors);
+  PutString(in.contact_id, out.contact_id, path.Field("contact_id"), errors);
+  out.offset_deg = in.offset_deg;
+  out.node = in.node;
+  out.param = in.param;
+}
+
+void GetBinding(const vfleet_wire_Binding& in, msgs::Binding& out, const FieldPath& path, Errors& errors) {
+  out.name = GetString(in.name);
+  ConvertEnum(in.kind, vfleet_wire_BINDING_CONTACT_Y, out.kind, path.Field("kind"), errors);
+  out.contact_id = GetString(in.contact_id);
+  out.offset_deg = in.offset_deg;
+  out.node = in.node;
+  out.param = in.param;
+}
+
+void PutPhase(const msgs::Phase& in, vfleet_wire_Phase& out, WireArena& arena, const FieldPath& path, Errors& errors) {
+  PutString(in.name, out.name, path.Field("name"), errors);
+  const FieldPath field = path.Field("field");
+  PutSequence(in.field.nodes, msgs::kMaxFieldNodes, "nodes", out.field.nodes, arena, field.Field("nodes"), errors,
+              PutNode);
+  PutSequence(in.transitions, msgs::kMaxTransitions, "transitions", out.transitions, arena, path.Field("transitions"),
+              errors, PutTransition);
+  PutSequence(in.bindings, msgs::kMaxBindings, "bindings", out.bindings, arena, path.Field("bindings"), errors,
+              PutBinding);
+  out.stop_motor = in.stop_motor;
+}
+
+void GetPhase(const vfleet_wire_Phase& in, msgs::Phase& out, const FieldPath& path, Errors& errors) {
+  out.name = GetString(in.name);
+  const FieldPath field = path.Field("field");
+  GetSequence(in.field.nodes, msgs::kMaxFieldNodes, "nodes", out.field.nodes, field.Field("nodes"), errors, GetNode);
+  GetSequence(in.transitions, msgs::kMaxTransitions, "transitions", out.transitions, path.Field("transitions"), errors,
+              GetTransition);
+  GetSequence(in.bindings, msgs::kMaxBindings, "bindings", out.bindings, path.Field("bindings"), errors, GetBinding);
+  out.stop_motor = in.stop_motor;
+}
+
+void PutMission(const msgs::Mission& in, vfleet_wire_Mission& out, WireArena& arena, const FieldPath& path,
+                Errors& errors) {
+  PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
+  out.revision = in.revision;
+  PutString(in.name, out.name, path.Field("name"), errors);
+  PutSequence(in.phases, msgs::kMaxPhases, "phases", out.phases, arena, path.Field("phases"), errors, PutPhase);
+}
+
+void GetMission(const vfleet_wire_Mission& in, msgs::Mission& out, const FieldPath& path, Errors& errors) {
+  out.vehicle_id = GetString(in.vehicle_id);
+  out.revision = in.revision;
+  out.name = GetString(in.name);
+  GetSequence(in.phases, msgs::kMaxPhases, "phases", out.phases, path.Field("phases"), errors, GetPhase);
+}
+
+}  // namespace
+
+Errors ToWire(const msgs::Mission& in, vfleet_wire_Mission& out, WireArena& arena) {
+  return PutMessage(in, "Mission", out, arena, PutMission);
+}
+Result<msgs::Mission> FromWire(const vfleet_wire_Mission& in) {
+  return ConvertMessage<msgs::Mission>(in, "Mission", GetMission);
+}
+
+}  // namespace vfleet::transport::cyclonedds

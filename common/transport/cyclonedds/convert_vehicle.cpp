@@ -1,0 +1,114 @@
+#include "common/transport/cyclonedds/convert_vehicle.hpp"
+
+#include "common/transport/cyclonedds/wire_bounds.hpp"
+#include "common/transport/wire_support/member_count.hpp"
+
+namespace vfleet::transport::cyclonedds {
+namespace {
+
+// The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
+// that must equal messages.hpp's.
+VFLEET_ASSERT_MEMBERS(VehicleState, 14);
+VFLEET_ASSERT_MEMBERS(ActuatorCommand, 8);
+VFLEET_ASSERT_MEMBERS(FleetState, 3);
+static_assert(msgs::kMaxFleet == vfleet_wire_MAX_FLEET);
+VFLEET_ASSERT_WIRE_STRING(VehicleState, vehicle_id, msgs::kMaxIdLength);
+VFLEET_ASSERT_WIRE_STRING(ActuatorCommand, vehicle_id, msgs::kMaxIdLength);
+static_assert(static_cast<std::uint32_t>(msgs::VehicleKind::kMotorboat) == vfleet_wire_VEHICLE_MOTORBOAT);
+static_assert(msgs::kMaxIdLength == vfleet_wire_MAX_ID);
+
+void PutState(const msgs::VehicleState& in, vfleet_wire_VehicleState& out, WireArena& /*arena*/, const FieldPath& path,
+              Errors& errors) {
+  PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
+  out.stamp_ns = in.stamp_ns;
+  out.step = in.step;
+  out.fleet_count = in.fleet_count;
+  ConvertEnum(in.kind, msgs::VehicleKind::kMotorboat, out.kind, path.Field("kind"), errors);
+  out.x_m = in.x_m;
+  out.y_m = in.y_m;
+  out.heading_rad = in.heading_rad;
+  out.surge_mps = in.surge_mps;
+  out.sway_mps = in.sway_mps;
+  out.yaw_rate_radps = in.yaw_rate_radps;
+  out.vx_mps = in.vx_mps;
+  out.vy_mps = in.vy_mps;
+  out.length_m = in.length_m;
+}
+
+void GetState(const vfleet_wire_VehicleState& in, msgs::VehicleState& out, const FieldPath& path, Errors& errors) {
+  out.vehicle_id = GetString(in.vehicle_id);
+  out.stamp_ns = in.stamp_ns;
+  out.step = in.step;
+  out.fleet_count = in.fleet_count;
+  ConvertEnum(in.kind, vfleet_wire_VEHICLE_MOTORBOAT, out.kind, path.Field("kind"), errors);
+  out.x_m = in.x_m;
+  out.y_m = in.y_m;
+  out.heading_rad = in.heading_rad;
+  out.surge_mps = in.surge_mps;
+  out.sway_mps = in.sway_mps;
+  out.yaw_rate_radps = in.yaw_rate_radps;
+  out.vx_mps = in.vx_mps;
+  out.vy_mps = in.vy_mps;
+  out.length_m = in.length_m;
+}
+
+void PutFleet(const msgs::FleetState& in, vfleet_wire_FleetState& out, WireArena& arena, const FieldPath& path,
+              Errors& errors) {
+  out.stamp_ns = in.stamp_ns;
+  out.step = in.step;
+  PutSequence(in.states, msgs::kMaxFleet, "states", out.states, arena, path.Field("states"), errors, PutState);
+}
+
+void GetFleet(const vfleet_wire_FleetState& in, msgs::FleetState& out, const FieldPath& path, Errors& errors) {
+  out.stamp_ns = in.stamp_ns;
+  out.step = in.step;
+  GetSequence(in.states, msgs::kMaxFleet, "states", out.states, path.Field("states"), errors, GetState);
+}
+
+void PutCommand(const msgs::ActuatorCommand& in, vfleet_wire_ActuatorCommand& out, WireArena& /*arena*/,
+                const FieldPath& path, Errors& errors) {
+  PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
+  out.stamp_ns = in.stamp_ns;
+  out.step = in.step;
+  out.rudder_rad = in.rudder_rad;
+  out.sheet_rad = in.sheet_rad;
+  out.thrust_n = in.thrust_n;
+  out.steering_rad = in.steering_rad;
+  out.motor_on = in.motor_on;
+}
+
+void GetCommand(const vfleet_wire_ActuatorCommand& in, msgs::ActuatorCommand& out, const FieldPath& /*path*/,
+                Errors& /*errors*/) {
+  out.vehicle_id = GetString(in.vehicle_id);
+  out.stamp_ns = in.stamp_ns;
+  out.step = in.step;
+  out.rudder_rad = in.rudder_rad;
+  out.sheet_rad = in.sheet_rad;
+  out.thrust_n = in.thrust_n;
+  out.steering_rad = in.steering_rad;
+  out.motor_on = in.motor_on;
+}
+
+}  // namespace
+
+Errors ToWire(const msgs::FleetState& in, vfleet_wire_FleetState& out, WireArena& arena) {
+  return PutMessage(in, "FleetState", out, arena, PutFleet);
+}
+Result<msgs::FleetState> FromWire(const vfleet_wire_FleetState& in) {
+  return ConvertMessage<msgs::FleetState>(in, "FleetState", GetFleet);
+}
+
+Errors ToWire(const msgs::VehicleState& in, vfleet_wire_VehicleState& out, WireArena& arena) {
+  return PutMessage(in, "VehicleState", out, arena, PutState);
+}
+Result<msgs::VehicleState> FromWire(const vfleet_wire_VehicleState& in) {
+  return ConvertMessage<msgs::VehicleState>(in, "VehicleState", GetState);
+}
+Errors ToWire(const msgs::ActuatorCommand& in, vfleet_wire_ActuatorCommand& out, WireArena& arena) {
+  return PutMessage(in, "ActuatorCommand", out, arena, PutCommand);
+}
+Result<msgs::ActuatorCommand> FromWire(const vfleet_wire_ActuatorCommand& in) {
+  return ConvertMessage<msgs::ActuatorCommand>(in, "ActuatorCommand", GetCommand);
+}
+
+}  // namespace vfleet::transport::cyclonedds

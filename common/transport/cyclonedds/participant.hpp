@@ -1,0 +1,61 @@
+#pragma once
+// One Cyclone DDS participant with its topics and data notifier.
+//
+// Shared (std::shared_ptr) by the bus and by every writer and reader made from it, so that the
+// participant is deleted after the last of them, whatever order a service destroys them in.
+// Cyclone allows one domain (one configuration) per domain id and process; participants of a
+// process on the same id share it, and it is deleted with the last of them.
+
+#include <dds/dds.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+#include "common/core/result.hpp"
+#include "common/transport/bus.hpp"
+#include "common/transport/data_notifier.hpp"
+
+namespace vfleet::transport::cyclonedds {
+
+// "Bad Parameter (-3)": Cyclone's text for a return code, for error messages.
+std::string ReturnCodeName(dds_return_t code);
+
+class Domain;
+
+class Participant {
+ public:
+  // Loads the configuration (config.hpp), verifies it, creates (or joins) the domain from exactly
+  // that text and the participant on options.domain_id.
+  static Result<std::shared_ptr<Participant>> Create(const BusOptions& options);
+
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  // The topic `name` with the type of `descriptor`, created on first use. Throws
+  // std::runtime_error if Cyclone refuses, std::invalid_argument if `name` carries another type.
+  dds_entity_t TopicFor(std::string_view name, const dds_topic_descriptor_t& descriptor);
+
+  dds_entity_t entity() const { return participant_; }
+  DataNotifier& notifier() { return notifier_; }
+  const std::string& transport_description() const { return transport_description_; }
+
+ private:
+  Participant() = default;
+
+  std::shared_ptr<Domain> domain_;
+  dds_entity_t participant_ = 0;
+  std::mutex topics_mutex_;
+  struct TopicEntry {
+    dds_entity_t entity;
+    std::string type_name;
+  };
+  std::map<std::string, TopicEntry, std::less<>> topics_;
+  DataNotifier notifier_;
+  std::string transport_description_;
+};
+
+}  // namespace vfleet::transport::cyclonedds

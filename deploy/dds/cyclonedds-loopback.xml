@@ -1,0 +1,33 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  vfleet's default Cyclone DDS configuration: UDP on the loopback interface only, no multicast,
+  unicast discovery of the participants on this host (shared/dds-notes.md §1.3).
+
+  Every vfleet process built with -DVFLEET_DDS=cyclonedds reads this file itself, checks it in code
+  (common/transport/cyclonedds/config.hpp) and hands exactly this text to dds_create_domain;
+  $CYCLONEDDS_URI is not used. Another file: the services' dds-profile option, or
+  $VFLEET_CYCLONEDDS_CONFIG.
+
+  - ParticipantIndex auto: Cyclone 0.10's default (none) finds no peer when multicast is off.
+  - MaxAutoParticipantIndex 127: participant indices 0..127 (ports 7410 + 2i on domain 0), as far as
+    the Fast DDS loopback profile's maxInitialPeersRange reaches, so that a fleet mixing both
+    builds on one host finds every participant; the default (9) stops the 11th process.
+  - Cyclone binds its receive sockets to 0.0.0.0 but sends only from 127.0.0.1.
+-->
+<CycloneDDS xmlns="https://cdds.io/config">
+  <Domain Id="any">
+    <General>
+      <Interfaces>
+        <NetworkInterface name="lo"/>
+      </Interfaces>
+      <AllowMulticast>false</AllowMulticast>
+    </General>
+    <Discovery>
+      <ParticipantIndex>auto</ParticipantIndex>
+      <MaxAutoParticipantIndex>127</MaxAutoParticipantIndex>
+      <Peers>
+        <Peer address="127.0.0.1"/>
+      </Peers>
+    </Discovery>
+  </Domain>
+</CycloneDDS>

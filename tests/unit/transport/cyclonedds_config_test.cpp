@@ -1,0 +1,221 @@
+// The Cyclone DDS configuration: loading, the loopback-only verification, and that CreateBus
+// runs on exactly the verified text. Configurations that fail the check (or are not meant to
+// pass it) never reach dds_create_domain, so nothing here can send a packet.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/transport/bus.hpp"
+#include "common/transport/cyclonedds/config.hpp"
+#include "tests/unit/transport/peer_process.hpp"
+#include "tests/unit/transport/scoped_env.hpp"
+
+namespace vfleet::transport::test {
+namespace {
+
+using Catch::Matchers::Contains;
+using cyclonedds::LoadConfig;
+using cyclonedds::VerifyConfig;
+
+const std::string kDeployed = VFLEET_SOURCE_DIR "/deploy/dds/cyclonedds-loopback.xml";
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A configuration file for one test, removed afterwards.
+class TempConfig {
+ public:
+  explicit TempConfig(const std::string& text) {
+    static int counter = 0;
+    path_ = "/tmp/vfleet-cyclone-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + ".xml";
+    std::ofstream(path_) << text;
+  }
+  ~TempConfig() { std::remove(path_.c_str()); }
+  TempConfig(const TempConfig&) = delete;
+  TempConfig& operator=(const TempConfig&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// The deployed configuration with `from` replaced by `to` (which must occur).
+std::string Deployed(const std::string& from = "", const std::string& to = "") {
+  std::string text = Read(kDeployed);
+  if (from.empty()) return text;
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+// Why the configuration `text` may not be used (empty if it may).
+std::string Refusal(const std::string& text, bool allow_lan = false, int domain = 7) {
+  TempConfig file(text);
+  auto loaded = LoadConfig(file.path(), domain);
+  if (!loaded) return ToString(loaded.errors());
+  auto verified = VerifyConfig(*loaded, allow_lan);
+  return verified ? std::string() : ToString(verified.errors());
+}
+
+std::string CreateBusError(const BusOptions& options) {
+  auto bus = CreateBus(options);
+  return bus ? std::string("(the bus started)") : ToString(bus.errors());
+}
+
+TEST_CASE("the deployed Cyclone configuration passes the loopback check", "[transport][cyclonedds][config]") {
+  auto loaded = LoadConfig(kDeployed, 7);
+  REQUIRE(loaded.ok());
+  auto verified = VerifyConfig(*loaded, false);
+  INFO((verified ? std::string() : ToString(verified.errors())));
+  REQUIRE(verified.ok());
+  CHECK_THAT(*verified, Contains("UDPv4 on lo (127.0.0.1)"));
+  CHECK_THAT(*verified, Contains("multicast off"));
+  CHECK_THAT(*verified, Contains("peers 127.0.0.1"));
+  CHECK_THAT(*verified, Contains("participant index auto (max 127)"));
+  CHECK_THAT(*verified, Contains("[verified]"));
+}
+
+TEST_CASE("the default configuration is the source tree's; the variable and profile_path replace it",
+          "[transport][cyclonedds][config]") {
+  ScopedEnv unset(cyclonedds::kConfigEnvironmentVariable, nullptr);
+  CHECK(cyclonedds::ResolveConfigPath(BusOptions{}) == kDeployed);
+  ScopedEnv set(cyclonedds::kConfigEnvironmentVariable, "/somewhere/from-env.xml");
+  CHECK(cyclonedds::ResolveConfigPath(BusOptions{}) == "/somewhere/from-env.xml");
+  BusOptions options;
+  options.profile_path = "/somewhere/explicit.xml";
+  CHECK(cyclonedds::ResolveConfigPath(options) == "/somewhere/explicit.xml");
+}
+
+TEST_CASE("CreateBus refuses a missing or malformed Cyclone configuration, naming the file and line",
+          "[transport][cyclonedds][config]") {
+  BusOptions options;
+  options.domain_id = TestDomainId();
+  options.profile_path = "/nonexistent/vfleet/cyclonedds-loopback.xml";
+  CHECK_THAT(CreateBusError(options), Contains("/nonexistent/vfleet/cyclonedds-loopback.xml: the Cyclone DDS "
+                                               "configuration does not exist"));
+  TempConfig broken(Deployed("</General>", "</Genral>"));
+  options.profile_path = broken.path();
+  CHECK_THAT(CreateBusError(options), Contains(":19: not well-formed XML"));
+  TempConfig fast_profile("<dds><profiles/></dds>");
+  options.profile_path = fast_profile.path();
+  CHECK_THAT(CreateBusError(options), Contains("the root element is <dds>, not <CycloneDDS>"));
+}
+
+TEST_CASE("a configuration whose Domain does not apply to the bus's domain is refused",
+          "[transport][cyclonedds][config]") {
+  CHECK_THAT(Refusal(Deployed("<Domain Id=\"any\">", "<Domain Id=\"3\">"), false, 7),
+             Contains("<Domain Id=\"3\"> does not apply to domain 7: Cyclone would run that domain on its defaults"));
+  CHECK(Refusal(Deployed("<Domain Id=\"any\">", "<Domain Id=\"7\">"), false, 7).empty());
+  CHECK(Refusal(Deployed("<Domain Id=\"any\">", "<Domain>"), false, 7).empty());
+  CHECK_THAT(Refusal(Deployed("</CycloneDDS>", "<Domain Id=\"8\"/></CycloneDDS>")),
+             Contains("needs exactly one <Domain>, not 2"));
+}
+
+TEST_CASE("the loopback check refuses every way a Cyclone configuration can leave loopback",
+          "[transport][cyclonedds][config]") {
+  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> cases = {
+      {"NetworkInterface 'eth0' is not the loopback interface lo",
+       {"<NetworkInterface name=\"lo\"/>", "<NetworkInterface name=\"eth0\"/>"}},
+      {"NetworkInterface '192.168.1.5' is not the loopback interface lo",
+       {"<NetworkInterface name=\"lo\"/>", "<NetworkInterface address=\"192.168.1.5\"/>"}},
+      {"autodetermine=\"true\" lets Cyclone choose an external interface",
+       {"<NetworkInterface name=\"lo\"/>", "<NetworkInterface autodetermine=\"true\"/>"}},
+      {"General/Interfaces must list NetworkInterface name=\"lo\"",
+       {"<NetworkInterface name=\"lo\"/>", ""}},
+      {"AllowMulticast is 'true', not false", {"<AllowMulticast>false", "<AllowMulticast>true"}},
+      {"AllowMulticast is 'spdp', not false", {"<AllowMulticast>false", "<AllowMulticast>spdp"}},
+      {"General/AllowMulticast must be false", {"<AllowMulticast>false</AllowMulticast>", ""}},
+      // Cyclone reads element names regardless of case: so does the check.
+      {"AllowMulticast is 'true', not false",
+       {"<AllowMulticast>false</AllowMulticast>", "<allowmulticast>true</allowmulticast>"}},
+      {"<AllowMulticast> appears more than once",
+       {"<AllowMulticast>false</AllowMulticast>",
+        "<AllowMulticast>false</AllowMulticast><AllowMulticast>true</AllowMulticast>"}},
+      {"ExternalNetworkAddress '10.0.0.1' advertises a non-loopback address",
+       {"</General>", "<ExternalNetworkAddress>10.0.0.1</ExternalNetworkAddress></General>"}},
+      {"Transport 'tcp' is not udp", {"</General>", "<Transport>tcp</Transport></General>"}},
+      {"TCP/Enable must be false", {"</Domain>", "<TCP><Enable>true</Enable></TCP></Domain>"}},
+      {"SharedMemory/Enable must be false",
+       {"</Domain>", "<SharedMemory><Enable>true</Enable></SharedMemory></Domain>"}},
+      {"Discovery/ParticipantIndex must be auto", {"<ParticipantIndex>auto</ParticipantIndex>", ""}},
+      {"ParticipantIndex 'none' is neither auto nor a number",
+       {"<ParticipantIndex>auto", "<ParticipantIndex>none"}},
+      {"MaxAutoParticipantIndex must be at least 63",
+       {"<MaxAutoParticipantIndex>127", "<MaxAutoParticipantIndex>9"}},
+      {"MaxAutoParticipantIndex must be at least 63",
+       {"<MaxAutoParticipantIndex>127</MaxAutoParticipantIndex>", ""}},
+      {"Peer '192.168.1.20' is not on 127.0.0.1", {"<Peer address=\"127.0.0.1\"/>", "<Peer address=\"192.168.1.20\"/>"}},
+      {"Discovery/Peers must list Peer address=\"127.0.0.1\"", {"<Peer address=\"127.0.0.1\"/>", ""}},
+      {"refers to an environment variable", {"<Peer address=\"127.0.0.1\"/>", "<Peer address=\"${PEER}\"/>"}},
+  };
+  for (const auto& [expected, change] : cases) {
+    INFO("replacing " << change.first << " with " << change.second);
+    const std::string why = Refusal(Deployed(change.first, change.second));
+    CHECK_THAT(why, Contains(expected));
+    CHECK_THAT(why, Contains("refusing to start"));
+  }
+  // Both loopback spellings of a peer, with or without a port, are fine.
+  CHECK(Refusal(Deployed("<Peer address=\"127.0.0.1\"/>", "<Peer address=\"localhost:7410\"/>")).empty());
+}
+
+TEST_CASE("a LAN Cyclone configuration is accepted only with allow_lan, and says so",
+          "[transport][cyclonedds][config]") {
+  const std::string lan = Deployed("<NetworkInterface name=\"lo\"/>", "<NetworkInterface name=\"eth0\"/>");
+  CHECK_THAT(Refusal(lan, false), Contains("not loopback-only"));
+  TempConfig file(lan);
+  auto loaded = LoadConfig(file.path(), 7);
+  REQUIRE(loaded.ok());
+  auto verified = VerifyConfig(*loaded, true);
+  REQUIRE(verified.ok());
+  CHECK_THAT(*verified, Contains("[LAN allowed: NetworkInterface 'eth0' is not the loopback interface lo]"));
+}
+
+TEST_CASE("a configuration Cyclone itself rejects is refused, not replaced by defaults",
+          "[transport][cyclonedds][config]") {
+  TempConfig unknown(Deployed("</General>", "<NoSuchSetting>1</NoSuchSetting></General>"));
+  BusOptions options;
+  options.domain_id = TestDomainId();
+  options.profile_path = unknown.path();
+  CHECK_THAT(CreateBusError(options), Contains("Cyclone DDS refused the configuration for domain"));
+}
+
+TEST_CASE("$CYCLONEDDS_URI plays no part: the bus runs on the verified text",
+          "[transport][cyclonedds][config]") {
+  // Were Cyclone to read this broken file, creating the domain would fail.
+  TempConfig broken("<CycloneDDS><Domain><General><AllowMulticast>true</General></Domain>");
+  const std::string uri = "file://" + broken.path();
+  ScopedEnv env("CYCLONEDDS_URI", uri.c_str());
+  BusOptions options;
+  options.domain_id = TestDomainId();
+  auto bus = CreateBus(options);
+  INFO((bus ? std::string() : ToString(bus.errors())));
+  REQUIRE(bus.ok());
+  CHECK_THAT((*bus)->transport_description(), Contains("[verified]"));
+}
+
+TEST_CASE("two buses of one process on one domain must use the same configuration",
+          "[transport][cyclonedds][config]") {
+  BusOptions options;
+  options.domain_id = TestDomainId();
+  auto first = CreateBus(options);
+  REQUIRE(first.ok());
+  auto second = CreateBus(options);
+  CHECK(second.ok());
+  TempConfig other(Deployed("<MaxAutoParticipantIndex>127", "<MaxAutoParticipantIndex>100"));
+  options.profile_path = other.path();
+  CHECK_THAT(CreateBusError(options), Contains("already runs in this process with another Cyclone DDS configuration"));
+}
+
+}  // namespace
+}  // namespace vfleet::transport::test
