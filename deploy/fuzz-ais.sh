@@ -58,8 +58,16 @@ else
   printf '%s\n' '!AIVDM,1,1,,A,15RTgt0PAso;90TKcjM8h6g208CQ,0*4A' > "$corpus/seed-type1"
 fi
 
-echo "fuzz-ais: running for ${seconds} s"
-"$build/tests/fuzz/fuzz_ais_decoder" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
+# libFuzzer's progress (thousands of lines) goes to a log; the console gets its final stats, or
+# the log's end on a failure.
+log="$build/fuzz-ais.log"
+echo "fuzz-ais: running for ${seconds} s (libFuzzer's output: $log)"
+if ! "$build/tests/fuzz/fuzz_ais_decoder" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
   -rss_limit_mb=2048 -error_exitcode=1 -timeout_exitcode=1 -print_final_stats=1 \
-  -dict="$root/tests/fuzz/ais.dict" -artifact_prefix="$artifacts/" "$corpus"
+  -dict="$root/tests/fuzz/ais.dict" -artifact_prefix="$artifacts/" "$corpus" > "$log" 2>&1; then
+  tail -n 80 "$log" >&2
+  echo "fuzz-ais: FAILED (reproducer in $artifacts/)" >&2
+  exit 1
+fi
+grep -E '^stat::(number_of_executed_units|peak_rss_mb|new_units_added)' "$log" | sed 's/^/fuzz-ais: /'
 echo "fuzz-ais: no crash in ${seconds} s"

@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
-# The test command (README, .ci/run): installs what is missing, builds, runs the decoder fuzzer for
-# a bounded time, then every test registered with ctest. Exit status non-zero on any failure.
+# The test command (README, .ci/run): installs what is missing, builds both DDS variants (Fast DDS
+# into build/, Cyclone DDS into build-cyclone/), runs the decoder fuzzer for a bounded time, then
+# every test of both builds. The Cyclone build's cross-vendor tests (transport interop, the
+# mixed-vendor fleet) take their Fast DDS processes from build/. Exit status non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
 bash deploy/build.sh
+bash deploy/build.sh --cyclonedds -DVFLEET_INTEROP_BUILD="$PWD/build" -DVFLEET_BUILD_BENCHMARKS=OFF
 if [[ -x deploy/fuzz-ais.sh ]]; then
   bash deploy/fuzz-ais.sh "${VFLEET_FUZZ_SECONDS:-60}"
 fi
+# One build after the other: their integration tests use the same fixed DDS domain ids.
+echo "== tests of the Fast DDS build (build/)"
 ctest --test-dir build --output-on-failure --timeout 600 -j 2
+echo "== tests of the Cyclone DDS build (build-cyclone/), with the cross-vendor ones"
+ctest --test-dir build-cyclone --output-on-failure --timeout 600 -j 2

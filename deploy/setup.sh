@@ -1,19 +1,18 @@
 #!/usr/bin/env bash
 # Installs, idempotently, every Debian package vfleet needs to build, run and test.
-# Usage: deploy/setup.sh [--cyclonedds]   (as root on Debian 12; the only network access vfleet ever needs)
+# Usage: deploy/setup.sh   (as root on Debian 12; the only network access vfleet ever needs)
+# Both DDS backends' packages are installed: the test command builds and tests both.
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  cyclonedds-dev cyclonedds-tools libtinyxml2-dev
   libeigen3-dev catch2 libyaml-cpp-dev libgeographiclib-dev libcli11-dev nlohmann-json3-dev
   libbenchmark-dev libcairo2-dev fonts-dejavu-core
   gpsd-clients clang libclang-rt-14-dev
   iproute2 tcpdump procps
 )
-if [[ "${1:-}" == "--cyclonedds" ]]; then
-  packages+=(cyclonedds-dev cyclonedds-tools)
-fi
 
 missing=()
 for p in "${packages[@]}"; do

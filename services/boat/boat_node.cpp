@@ -59,13 +59,7 @@ bool BoatNode::Spin(std::chrono::nanoseconds max_wait) {
 void BoatNode::Receive() {
   for (auto& c : run_in_->Take()) finished_ = finished_ || c.finished;
   for (auto& w : wind_in_->Take()) wind_ = w;
-  for (auto& list : contacts_in_->Take()) {
-    const std::string source = list.source_id;  // before the move: `a[k] = move(v)` evaluates v first
-    const std::uint64_t step = list.step;
-    auto& lists = contact_lists_[source];
-    lists[step] = std::move(list);
-    while (lists.size() > 4) lists.erase(lists.begin());
-  }
+  for (auto& list : contacts_in_->Take()) contact_lists_.Add(std::move(list));
   for (auto& m : missions_in_->Take()) {
     if (m.vehicle_id == config_.id) OnMission(m);
   }
@@ -137,10 +131,7 @@ void BoatNode::OnCommand(const msgs::FleetCommand& c) {
 bool BoatNode::StepReady() const {
   if (std::chrono::steady_clock::now() - pending_since_ >= config_.wait_for_step) return true;
   // Every contact source heard of must have published this step's list.
-  for (const auto& [source, lists] : contact_lists_) {
-    if (!lists.count(pending_->step)) return false;
-  }
-  return true;
+  return contact_lists_.EveryoneHas(pending_->step);
 }
 
 void BoatNode::Answer() {
@@ -162,10 +153,8 @@ void BoatNode::Answer() {
     situation.contacts.push_back({other.vehicle_id, {other.x_m, other.y_m}, std::atan2(other.vy_mps, other.vx_mps),
                                   std::hypot(other.vx_mps, other.vy_mps)});
   }
-  for (const auto& [source, by_step] : contact_lists_) {
-    auto at = by_step.upper_bound(s.step);
-    if (at == by_step.begin()) continue;
-    for (const auto& c : std::prev(at)->second.contacts) {  // this step's list, or the latest before
+  for (const msgs::ContactList* list : contact_lists_.At(s.step)) {
+    for (const auto& c : list->contacts) {
       if (c.contact_id == config_.id || c.stale) continue;
       bool duplicate = false;
       for (const auto& known : situation.contacts) duplicate = duplicate || known.id == c.contact_id;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/mission/controller.hpp"
+#include "common/msgs/contact_lists_by_step.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/transport/bus.hpp"
 #include "common/vehicle/motorboat_controller.hpp"
@@ -73,9 +74,7 @@ class BoatNode {
   msgs::FleetState pending_fleet_;             // the fleet at that step
   std::chrono::steady_clock::time_point pending_since_;
   std::optional<msgs::Wind> wind_;
-  // Contact lists by source and step (broadcasters publish a step ahead): a step is answered
-  // with the lists of that very step, so lock-step runs repeat exactly.
-  std::map<std::string, std::map<std::uint64_t, msgs::ContactList>> contact_lists_;
+  msgs::ContactListsByStep contact_lists_;
   bool finished_ = false;
   std::optional<Eigen::Vector2d> home_;
 

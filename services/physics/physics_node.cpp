@@ -186,12 +186,8 @@ void PhysicsNode::DetectCollisions() {
     std::visit([&](const auto& m) { bodies.push_back({b.config.id, {m.state().x_m, m.state().y_m}, b.config.length_m / 2}); }, b.model);
   }
   const std::size_t boat_count = bodies.size();
-  for (const auto& [source, lists] : contacts_) {
-    if (lists.empty()) continue;
-    const auto at = lists.upper_bound(step_);
-    if (at == lists.begin()) continue;
-    const msgs::ContactList& list = std::prev(at)->second;  // this step's, or the latest before
-    for (const auto& c : list.contacts) {
+  for (const msgs::ContactList* list : contacts_.At(step_)) {
+    for (const auto& c : list->contacts) {
       bool is_boat = false;
       for (const auto& b : boats_) is_boat = is_boat || b.config.id == c.contact_id;
       if (!is_boat && !c.stale) bodies.push_back({c.contact_id, {c.x_m, c.y_m}, c.radius_m});
@@ -252,23 +248,12 @@ void PhysicsNode::DoStep(std::chrono::steady_clock::time_point start) {
   (void)clock_out_->Write(clock);
 
   auto take_contacts = [&] {
-    for (auto& list : contacts_in_->Take()) {
-      const std::string source = list.source_id;  // before the move: `a[k] = move(v)` evaluates v first
-      const std::uint64_t step = list.step;
-      auto& lists = contacts_[source];
-      lists[step] = std::move(list);
-      while (lists.size() > 4) lists.erase(lists.begin());
-    }
+    for (auto& list : contacts_in_->Take()) contacts_.Add(std::move(list));
   };
   if (lock_step && options_.expect_contacts) {
     WaitUntil([&] {
       take_contacts();
-      bool any = false;
-      for (const auto& [source, lists] : contacts_) {
-        any = true;
-        if (lists.empty() || lists.rbegin()->first < step_) return false;
-      }
-      return any;
+      return contacts_.EveryoneReached(step_);
     }, "contacts");
   } else {
     take_contacts();

@@ -21,6 +21,7 @@
 #include <variant>
 #include <vector>
 
+#include "common/msgs/contact_lists_by_step.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/transport/bus.hpp"
@@ -107,9 +108,7 @@ class PhysicsNode {
 
   std::vector<Boat> boats_;
   vehicle::WindModel wind_;
-  // Contact lists by source and step: broadcasters publish a step ahead, so the list of the
-  // step being simulated is picked by its number (the latest is not always the right one).
-  std::map<std::string, std::map<std::uint64_t, msgs::ContactList>> contacts_;
+  msgs::ContactListsByStep contacts_;
   std::map<std::string, std::uint32_t> acked_revision_;
   std::set<std::pair<std::string, std::string>> touching_;  // pairs in contact now
   std::uint64_t step_ = 0;

@@ -4,6 +4,7 @@
 #include <dds/dds.h>
 
 #include "common/msgs/messages.hpp"
+#include "common/transport/backend_bus.hpp"
 #include "common/transport/cyclonedds/convert_contacts.hpp"
 #include "common/transport/cyclonedds/convert_environment.hpp"
 #include "common/transport/cyclonedds/convert_fleet.hpp"
@@ -21,18 +22,9 @@ struct WireOf;
   struct WireOf<msgs::Message> {                                                                 \
     using Type = vfleet_wire_##Message;                                                          \
     static const dds_topic_descriptor_t& Descriptor() { return vfleet_wire_##Message##_desc; } \
-  }
+  };
 
-VFLEET_WIRE_TYPE(VehicleState);
-VFLEET_WIRE_TYPE(FleetState);
-VFLEET_WIRE_TYPE(ActuatorCommand);
-VFLEET_WIRE_TYPE(Wind);
-VFLEET_WIRE_TYPE(SimClock);
-VFLEET_WIRE_TYPE(ContactList);
-VFLEET_WIRE_TYPE(Mission);
-VFLEET_WIRE_TYPE(BoatStatus);
-VFLEET_WIRE_TYPE(FleetCommand);
-VFLEET_WIRE_TYPE(Event);
+VFLEET_FOR_EACH_TOPIC_MESSAGE(VFLEET_WIRE_TYPE)
 
 #undef VFLEET_WIRE_TYPE
 

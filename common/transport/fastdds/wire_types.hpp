@@ -2,6 +2,7 @@
 // Which generated wire type and Fast DDS type support carry each plain message.
 
 #include "common/msgs/messages.hpp"
+#include "common/transport/backend_bus.hpp"
 #include "common/transport/fastdds/convert_contacts.hpp"
 #include "common/transport/fastdds/convert_environment.hpp"
 #include "common/transport/fastdds/convert_fleet.hpp"
@@ -19,18 +20,9 @@ struct WireOf;
   struct WireOf<msgs::Message> {                  \
     using Type = wire::Message;                   \
     using PubSubType = wire::Message##PubSubType; \
-  }
+  };
 
-VFLEET_WIRE_TYPE(VehicleState);
-VFLEET_WIRE_TYPE(FleetState);
-VFLEET_WIRE_TYPE(ActuatorCommand);
-VFLEET_WIRE_TYPE(Wind);
-VFLEET_WIRE_TYPE(SimClock);
-VFLEET_WIRE_TYPE(ContactList);
-VFLEET_WIRE_TYPE(Mission);
-VFLEET_WIRE_TYPE(BoatStatus);
-VFLEET_WIRE_TYPE(FleetCommand);
-VFLEET_WIRE_TYPE(Event);
+VFLEET_FOR_EACH_TOPIC_MESSAGE(VFLEET_WIRE_TYPE)
 
 #undef VFLEET_WIRE_TYPE
 

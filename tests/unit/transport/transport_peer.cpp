@@ -31,6 +31,19 @@ using vfleet::transport::test::Topics;
 // Shorter than the test's own patience, so that the test sees this process's verdict.
 constexpr auto kPatience = std::chrono::seconds(10);
 
+// Writes every sample, says "published", and stays until the test has what it needs (it closes
+// our stdin), so that reliable delivery can finish.
+int WriteAllAndStay(SampleWriters& writers) {
+  if (const std::string error = writers.WriteAll(); !error.empty()) {
+    std::cout << "write failed: " << error << std::endl;
+    return 5;
+  }
+  std::cout << "published" << std::endl;
+  for (int c = std::getchar(); c != EOF; c = std::getchar()) {
+  }
+  return 0;
+}
+
 int Publish(vfleet::transport::Bus& bus, Topics which) {
   SampleWriters writers(bus, which);
   if (!writers.WaitMatched(bus, std::chrono::steady_clock::now() + kPatience)) {
@@ -43,27 +56,12 @@ int Publish(vfleet::transport::Bus& bus, Topics which) {
     std::cout << "no go from the test" << std::endl;
     return 4;
   }
-  if (const std::string error = writers.WriteAll(); !error.empty()) {
-    std::cout << "write failed: " << error << std::endl;
-    return 5;
-  }
-  std::cout << "published" << std::endl;
-  // Stay until the test has what it needs: it closes our stdin.
-  for (int c = std::getchar(); c != EOF; c = std::getchar()) {
-  }
-  return 0;
+  return WriteAllAndStay(writers);
 }
 
 int Offer(vfleet::transport::Bus& bus, Topics which) {
   SampleWriters writers(bus, which);
-  if (const std::string error = writers.WriteAll(); !error.empty()) {
-    std::cout << "write failed: " << error << std::endl;
-    return 5;
-  }
-  std::cout << "published" << std::endl;
-  for (int c = std::getchar(); c != EOF; c = std::getchar()) {
-  }
-  return 0;
+  return WriteAllAndStay(writers);
 }
 
 int Expect(vfleet::transport::Bus& bus, Topics which) {
