@@ -179,6 +179,16 @@ TEST_CASE("a LAN Cyclone configuration is accepted only with allow_lan, and says
   auto verified = VerifyConfig(*loaded, true);
   REQUIRE(verified.ok());
   CHECK_THAT(*verified, Contains("[LAN allowed: NetworkInterface 'eth0' is not the loopback interface lo]"));
+
+  // The deployed LAN example: refused by default, accepted with allow_lan, saying why.
+  auto example = LoadConfig(VFLEET_SOURCE_DIR "/deploy/dds/cyclonedds-lan.xml", 7);
+  REQUIRE(example.ok());
+  auto refused = VerifyConfig(*example, false);
+  REQUIRE_FALSE(refused.ok());
+  CHECK_THAT(ToString(refused.errors()), Contains("Peer '192.168.1.10' is not on 127.0.0.1"));
+  auto allowed = VerifyConfig(*example, true);
+  REQUIRE(allowed.ok());
+  CHECK_THAT(*allowed, Contains("[LAN allowed: NetworkInterface 'eth0' is not the loopback interface lo; Peer"));
 }
 
 TEST_CASE("a configuration Cyclone itself rejects is refused, not replaced by defaults",
