@@ -24,6 +24,12 @@ if(VFLEET_DDS STREQUAL "fastdds")
     SOURCES convert_test.cpp profile_test.cpp
     DEPS ${backend_deps})
   set(backend_bus_tests bus_fastdds_test.cpp)
+  # A raw Fast DDS writer of impossible values, for this build's bus tests and the Cyclone
+  # build's interop tests.
+  add_executable(bad_sample_peer bad_sample_peer.cpp)
+  target_link_libraries(bad_sample_peer PRIVATE vfleet_transport_samples ${backend_deps})
+  set_target_properties(bad_sample_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VFLEET_TEST_BIN_DIR})
+  vfleet_warnings(bad_sample_peer)
 else()
   vfleet_catch_test(transport_convert_tests
     SOURCES cyclonedds_convert_test.cpp
@@ -44,6 +50,10 @@ vfleet_catch_test(transport_dds_tests
   LABELS integration)
 add_dependencies(transport_dds_tests transport_peer)
 target_compile_definitions(transport_dds_tests PRIVATE VFLEET_TRANSPORT_PEER="$<TARGET_FILE:transport_peer>")
+if(TARGET bad_sample_peer)
+  add_dependencies(transport_dds_tests bad_sample_peer)
+  target_compile_definitions(transport_dds_tests PRIVATE VFLEET_BAD_SAMPLE_PEER="$<TARGET_FILE:bad_sample_peer>")
+endif()
 
 if(VFLEET_INTEROP_BUILD)
   vfleet_catch_test(transport_interop_tests
@@ -52,4 +62,9 @@ if(VFLEET_INTEROP_BUILD)
     LABELS "integration;interop")
   target_compile_definitions(transport_interop_tests PRIVATE
     VFLEET_TRANSPORT_PEER="$<TARGET_FILE:transport_peer>" VFLEET_INTEROP_PEER="${VFLEET_INTEROP_BUILD}/tests/transport_peer")
+  # The other build's raw Fast DDS writer of impossible values, when the other build is Fast DDS.
+  if(EXISTS "${VFLEET_INTEROP_BUILD}/tests/bad_sample_peer")
+    target_compile_definitions(transport_interop_tests PRIVATE
+      VFLEET_INTEROP_BAD_SAMPLE_PEER="${VFLEET_INTEROP_BUILD}/tests/bad_sample_peer")
+  endif()
 endif()

@@ -1,5 +1,5 @@
 // Bus cases that only hold for the Fast DDS backend: its transport description, sockets bound to
-// 127.0.0.1 only, and rejection of a raw Fast DDS writer's impossible value.
+// 127.0.0.1 only, and rejection (counted) of a raw Fast DDS writer's impossible value.
 #include <catch2/catch.hpp>
 
 #include <arpa/inet.h>
@@ -15,18 +15,10 @@
 #include <string>
 #include <vector>
 
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "common/transport/bus.hpp"
-#include "common/transport/fastdds/endpoint_qos.hpp"
-#include "common/transport/fastdds/profile.hpp"
-#include "common/transport/fastdds/wire_types.hpp"
 #include "tests/unit/transport/bus_test_support.hpp"
+#include "tests/unit/transport/peer_cases.hpp"
 #include "tests/unit/transport/sample_messages.hpp"
 
 namespace vfleet::transport::test {
@@ -89,61 +81,12 @@ TEST_CASE("a bus binds its UDP sockets to 127.0.0.1 only", "[transport][bus][int
   }
 }
 
-// A raw Fast DDS writer (as another vendor or a broken peer would be) sending an enumerator the
-// IDL does not have: the bus must count the sample in rejected() and not deliver it.
+// A raw Fast DDS writer (as another vendor or a broken peer would be, in bad_sample_peer) sending
+// an enumerator the IDL does not have: the bus counts the sample in rejected(), does not deliver
+// it, and delivers the good one after it.
 TEST_CASE("a received sample with an out-of-range enumerator is rejected and counted",
           "[transport][bus][integration]") {
-  namespace dds = eprosima::fastdds::dds;
-  auto bus = MakeBus("rejects");
-  auto reader = MakeReader(*bus, kBoatStatusTopic);
-
-  auto loaded = fastdds::LoadProfile(fastdds::ResolveProfilePath(BusOptions{}));
-  REQUIRE(loaded.ok());
-  auto* factory = dds::DomainParticipantFactory::get_instance();
-  dds::DomainParticipant* raw = factory->create_participant(TestDomainId(), loaded->qos);
-  REQUIRE(raw != nullptr);
-  dds::TypeSupport type(new wire::BoatStatusPubSubType());
-  REQUIRE(type.register_type(raw) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
-  dds::Topic* topic =
-      raw->create_topic(std::string(kBoatStatusTopic.name), type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
-  dds::Publisher* publisher = raw->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
-  REQUIRE((topic != nullptr && publisher != nullptr));
-  dds::DataWriter* writer =
-      publisher->create_datawriter(topic, fastdds::MakeWriterQos(kBoatStatusTopic.qos, type->m_typeSize));
-  REQUIRE(writer != nullptr);
-
-  REQUIRE(WaitUntil(
-      *bus,
-      [&] {
-        dds::PublicationMatchedStatus matched;
-        return reader->matched_writers() > 0 &&
-               writer->get_publication_matched_status(matched) ==
-                   eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK &&
-               matched.current_count > 0;
-      },
-      Clock::now() + kPatience));
-  wire::BoatStatus bad = *fastdds::ToWire(SampleBoatStatus());
-  bad.mode(static_cast<wire::BoatMode>(9));
-  wire::BoatStatus good = *fastdds::ToWire(SampleBoatStatus());
-  good.vehicle_id("boat-08");  // another instance: KEEP_LAST 1 must not replace the bad one
-  REQUIRE(writer->write(&bad));
-  REQUIRE(writer->write(&good));
-
-  std::vector<msgs::BoatStatus> delivered;
-  const bool both = WaitUntil(
-      *bus,
-      [&] {
-        for (auto& s : reader->Take()) delivered.push_back(s);
-        return !delivered.empty() && reader->rejected() >= 1;
-      },
-      Clock::now() + kPatience);
-  CHECK(both);
-  REQUIRE(delivered.size() == 1);
-  CHECK(delivered.front().vehicle_id == "boat-08");
-  CHECK(reader->rejected() == 1);
-
-  CHECK(raw->delete_contained_entities() == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
-  CHECK(factory->delete_participant(raw) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  CHECK(OnlyTheGoodSampleArrives(VFLEET_BAD_SAMPLE_PEER) == 1);
 }
 
 }  // namespace

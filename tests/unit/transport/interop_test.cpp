@@ -34,5 +34,16 @@ TEST_CASE("interop: joining late, this process gets the other vendor's transient
   JoinLateToPeersTransientLocal(kOtherVendorPeer);
 }
 
+#ifdef VFLEET_INTEROP_BAD_SAMPLE_PEER
+// Fast DDS serializes an impossible enumerator that Cyclone's own writer refuses: a Cyclone reader
+// must drop it (Cyclone's deserializer rejects it before the bus sees it, so rejected() does not
+// count it) and still deliver the good sample after it.
+TEST_CASE("interop: a Fast DDS writer's out-of-range enumerator never reaches a Cyclone reader",
+          "[transport][interop]") {
+  const std::uint64_t counted = OnlyTheGoodSampleArrives(VFLEET_INTEROP_BAD_SAMPLE_PEER);
+  CHECK(counted == 0);  // dropped by Cyclone (it logs "deserialization ... failed"), not by the bus
+}
+#endif
+
 }  // namespace
 }  // namespace vfleet::transport::test

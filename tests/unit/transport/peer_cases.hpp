@@ -6,10 +6,13 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tests/unit/transport/bus_test_support.hpp"
 #include "tests/unit/transport/peer_process.hpp"
+#include "tests/unit/transport/sample_messages.hpp"
 #include "tests/unit/transport/topic_exchange.hpp"
 
 namespace vfleet::transport::test {
@@ -75,6 +78,31 @@ inline void JoinLateToPeersTransientLocal(const std::string& peer_program) {
   CHECK(all);
   CHECK(readers.rejected() == 0);
   CHECK(status == 0);
+}
+
+// A Fast DDS peer (bad_sample_peer) sends a BoatStatus with an impossible mode, then a good one
+// of another boat: only the good one may be delivered. Returns this reader's rejected() count
+// (how the bad one was dropped differs by vendor: the caller checks it).
+inline std::uint64_t OnlyTheGoodSampleArrives(const std::string& bad_sample_peer) {
+  auto bus = MakeBus("rejects");
+  auto reader = MakeReader(*bus, kBoatStatusTopic);
+  PeerProcess peer(bad_sample_peer, {std::to_string(TestDomainId())});
+  const bool published = peer.WaitForLine("published", kPatience);
+  INFO("peer output: " << peer.output());
+  REQUIRE(published);
+  std::vector<msgs::BoatStatus> delivered;
+  CHECK(WaitUntil(
+      *bus,
+      [&] {
+        for (auto& s : reader->Take()) delivered.push_back(s);
+        return !delivered.empty();  // the bad one, written first, was handled by then
+      },
+      Clock::now() + kPatience));
+  peer.Release();
+  CHECK(peer.Finish(std::chrono::seconds(10)) == 0);
+  REQUIRE(delivered.size() == 1);
+  CHECK(delivered.front().vehicle_id == "boat-08");
+  return reader->rejected();
 }
 
 }  // namespace vfleet::transport::test
