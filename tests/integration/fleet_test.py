@@ -299,7 +299,8 @@ def test_mixed_vendors():
     # Lock-step makes the outcome independent of the middleware: the same run on this build alone
     # must give the same states, byte for byte.
     single = os.path.join(WORK, "mixed-single-vendor")
-    launch("avoid.yaml", single, DOMAIN + 50)
+    single_code, _ = launch("avoid.yaml", single, DOMAIN + 50)
+    check(single_code == 0, "the single-vendor run passes too")
     mixed_states = open(os.path.join(out, "states.csv")).read()
     single_states = open(os.path.join(single, "states.csv")).read()
     check(len(mixed_states.splitlines()) > 3000 and mixed_states == single_states,

@@ -41,6 +41,18 @@ std::string Where(const std::string& file, const XMLElement* e) {
   return file + ":" + std::to_string(e->GetLineNum());
 }
 
+// The attribute `name` of `e` regardless of case, as Cyclone reads it ("Address" is "address");
+// nullptr if absent. `duplicate` is set when it is there under two spellings.
+const char* AttributeOf(const XMLElement* e, const char* name, bool* duplicate = nullptr) {
+  const char* found = nullptr;
+  for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a != nullptr; a = a->Next()) {
+    if (!SameWord(a->Name(), name)) continue;
+    if (found != nullptr && duplicate != nullptr) *duplicate = true;
+    found = a->Value();
+  }
+  return found;
+}
+
 // Collects the problems of one configuration text; each names the file and line.
 class Inspector {
  public:
@@ -74,7 +86,26 @@ class Inspector {
     return all.empty() ? nullptr : all.front();
   }
 
-  // The text of a checked value; a reference to an environment variable cannot be verified here.
+  // The text of a checked value element. It must be plain text: Cyclone joins the pieces around
+  // a comment or CDATA section ("false<!-- -->,true" is "false,true"), which tinyxml2 does not.
+  std::string Text(const XMLElement* e) {
+    const tinyxml2::XMLNode* only = e->FirstChild();
+    const tinyxml2::XMLText* text = only != nullptr ? only->ToText() : nullptr;
+    if (only != nullptr && (only != e->LastChild() || text == nullptr || text->CData())) {
+      Problem(e, std::string("<") + e->Name() + "> must hold plain text only (no comments, CDATA or elements)");
+    }
+    return Value(e, e->GetText());
+  }
+
+  // A checked attribute, spelled in any case.
+  std::string Attr(const XMLElement* e, const char* name) {
+    bool duplicate = false;
+    const char* value = AttributeOf(e, name, &duplicate);
+    if (duplicate) Problem(e, std::string("attribute ") + name + " appears more than once (in different case)");
+    return Value(e, value);
+  }
+
+  // A reference to an environment variable cannot be verified here.
   std::string Value(const XMLElement* at, const char* text) {
     std::string value = Trimmed(text);
     if (value.find("${") != std::string::npos) {
@@ -98,9 +129,9 @@ class Inspector {
               "machine's external interface");
     }
     for (const XMLElement* nic : listed) {
-      const std::string name = Value(nic, nic->Attribute("name"));
-      const std::string address = Value(nic, nic->Attribute("address"));
-      if (SameWord(Trimmed(nic->Attribute("autodetermine")).c_str(), "true")) {
+      const std::string name = Attr(nic, "name");
+      const std::string address = Attr(nic, "address");
+      if (SameWord(Attr(nic, "autodetermine").c_str(), "true")) {
         Problem(nic, "NetworkInterface autodetermine=\"true\" lets Cyclone choose an external interface");
       } else if (!(name == "lo" && (address.empty() || address == "127.0.0.1")) &&
                  !(name.empty() && address == "127.0.0.1")) {
@@ -110,11 +141,11 @@ class Inspector {
       }
     }
     if (const XMLElement* old = Single(general, "NetworkInterfaceAddress")) {
-      const std::string value = Value(old, old->GetText());
+      const std::string value = Text(old);
       if (value != "lo" && value != "127.0.0.1") Problem(old, "NetworkInterfaceAddress '" + value + "' is not lo");
     }
     if (const XMLElement* external = Single(general, "ExternalNetworkAddress")) {
-      const std::string value = Value(external, external->GetText());
+      const std::string value = Text(external);
       if (value != "127.0.0.1" && !SameWord(value.c_str(), "auto")) {
         Problem(external, "ExternalNetworkAddress '" + value + "' advertises a non-loopback address");
       }
@@ -128,7 +159,7 @@ class Inspector {
               "General/AllowMulticast must be false: Cyclone's default sends multicast discovery");
       return;
     }
-    const std::string value = Value(allow, allow->GetText());
+    const std::string value = Text(allow);
     if (!SameWord(value.c_str(), "false")) {
       Problem(allow, "AllowMulticast is '" + value + "', not false");
     } else {
@@ -138,20 +169,20 @@ class Inspector {
 
   void CheckTransport(const XMLElement* general, const XMLElement* /*domain*/) {
     if (const XMLElement* transport = Single(general, "Transport")) {
-      const std::string value = Value(transport, transport->GetText());
+      const std::string value = Text(transport);
       if (!SameWord(value.c_str(), "udp") && !SameWord(value.c_str(), "default")) {
         Problem(transport, "Transport '" + value + "' is not udp");
       }
     }
     if (const XMLElement* udp6 = Single(general, "UseIPv6")) {
-      if (SameWord(Value(udp6, udp6->GetText()).c_str(), "true")) Problem(udp6, "UseIPv6 is not loopback IPv4");
+      if (SameWord(Text(udp6).c_str(), "true")) Problem(udp6, "UseIPv6 is not loopback IPv4");
     }
   }
 
   void CheckDisabled(const XMLElement* domain, const char* section) {
     const XMLElement* element = Single(domain, section);
     const XMLElement* enable = Single(element, "Enable");
-    if (enable != nullptr && !SameWord(Value(enable, enable->GetText()).c_str(), "false")) {
+    if (enable != nullptr && !SameWord(Text(enable).c_str(), "false")) {
       Problem(enable, std::string(section) + "/Enable must be false (or absent): only UDP on lo is verified");
     }
   }
@@ -163,11 +194,12 @@ class Inspector {
       Problem(at, "Discovery/ParticipantIndex must be auto: Cyclone's default (none) finds no peer without "
                   "multicast");
     } else {
-      const std::string value = Value(index, index->GetText());
+      const std::string value = Text(index);
       if (SameWord(value.c_str(), "auto")) {
         index_ = "auto";
       } else if (!value.empty() && value.find_first_not_of("0123456789") == std::string::npos) {
         index_ = value;
+        findings_.highest_participant_index = std::atoi(value.c_str());
       } else {
         Problem(index, "ParticipantIndex '" + value + "' is neither auto nor a number");
       }
@@ -175,19 +207,21 @@ class Inspector {
     if (index_ == "auto") {
       const XMLElement* max = Single(discovery, "MaxAutoParticipantIndex");
       int value = 0;
-      if (max == nullptr || max->QueryIntText(&value) != tinyxml2::XML_SUCCESS ||
-          value < kMinAutoParticipantIndex) {
+      const std::string text = max != nullptr ? Text(max) : std::string();
+      if (max == nullptr || text.empty() || text.find_first_not_of("0123456789") != std::string::npos ||
+          (value = std::atoi(text.c_str())) < kMinAutoParticipantIndex) {
         Problem(max != nullptr ? max : at,
                 "Discovery/MaxAutoParticipantIndex must be at least " + std::to_string(kMinAutoParticipantIndex) +
                     " (Cyclone's default, 9, stops the 11th process on a host)");
       } else {
         index_ += " (max " + std::to_string(value) + ")";
+        findings_.highest_participant_index = value;
       }
     }
     const auto peers = Children(Single(discovery, "Peers"), "Peer");
     if (peers.empty()) Problem(at, "Discovery/Peers must list Peer address=\"127.0.0.1\"");
     for (const XMLElement* peer : peers) {
-      const std::string address = Value(peer, peer->Attribute("address"));
+      const std::string address = Attr(peer, "address");
       if (!IsLoopbackAddress(address)) {
         Problem(peer, "Peer '" + address + "' is not on 127.0.0.1");
       } else if (peers_.find(address) == std::string::npos) {
@@ -195,7 +229,7 @@ class Inspector {
       }
     }
     if (const XMLElement* spdp = Single(discovery, "SPDPMulticastAddress")) {
-      Value(spdp, spdp->GetText());  // irrelevant with multicast off, but no ${...} either
+      Text(spdp);  // irrelevant with multicast off, but no ${...} either
     }
   }
 
@@ -241,22 +275,41 @@ Result<LoadedConfig> LoadConfig(const std::string& requested, int domain_id) {
   if (!in.good() && !in.eof()) return Error{loaded.path, "cannot read the Cyclone DDS configuration"};
   loaded.text = text.str();
 
+  if (loaded.text.rfind("\xEF\xBB\xBF", 0) == 0) {
+    return Error{loaded.path + ":1", "starts with a UTF-8 byte-order mark, which Cyclone DDS does not read"};
+  }
   XMLDocument document;
   if (document.Parse(loaded.text.c_str(), loaded.text.size()) != tinyxml2::XML_SUCCESS) {
     return Error{loaded.path + ":" + std::to_string(document.ErrorLineNum()),
                  std::string("not well-formed XML: ") + document.ErrorStr()};
   }
   const XMLElement* root = document.RootElement();
+  if (root == nullptr) return Error{loaded.path, "no <CycloneDDS> element"};
+  if (const XMLElement* second = root->NextSiblingElement()) {
+    return Error{Where(loaded.path, second), "<" + std::string(second->Name()) +
+                                                 "> after the root element: a configuration has one root"};
+  }
   if (!SameWord(root->Name(), "CycloneDDS")) {
     return Error{Where(loaded.path, root), "the root element is <" + std::string(root->Name()) +
                                                ">, not <CycloneDDS>"};
+  }
+  for (const XMLElement* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    if (!SameWord(e->Name(), "Domain")) {
+      return Error{Where(loaded.path, e), "<" + std::string(e->Name()) +
+                                              "> directly in <CycloneDDS>: settings belong inside <Domain>"};
+    }
   }
   const auto domains = Children(root, "Domain");
   if (domains.size() != 1) {
     return Error{Where(loaded.path, root), "needs exactly one <Domain>, not " + std::to_string(domains.size()) +
                                                ": which one applies must not depend on the domain id"};
   }
-  const std::string id = Trimmed(domains.front()->Attribute("Id"));
+  if (const auto id_elements = Children(domains.front(), "Id"); !id_elements.empty()) {
+    return Error{Where(loaded.path, id_elements.front()), "<Id> inside <Domain> (deprecated): use <Domain Id=\"any\">"};
+  }
+  bool duplicate_id = false;
+  const std::string id = Trimmed(AttributeOf(domains.front(), "Id", &duplicate_id));
+  if (duplicate_id) return Error{Where(loaded.path, domains.front()), "<Domain> has its Id attribute twice"};
   if (!id.empty() && !SameWord(id.c_str(), "any") && id != std::to_string(domain_id)) {
     return Error{Where(loaded.path, domains.front()),
                  "<Domain Id=\"" + id + "\"> does not apply to domain " + std::to_string(domain_id) +
@@ -264,6 +317,8 @@ Result<LoadedConfig> LoadConfig(const std::string& requested, int domain_id) {
   }
   return loaded;
 }
+
+int HighestParticipantIndex(const std::string& text) { return InspectConfig(text, "").highest_participant_index; }
 
 ConfigFindings InspectConfig(const std::string& text, const std::string& where) {
   ConfigFindings findings;

@@ -1,8 +1,10 @@
 #pragma once
 // Finding, reading and verifying the Cyclone DDS XML configuration a bus starts from.
 //
-// The file is read here, checked, and exactly that text is handed to dds_create_domain, so the
-// configuration that was verified is the one Cyclone runs with ($CYCLONEDDS_URI plays no part).
+// The file is read here, checked, and exactly that text is handed to dds_create_domain (as a
+// private file copy, which Cyclone parses strictly: no trailing fragments, no abbreviated
+// element names), so the configuration that was verified is the one Cyclone runs with
+// ($CYCLONEDDS_URI plays no part). Cyclone refuses unknown elements itself.
 // Cyclone merges what a file says over its defaults, which send multicast on the machine's
 // external interface: so the settings that keep traffic on loopback must be present, not merely
 // not contradicted (shared/dds-notes.md §0, §1.3).
@@ -15,7 +17,9 @@
 //  - Discovery/ParticipantIndex is auto or a number (Cyclone's default, none, finds nobody without
 //    multicast), MaxAutoParticipantIndex at least kMinAutoParticipantIndex, and every
 //    Discovery/Peers/Peer is 127.0.0.1 or localhost;
-//  - no checked value refers to an environment variable (${...}), which Cyclone would expand.
+//  - no checked value refers to an environment variable (${...}), which Cyclone would expand, or
+//    is split by a comment or CDATA section (Cyclone joins the pieces);
+//  - element and attribute names are matched regardless of case, as Cyclone matches them.
 
 #include <string>
 
@@ -41,16 +45,21 @@ struct LoadedConfig {
   std::string text;  // what dds_create_domain gets
 };
 
-// Reads `path` and checks that it is well-formed Cyclone XML with one <Domain> for `domain_id`.
+// Reads `path` and checks that it is well-formed Cyclone XML: one root <CycloneDDS> holding only
+// one <Domain>, whose Id is "any" or `domain_id`; no byte-order mark.
 Result<LoadedConfig> LoadConfig(const std::string& path, int domain_id);
 
 struct ConfigFindings {
   Errors problems;      // empty: the domain would stay on 127.0.0.1
   std::string summary;  // what the interfaces and peers are
+  int highest_participant_index = 0;  // the largest index a participant may take
 };
 
 // `text` must be a configuration LoadConfig accepted.
 ConfigFindings InspectConfig(const std::string& text, const std::string& where);
+
+// The largest participant index `text` allows (MaxAutoParticipantIndex, or the fixed index).
+int HighestParticipantIndex(const std::string& text);
 
 // The text for Bus::transport_description(), or every reason the configuration may not be used.
 // One that is not loopback-only is accepted only with allow_lan.

@@ -1,61 +1,82 @@
 #include "common/transport/cyclonedds/participant.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 #include "common/transport/cyclonedds/config.hpp"
 
 namespace vfleet::transport::cyclonedds {
 
-// A Cyclone domain of this process: the configuration text it was created from, so that a second
-// bus asking for another configuration on the same id is refused instead of silently sharing.
-class Domain {
- public:
-  Domain(dds_entity_t entity, std::string config_text, std::string description)
-      : entity_(entity), config_text_(std::move(config_text)), description_(std::move(description)) {}
-  ~Domain() {
-    if (const dds_return_t rc = dds_delete(entity_); rc < 0) {
-      std::fprintf(stderr, "vfleet transport: deleting the Cyclone domain failed: %s\n", dds_strretcode(rc));
-    }
-  }
-  Domain(const Domain&) = delete;
-  Domain& operator=(const Domain&) = delete;
-
-  const std::string& config_text() const { return config_text_; }
-  const std::string& description() const { return description_; }
-
- private:
-  dds_entity_t entity_;
-  std::string config_text_;
-  std::string description_;
-};
-
 namespace {
 
-// RTPS ports are 7400 + 250 * domain + offsets and must stay below 65536.
+// RTPS ports are 7400 + 250 * domain + 10 + 2 * participant index (+ 1 for data): all of a
+// domain's must stay below 65536.
 constexpr int kMaxDomainId = 232;
+constexpr int kPortsBase = 7410;
+constexpr int kPortsPerDomain = 250;
 
-// The domains of this process by id; an entry expires with its last participant.
+// The Cyclone domains of this process by id: the configuration text each was created from (so
+// that a second bus asking for another one on the same id is refused instead of silently
+// sharing) and how many participants use it. Creating, counting and deleting happen under one
+// lock, so a domain being deleted can never be found by a new bus.
+struct DomainEntry {
+  dds_entity_t entity;
+  std::string config_text;
+  int users;
+};
 std::mutex domains_mutex;
-std::map<int, std::weak_ptr<Domain>> domains;
+std::map<int, DomainEntry> domains;
 
-Result<std::shared_ptr<Domain>> DomainFor(int domain_id, const LoadedConfig& config, const std::string& description) {
-  std::lock_guard<std::mutex> lock(domains_mutex);
-  if (auto existing = domains[domain_id].lock()) {
-    if (existing->config_text() != config.text) {
-      return Error{config.path, "domain " + std::to_string(domain_id) +
-                                    " already runs in this process with another Cyclone DDS configuration"};
-    }
-    return existing;
-  }
-  const dds_entity_t entity = dds_create_domain(static_cast<dds_domainid_t>(domain_id), config.text.c_str());
+// Cyclone is given the verified text as a file of its own: a file is parsed strictly (no
+// fragments after the root, no abbreviated element names), unlike a configuration string, and a
+// private copy cannot change between the check and its use.
+Result<dds_entity_t> CreateDomain(int domain_id, const LoadedConfig& config) {
+  char path[] = "/tmp/vfleet-cyclonedds-XXXXXX";
+  const int fd = ::mkstemp(path);
+  if (fd < 0) return Error{config.path, std::string("cannot write a private copy: ") + std::strerror(errno)};
+  const bool written = ::write(fd, config.text.data(), config.text.size()) ==
+                       static_cast<ssize_t>(config.text.size());
+  ::close(fd);
+  dds_entity_t entity = DDS_RETCODE_ERROR;
+  if (written) entity = dds_create_domain(static_cast<dds_domainid_t>(domain_id), (std::string("file://") + path).c_str());
+  ::unlink(path);
+  if (!written) return Error{config.path, "cannot write a private copy of the configuration"};
   if (entity < 0) {
     return Error{config.path, "Cyclone DDS refused the configuration for domain " + std::to_string(domain_id) +
                                   ": " + ReturnCodeName(entity) + " (its log above says why)"};
   }
-  auto domain = std::make_shared<Domain>(entity, config.text, description);
-  domains[domain_id] = domain;
-  return domain;
+  return entity;
+}
+
+Result<bool> AcquireDomain(int domain_id, const LoadedConfig& config) {
+  std::lock_guard<std::mutex> lock(domains_mutex);
+  if (auto it = domains.find(domain_id); it != domains.end()) {
+    if (it->second.config_text != config.text) {
+      return Error{config.path, "domain " + std::to_string(domain_id) +
+                                    " already runs in this process with another Cyclone DDS configuration"};
+    }
+    ++it->second.users;
+    return true;
+  }
+  auto entity = CreateDomain(domain_id, config);
+  if (!entity) return entity.errors();
+  domains.emplace(domain_id, DomainEntry{*entity, config.text, 1});
+  return true;
+}
+
+void ReleaseDomain(int domain_id) noexcept {
+  std::lock_guard<std::mutex> lock(domains_mutex);
+  const auto it = domains.find(domain_id);
+  if (it == domains.end() || --it->second.users > 0) return;
+  if (const dds_return_t rc = dds_delete(it->second.entity); rc < 0) {
+    std::fprintf(stderr, "vfleet transport: deleting the Cyclone domain failed: %s\n", dds_strretcode(rc));
+  }
+  domains.erase(it);
 }
 
 }  // namespace
@@ -73,11 +94,16 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
   if (!loaded) return loaded.errors();
   auto description = VerifyConfig(*loaded, options.allow_lan);
   if (!description) return description.errors();
-  auto domain = DomainFor(options.domain_id, *loaded, *description);
-  if (!domain) return domain.errors();
+  const int highest_index = HighestParticipantIndex(loaded->text);
+  if (const int port = kPortsBase + kPortsPerDomain * options.domain_id + 2 * highest_index + 1; port > 65535) {
+    return Error{loaded->path, "domain " + std::to_string(options.domain_id) + " with participant indices up to " +
+                                   std::to_string(highest_index) + " would need UDP port " + std::to_string(port) +
+                                   ": choose a lower domain id"};
+  }
+  if (auto acquired = AcquireDomain(options.domain_id, *loaded); !acquired) return acquired.errors();
 
   std::shared_ptr<Participant> self(new Participant());
-  self->domain_ = std::move(domain).value();
+  self->domain_id_ = options.domain_id;
   self->transport_description_ = std::move(description).value();
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, options.participant_name.c_str());
@@ -94,11 +120,13 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
 }
 
 Participant::~Participant() {
-  if (participant_ <= 0) return;
   // Endpoints delete themselves before releasing this object; dds_delete takes the topics along.
-  if (const dds_return_t rc = dds_delete(participant_); rc < 0) {
-    std::fprintf(stderr, "vfleet transport: deleting the participant failed: %s\n", dds_strretcode(rc));
+  if (participant_ > 0) {
+    if (const dds_return_t rc = dds_delete(participant_); rc < 0) {
+      std::fprintf(stderr, "vfleet transport: deleting the participant failed: %s\n", dds_strretcode(rc));
+    }
   }
+  if (domain_id_ >= 0) ReleaseDomain(domain_id_);
 }
 
 dds_entity_t Participant::TopicFor(std::string_view name, const dds_topic_descriptor_t& descriptor) {

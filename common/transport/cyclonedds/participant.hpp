@@ -4,7 +4,7 @@
 // Shared (std::shared_ptr) by the bus and by every writer and reader made from it, so that the
 // participant is deleted after the last of them, whatever order a service destroys them in.
 // Cyclone allows one domain (one configuration) per domain id and process; participants of a
-// process on the same id share it, and it is deleted with the last of them.
+// process on the same id share it (counted under one lock), and it is deleted with the last.
 
 #include <dds/dds.h>
 
@@ -22,8 +22,6 @@ namespace vfleet::transport::cyclonedds {
 
 // "Bad Parameter (-3)": Cyclone's text for a return code, for error messages.
 std::string ReturnCodeName(dds_return_t code);
-
-class Domain;
 
 class Participant {
  public:
@@ -46,7 +44,7 @@ class Participant {
  private:
   Participant() = default;
 
-  std::shared_ptr<Domain> domain_;
+  int domain_id_ = -1;  // >= 0 once this participant holds its domain
   dds_entity_t participant_ = 0;
   std::mutex topics_mutex_;
   struct TopicEntry {

@@ -37,9 +37,11 @@ class CycloneReader final : public Reader<T> {
   CycloneReader(std::shared_ptr<Participant> participant, const Topic<T>& topic)
       : participant_(std::move(participant)), topic_name_(topic.name) {
     const dds_entity_t dds_topic = participant_->TopicFor(topic.name, WireOf<T>::Descriptor());
+    const QosPtr qos = MakeReaderQos(topic.qos);
     dds_listener_t* listener = dds_create_listener(this);
     dds_lset_data_available(listener, &CycloneReader::OnDataAvailable);
-    const QosPtr qos = MakeReaderQos(topic.qos);
+    // The listener may run inside dds_create_reader (for transient-local data already there),
+    // before reader_ is set: it uses the reader handle Cyclone passes it.
     reader_ = dds_create_reader(participant_->entity(), dds_topic, qos.get(), listener);
     dds_delete_listener(listener);  // the reader keeps its own copy
     if (reader_ < 0) {

@@ -73,6 +73,7 @@ TEST_CASE("an out-of-range enumerator never leaves a Cyclone writer; the next sa
       Clock::now() + kPatience));
   REQUIRE(delivered.size() == 1);
   CHECK(delivered.front().vehicle_id == "boat-08");
+  CHECK(reader->rejected() == 0);  // nothing bad reached the bus
   CHECK(dds_delete(raw) == DDS_RETCODE_OK);
 }
 

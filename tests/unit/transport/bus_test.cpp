@@ -106,6 +106,29 @@ TEST_CASE("a writer refuses a value beyond a wire bound and sends nothing", "[tr
   CHECK(got.front().stamp_ns == 65);
 }
 
+// Separate processes, not participants of one process: each takes a participant index (port
+// pair) of its own, so this is where a too-small index range (Cyclone's default stops the 11th
+// process) or peer range (Fast DDS's stops the 5th) would show.
+TEST_CASE("15 processes that join late all get every transient-local topic", "[transport][bus][integration]") {
+  constexpr int kProcesses = 15;
+  auto bus = MakeBus("many-source");
+  SampleWriters writers(*bus, Topics::kTransientLocal);
+  REQUIRE(writers.WriteAll().empty());
+  std::vector<std::unique_ptr<PeerProcess>> peers;
+  for (int i = 0; i < kProcesses; ++i) {
+    peers.push_back(std::make_unique<PeerProcess>(
+        kPeer, std::vector<std::string>{"expect", std::to_string(TestDomainId()), "transient-local"}));
+  }
+  int done = 0;
+  for (auto& peer : peers) {
+    const int status = peer->Finish(std::chrono::seconds(30));
+    INFO("peer output: " << peer->output());
+    CHECK(status == 0);
+    done += status == 0 ? 1 : 0;
+  }
+  CHECK(done == kProcesses);
+}
+
 // A fleet of 30+ boats plus services shares one host: with Fast DDS's default initial peers
 // range (4) the 5th participant would never be found (shared/dds-notes.md §1.1).
 TEST_CASE("40 participants on one host all find the shore's Mission", "[transport][bus][integration]") {

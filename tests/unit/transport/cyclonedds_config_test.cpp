@@ -158,6 +158,13 @@ TEST_CASE("the loopback check refuses every way a Cyclone configuration can leav
       {"Peer '192.168.1.20' is not on 127.0.0.1", {"<Peer address=\"127.0.0.1\"/>", "<Peer address=\"192.168.1.20\"/>"}},
       {"Discovery/Peers must list Peer address=\"127.0.0.1\"", {"<Peer address=\"127.0.0.1\"/>", ""}},
       {"refers to an environment variable", {"<Peer address=\"127.0.0.1\"/>", "<Peer address=\"${PEER}\"/>"}},
+      // Cyclone joins the text around a comment or CDATA: "false,true" would be multicast on.
+      {"<AllowMulticast> must hold plain text only",
+       {"<AllowMulticast>false</AllowMulticast>", "<AllowMulticast>false<!-- -->,true</AllowMulticast>"}},
+      {"<AllowMulticast> must hold plain text only",
+       {"<AllowMulticast>false</AllowMulticast>", "<AllowMulticast>false<![CDATA[,true]]></AllowMulticast>"}},
+      {"attribute address appears more than once",
+       {"<Peer address=\"127.0.0.1\"/>", "<Peer address=\"127.0.0.1\" Address=\"192.168.1.20\"/>"}},
   };
   for (const auto& [expected, change] : cases) {
     INFO("replacing " << change.first << " with " << change.second);
@@ -165,8 +172,47 @@ TEST_CASE("the loopback check refuses every way a Cyclone configuration can leav
     CHECK_THAT(why, Contains(expected));
     CHECK_THAT(why, Contains("refusing to start"));
   }
+  // Cyclone matches attribute names regardless of case too ("Address" is its own spelling).
+  CHECK(Refusal(Deployed("<Peer address=\"127.0.0.1\"/>", "<Peer Address=\"127.0.0.1\"/>")).empty());
+  CHECK(Refusal(Deployed("<NetworkInterface name=\"lo\"/>", "<NetworkInterface Name=\"lo\"/>")).empty());
+  CHECK_THAT(Refusal(Deployed("<Peer address=\"127.0.0.1\"/>", "<Peer Address=\"192.168.1.20\"/>")),
+             Contains("Peer '192.168.1.20' is not on 127.0.0.1"));
   // Both loopback spellings of a peer, with or without a port, are fine.
   CHECK(Refusal(Deployed("<Peer address=\"127.0.0.1\"/>", "<Peer address=\"localhost:7410\"/>")).empty());
+}
+
+// What tinyxml2 would read one way and Cyclone another: refused before Cyclone sees the file.
+TEST_CASE("a Cyclone configuration that Cyclone would read differently from the check is refused",
+          "[transport][cyclonedds][config]") {
+  // Settings after the root element would be applied as a second fragment.
+  CHECK_THAT(Refusal(Deployed() + "<General><AllowMulticast>true</AllowMulticast></General>"),
+             Contains("<General> after the root element"));
+  // Settings directly under the root apply to every domain.
+  CHECK_THAT(Refusal(Deployed("</CycloneDDS>", "<General><AllowMulticast>true</AllowMulticast></General></CycloneDDS>")),
+             Contains("<General> directly in <CycloneDDS>"));
+  // A Domain for another id, spelled in lower case or with the deprecated <Id> element, would
+  // leave this domain on Cyclone's defaults.
+  CHECK_THAT(Refusal(Deployed("<Domain Id=\"any\">", "<Domain id=\"5\">"), false, 7),
+             Contains("<Domain Id=\"5\"> does not apply to domain 7"));
+  CHECK_THAT(Refusal(Deployed("<Domain Id=\"any\">", "<Domain><Id>5</Id>")), Contains("<Id> inside <Domain>"));
+  CHECK_THAT(Refusal("\xEF\xBB\xBF" + Deployed()), Contains("byte-order mark"));
+}
+
+TEST_CASE("an abbreviated element name is refused by Cyclone and not guessed",
+          "[transport][cyclonedds][config]") {
+  // A configuration string would let Cyclone match "Disc" to Discovery; the file the bus hands it
+  // is parsed strictly, so the peer below never gets a chance.
+  TempConfig abbreviated(Deployed("</Domain>", "<Disc><Peers><Peer address=\"192.0.2.9\"/></Peers></Disc></Domain>"));
+  BusOptions options;
+  options.domain_id = TestDomainId();
+  options.profile_path = abbreviated.path();
+  CHECK_THAT(CreateBusError(options), Contains("Cyclone DDS refused the configuration"));
+}
+
+TEST_CASE("a domain whose participant ports would pass 65535 is refused", "[transport][cyclonedds][config]") {
+  BusOptions options;
+  options.domain_id = 232;  // 7410 + 250 * 232 + 2 * 127 + 1 > 65535
+  CHECK_THAT(CreateBusError(options), Contains("would need UDP port 65665: choose a lower domain id"));
 }
 
 TEST_CASE("a LAN Cyclone configuration is accepted only with allow_lan, and says so",
