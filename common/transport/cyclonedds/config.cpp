@@ -120,8 +120,21 @@ class Inspector {
     return host == "127.0.0.1" || SameWord(host.c_str(), "localhost");
   }
 
+  // Only `allowed` children inside `parent`: anything else there (a peer group, another kind of
+  // interface) could add addresses the check does not read.
+  void OnlyChildren(const XMLElement* parent, const char* allowed) {
+    if (parent == nullptr) return;
+    for (const XMLElement* e = parent->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+      if (!SameWord(e->Name(), allowed)) {
+        Problem(e, "<" + std::string(e->Name()) + "> inside <" + parent->Name() + ">: only <" + allowed +
+                       "> is verified there");
+      }
+    }
+  }
+
   void CheckInterfaces(const XMLElement* general, const XMLElement* domain) {
     const XMLElement* interfaces = Single(general, "Interfaces");
+    OnlyChildren(interfaces, "NetworkInterface");
     const auto listed = Children(interfaces, "NetworkInterface");
     if (listed.empty()) {
       Problem(interfaces != nullptr ? interfaces : (general != nullptr ? general : domain),
@@ -218,7 +231,9 @@ class Inspector {
         findings_.highest_participant_index = value;
       }
     }
-    const auto peers = Children(Single(discovery, "Peers"), "Peer");
+    const XMLElement* peer_list = Single(discovery, "Peers");
+    OnlyChildren(peer_list, "Peer");
+    const auto peers = Children(peer_list, "Peer");
     if (peers.empty()) Problem(at, "Discovery/Peers must list Peer address=\"127.0.0.1\"");
     for (const XMLElement* peer : peers) {
       const std::string address = Attr(peer, "address");

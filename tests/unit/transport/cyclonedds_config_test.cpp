@@ -163,6 +163,11 @@ TEST_CASE("the loopback check refuses every way a Cyclone configuration can leav
        {"<AllowMulticast>false</AllowMulticast>", "<AllowMulticast>false<!-- -->,true</AllowMulticast>"}},
       {"<AllowMulticast> must hold plain text only",
        {"<AllowMulticast>false</AllowMulticast>", "<AllowMulticast>false<![CDATA[,true]]></AllowMulticast>"}},
+      {"<Group> inside <Peers>: only <Peer> is verified there",
+       {"<Peer address=\"127.0.0.1\"/>",
+        "<Peer address=\"127.0.0.1\"/><Group><Peer address=\"192.168.1.20\"/></Group>"}},
+      {"<PubSubMessageExchange> inside <Interfaces>",
+       {"<NetworkInterface name=\"lo\"/>", "<NetworkInterface name=\"lo\"/><PubSubMessageExchange/>"}},
       {"attribute address appears more than once",
        {"<Peer address=\"127.0.0.1\"/>", "<Peer address=\"127.0.0.1\" Address=\"192.168.1.20\"/>"}},
   };
