@@ -273,6 +273,11 @@ def test_mixed_vendors():
         print("SKIPPED: needs the bin folder of a build on the other DDS backend")
         sys.exit(77)
     out = os.path.join(WORK, "mixed")
+    typo = subprocess.run([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "avoid.yaml"), "--out", out,
+                           "--domain", str(DOMAIN), "--bin", f"boat-m9={os.path.join(OTHER_BIN, 'vfleet-boat')}"],
+                          capture_output=True, text=True, timeout=60)
+    check(typo.returncode == 2 and "has no process of that name" in typo.stdout + typo.stderr,
+          f"--bin for a process the scenario does not have is refused (exit {typo.returncode})")
     borrowed = {"physics": "vfleet-physics", "shore": "vfleet-shore", "boat-m1": "vfleet-boat"}
     extra = [arg for process, program in borrowed.items()
              for arg in ("--bin", f"{process}={os.path.join(OTHER_BIN, program)}")]
