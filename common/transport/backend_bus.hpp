@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "common/core/result.hpp"
 #include "common/transport/bus.hpp"
 
 namespace vfleet::transport {
@@ -51,5 +52,31 @@ const std::shared_ptr<Participant>& ParticipantOf(Bus& bus) {
   }
   return ours->participant();
 }
+
+// CreateBus for a backend whose Participant::Create(options) gives a shared participant.
+template <typename Participant>
+Result<std::unique_ptr<Bus>> CreateParticipantBus(const BusOptions& options) {
+  auto participant = Participant::Create(options);
+  if (!participant) return participant.errors();
+  return std::unique_ptr<Bus>(std::make_unique<ParticipantBus<Participant>>(std::move(participant).value()));
+}
+
+// Defines MakeWriter and MakeReader (bus.hpp) for every topic message, over the backend's
+// Participant and its writer and reader class templates (constructed from the participant and
+// the topic).
+#define VFLEET_DEFINE_ENDPOINTS(Participant, WriterClass, ReaderClass)                                \
+  template <typename T>                                                                             \
+  std::unique_ptr<Writer<T>> MakeWriter(Bus& bus, const Topic<T>& topic) {                          \
+    return std::make_unique<WriterClass<T>>(ParticipantOf<Participant>(bus), topic);               \
+  }                                                                                                 \
+  template <typename T>                                                                             \
+  std::unique_ptr<Reader<T>> MakeReader(Bus& bus, const Topic<T>& topic) {                          \
+    return std::make_unique<ReaderClass<T>>(ParticipantOf<Participant>(bus), topic);               \
+  }                                                                                                 \
+  VFLEET_FOR_EACH_TOPIC_MESSAGE(VFLEET_INSTANTIATE_ENDPOINTS_OF)
+
+#define VFLEET_INSTANTIATE_ENDPOINTS_OF(Message)                                                 \
+  template std::unique_ptr<Writer<msgs::Message>> MakeWriter(Bus&, const Topic<msgs::Message>&); \
+  template std::unique_ptr<Reader<msgs::Message>> MakeReader(Bus&, const Topic<msgs::Message>&);
 
 }  // namespace vfleet::transport

@@ -20,27 +20,9 @@ std::string ProfileOptionHelp() {
 }
 
 Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& options) {
-  auto participant = Participant::Create(options);
-  if (!participant) return participant.errors();
-  return std::unique_ptr<Bus>(std::make_unique<ParticipantBus<Participant>>(std::move(participant).value()));
+  return CreateParticipantBus<Participant>(options);
 }
 
-template <typename T>
-std::unique_ptr<Writer<T>> MakeWriter(Bus& bus, const Topic<T>& topic) {
-  return std::make_unique<fastdds::FastWriter<T>>(ParticipantOf<Participant>(bus), topic);
-}
-
-template <typename T>
-std::unique_ptr<Reader<T>> MakeReader(Bus& bus, const Topic<T>& topic) {
-  return std::make_unique<fastdds::FastReader<T>>(ParticipantOf<Participant>(bus), topic);
-}
-
-#define VFLEET_INSTANTIATE_ENDPOINTS(Message)                                                    \
-  template std::unique_ptr<Writer<msgs::Message>> MakeWriter(Bus&, const Topic<msgs::Message>&); \
-  template std::unique_ptr<Reader<msgs::Message>> MakeReader(Bus&, const Topic<msgs::Message>&);
-
-VFLEET_FOR_EACH_TOPIC_MESSAGE(VFLEET_INSTANTIATE_ENDPOINTS)
-
-#undef VFLEET_INSTANTIATE_ENDPOINTS
+VFLEET_DEFINE_ENDPOINTS(Participant, fastdds::FastWriter, fastdds::FastReader)
 
 }  // namespace vfleet::transport
