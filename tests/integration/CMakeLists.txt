@@ -11,12 +11,15 @@ foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_
 endforeach()
 
 # A fleet whose processes come from both backends' builds (VFLEET_INTEROP_BUILD, tests/CMakeLists.txt).
+# lan_netns: the same across two network namespaces joined by a veth pair, on the LAN profiles.
 if(VFLEET_INTEROP_BUILD)
-  add_test(NAME "integration: mixed_vendors"
-           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.py ${CMAKE_BINARY_DIR}/bin
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs mixed_vendors ${VFLEET_INTEROP_BUILD}/bin)
-  set_tests_properties("integration: mixed_vendors" PROPERTIES
-                       LABELS "integration;interop" SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+  foreach(case mixed_vendors lan_netns)
+    add_test(NAME "integration: ${case}"
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.py ${CMAKE_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs ${case} ${VFLEET_INTEROP_BUILD}/bin)
+    set_tests_properties("integration: ${case}" PROPERTIES
+                         LABELS "integration;interop" SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+  endforeach()
 endif()
 
 # The paper's experiments (Fig. 5-7) as scenarios: tests/integration/paper_test.py.

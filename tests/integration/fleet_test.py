@@ -4,7 +4,7 @@ over DDS (the build's backend) on loopback, each test on a DDS domain of its own
 
 Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST [OTHER_BIN_DIR]
 Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds,
-       mixed_vendors (needs OTHER_BIN_DIR: the services of a build on the other DDS backend)
+       mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other DDS backend)
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
 """
 import json
@@ -21,7 +21,8 @@ SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
 MISSIONS = os.path.join(SRC, "tests/integration/missions")
 # A domain per test (and per build folder), so parallel ctest runs never meet.
 DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143,
-          "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148}[TEST]
+          "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148,
+          "lan_netns": 149}[TEST]
 failures = []
 
 
@@ -310,6 +311,92 @@ def test_mixed_vendors():
     single_states = open(os.path.join(single, "states.csv")).read()
     check(len(mixed_states.splitlines()) > 3000 and mixed_states == single_states,
           f"the mixed fleet's states.csv equals a single-vendor run's ({len(mixed_states.splitlines())} rows)")
+
+
+def lan_profiles(folder, host, own, other, interface):
+    """The deployed LAN profiles of both vendors, filled in for a host with address `own` on
+    `interface` whose fleet also has a host at `other` (what a user edits by hand)."""
+    fast = open(os.path.join(SRC, "deploy/dds/fastdds-lan.xml")).read()
+    fast = fast.replace("192.168.1.10", "@OWN@").replace("192.168.1.11", other).replace("@OWN@", own)
+    cyclone = open(os.path.join(SRC, "deploy/dds/cyclonedds-lan.xml")).read()
+    cyclone = (cyclone.replace('name="eth0"', f'name="{interface}"').replace("192.168.1.10", own)
+               .replace("192.168.1.11", other))
+    paths = (os.path.join(folder, f"fastdds-lan-{host}.xml"), os.path.join(folder, f"cyclonedds-lan-{host}.xml"))
+    for path, text in zip(paths, (fast, cyclone)):
+        with open(path, "w") as f:
+            f.write(text)
+    return {"VFLEET_DDS_PROFILE": paths[0], "VFLEET_CYCLONEDDS_CONFIG": paths[1]}
+
+
+def test_lan_netns():
+    """A fleet across a two-host LAN made of network namespaces (veth 10.231.0.1 <-> .2, nothing
+    else: no route out), both vendors on both hosts, on the deployed LAN profiles filled in as a
+    user would. Host A: the launcher (recorder), physics, shore and boat s1; host B: boats m1 and
+    m2 and the AIS broadcaster."""
+    if not OTHER_BIN:
+        print("SKIPPED: needs the bin folder of a build on the other DDS backend")
+        sys.exit(77)
+    ip = shutil.which("ip")
+    suffix = str(os.getpid())
+    ns_a, ns_b = "vfa" + suffix, "vfb" + suffix
+    if os.geteuid() != 0 or not ip or subprocess.run([ip, "netns", "add", ns_a]).returncode != 0:
+        print(f"SKIPPED: needs root and 'ip netns' (euid={os.geteuid()}, ip={ip})")
+        sys.exit(77)
+    folder = os.path.join(WORK, "lan")
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    try:
+        setup = [["netns", "add", ns_b],
+                 ["link", "add", "vfa" + suffix[-6:], "type", "veth", "peer", "name", "vfb" + suffix[-6:]],
+                 ["link", "set", "vfa" + suffix[-6:], "netns", ns_a], ["link", "set", "vfb" + suffix[-6:], "netns", ns_b],
+                 ["-n", ns_a, "addr", "add", "10.231.0.1/24", "dev", "vfa" + suffix[-6:]],
+                 ["-n", ns_b, "addr", "add", "10.231.0.2/24", "dev", "vfb" + suffix[-6:]],
+                 ["-n", ns_a, "link", "set", "vfa" + suffix[-6:], "up"], ["-n", ns_b, "link", "set", "vfb" + suffix[-6:], "up"],
+                 ["-n", ns_a, "link", "set", "lo", "up"], ["-n", ns_b, "link", "set", "lo", "up"]]
+        for args in setup:
+            r = subprocess.run([ip, *args], capture_output=True, text=True)
+            check(r.returncode == 0, f"ip {' '.join(args)} {r.stderr.strip()}")
+            if r.returncode != 0:
+                return
+        env_a = lan_profiles(folder, "host-a", "10.231.0.1", "10.231.0.2", "vfa" + suffix[-6:])
+        env_b = lan_profiles(folder, "host-b", "10.231.0.2", "10.231.0.1", "vfb" + suffix[-6:])
+
+        def on_host_b(name, program):
+            wrapper = os.path.join(folder, name)
+            env = " ".join(f"{k}={v}" for k, v in env_b.items())
+            with open(wrapper, "w") as f:
+                f.write(f'#!/bin/sh\nexec {ip} netns exec {ns_b} env {env} {program} "$@"\n')
+            os.chmod(wrapper, 0o755)
+            return wrapper
+
+        bins = {"physics": os.path.join(OTHER_BIN, "vfleet-physics"), "shore": os.path.join(OTHER_BIN, "vfleet-shore"),
+                "boat-m1": on_host_b("m1-boat", os.path.join(OTHER_BIN, "vfleet-boat")),
+                "boat-m2": on_host_b("m2-boat", os.path.join(BIN, "vfleet-boat")),
+                "ais": on_host_b("ais", os.path.join(BIN, "vfleet-ais"))}
+        out = os.path.join(folder, "run")
+        argv = [ip, "netns", "exec", ns_a, "env", *[f"{k}={v}" for k, v in env_a.items()],
+                os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "avoid.yaml"), "--out", out,
+                "--domain", str(DOMAIN), "--lan", "--quiet", *[a for p, b in bins.items() for a in ("--bin", f"{p}={b}")]]
+        run = subprocess.run(argv, capture_output=True, text=True, timeout=300)
+        print(run.stdout[-3000:], run.stderr[-2000:], sep="\n")
+        check(run.returncode == 0, "launch across the two namespaces exits 0 (every check passes)")
+        vendors = {p: process_vendor(os.path.join(out, "logs", p + ".log"))
+                   for p in ("physics", "boat-m1", "boat-m2", "boat-s1", "ais")}
+        check(len(set(vendors.values()) - {None}) == 2 and None not in vendors.values(),
+              f"both vendors took part: {vendors}")
+        logs = {p: open(os.path.join(out, "logs", p + ".log")).readline()
+                for p in ("physics", "boat-m1", "boat-m2", "boat-s1", "ais")}
+        check(all("LAN allowed" in line for line in logs.values()), "the processes ran on the LAN profiles (--lan)")
+        # A process can only use the interface of the namespace it runs in.
+        check("whitelists 10.231.0.1" in logs["physics"] and "whitelists 10.231.0.2" in logs["boat-m1"] and
+              f"UDPv4 on vfb{suffix[-6:]}" in logs["boat-m2"] and f"UDPv4 on vfb{suffix[-6:]}" in logs["ais"] and
+              f"UDPv4 on vfa{suffix[-6:]}" in logs["boat-s1"], "each process ran on its host's own interface")
+        events = [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
+        check({e["subject"] for e in events if e["kind"] == "phase_change"} >= {"m1", "m2", "s1"},
+              "every boat's events crossed to the recorder on host A")
+    finally:
+        for ns in (ns_a, ns_b):
+            subprocess.run([ip, "netns", "del", ns], capture_output=True)
 
 
 globals()["test_" + TEST]()

@@ -149,8 +149,9 @@ class Inspector {
       } else if (!(name == "lo" && (address.empty() || address == "127.0.0.1")) &&
                  !(name.empty() && address == "127.0.0.1")) {
         Problem(nic, "NetworkInterface '" + (name.empty() ? address : name) + "' is not the loopback interface lo");
+        interfaces_ += (interfaces_.empty() ? "" : ", ") + (name.empty() ? address : name);
       } else {
-        interfaces_ = "lo (127.0.0.1)";
+        interfaces_ += (interfaces_.empty() ? "" : ", ") + std::string("lo (127.0.0.1)");
       }
     }
     if (const XMLElement* old = Single(general, "NetworkInterfaceAddress")) {
@@ -237,11 +238,8 @@ class Inspector {
     if (peers.empty()) Problem(at, "Discovery/Peers must list Peer address=\"127.0.0.1\"");
     for (const XMLElement* peer : peers) {
       const std::string address = Attr(peer, "address");
-      if (!IsLoopbackAddress(address)) {
-        Problem(peer, "Peer '" + address + "' is not on 127.0.0.1");
-      } else if (peers_.find(address) == std::string::npos) {
-        peers_ += (peers_.empty() ? "" : ", ") + address;
-      }
+      if (!IsLoopbackAddress(address)) Problem(peer, "Peer '" + address + "' is not on 127.0.0.1");
+      if (peers_.find(address) == std::string::npos) peers_ += (peers_.empty() ? "" : ", ") + address;
     }
     if (const XMLElement* spdp = Single(discovery, "SPDPMulticastAddress")) {
       Text(spdp);  // irrelevant with multicast off, but no ${...} either
