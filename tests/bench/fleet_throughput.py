@@ -6,6 +6,8 @@ shut-down excluded), and CPU time and peak resident memory per process (from vfl
 summary.json).
 
 Usage: fleet_throughput.py BIN_DIR WORK_DIR [SIM_SECONDS] [FLEETS...]
+With VFLEET_MIX_BIN=DIR (a build on the other DDS backend), every other boat and physics come
+from DIR: a mixed-vendor fleet.
 """
 import json
 import math
@@ -17,6 +19,7 @@ import sys
 BIN, WORK = sys.argv[1], sys.argv[2]
 SIM_S = float(sys.argv[3]) if len(sys.argv) > 3 else 120
 FLEETS = [int(n) for n in sys.argv[4:]] or [1, 10, 30]
+MIX_BIN = os.environ.get("VFLEET_MIX_BIN")
 
 
 def scenario(n):
@@ -46,8 +49,13 @@ def main():
         open(path, "w").write(scenario(n))
         out = os.path.join(WORK, f"run-{n}")
         print(f"fleet of {n}: running {SIM_S:.0f} s of lock-step...", file=sys.stderr, flush=True)
+        mix = []
+        if MIX_BIN:
+            mix = ["--bin", f"physics={os.path.join(MIX_BIN, 'vfleet-physics')}"]
+            for i in range(1, n, 2):
+                mix += ["--bin", f"boat-b{i}={os.path.join(MIX_BIN, 'vfleet-boat')}"]
         run = subprocess.run([os.path.join(BIN, "vfleet-launch"), path, "--out", out, "--quiet",
-                              "--domain", str(100 + n)], capture_output=True, text=True, timeout=1800)
+                              "--domain", str(100 + n), *mix], capture_output=True, text=True, timeout=1800)
         summary = json.load(open(os.path.join(out, "summary.json")))
         log = open(os.path.join(out, "logs", "physics.log")).read()
         m = re.search(r"(\d+) steps in ([0-9.]+) s wall", log)
