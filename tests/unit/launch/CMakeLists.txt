@@ -1,0 +1,2 @@
+# The launcher's process handling (services/launch/).
+vfleet_catch_test(launch_tests SOURCES process_group_test.cpp DEPS vfleet_launcher)
