@@ -146,7 +146,9 @@ TEST_CASE("40 participants on one host all find the shore's Mission", "[transpor
   std::vector<bool> got(kBoats, false);
   const auto deadline = Clock::now() + std::chrono::seconds(30);
   int count = 0;
-  while (count < kBoats && Clock::now() < deadline) {
+  // The writer's matched count can trail the data: Fast DDS replays transient-local history
+  // to a new reader before it updates the count, so wait for both.
+  while ((count < kBoats || mission_writer->matched_readers() < kBoats) && Clock::now() < deadline) {
     boats.front()->Wait(std::chrono::milliseconds(20));
     for (int i = 0; i < kBoats; ++i) {
       if (got[i]) continue;

@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -118,8 +119,22 @@ int PeerProcess::Finish(std::chrono::milliseconds timeout) {
 }
 
 int TestDomainId() {
-  if (const char* forced = std::getenv("VFLEET_TEST_DOMAIN")) return std::atoi(forced);
-  return 100 + static_cast<int>(::getpid() % 100);
+  static const int id = [] {
+    if (const char* forced = std::getenv("VFLEET_TEST_DOMAIN")) return std::atoi(forced);
+    // The first of 100..199 (from pid % 100 on) that no other running test process holds: an
+    // flock on /tmp/vfleet-test-domain-N.lock, kept (close-on-exec) until this process ends.
+    const int start = static_cast<int>(::getpid() % 100);
+    for (int i = 0; i < 100; ++i) {
+      const int domain = 100 + (start + i) % 100;
+      const std::string lock = "/tmp/vfleet-test-domain-" + std::to_string(domain) + ".lock";
+      const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+      if (fd < 0) break;
+      if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;
+      ::close(fd);
+    }
+    return 100 + start;
+  }();
+  return id;
 }
 
 }  // namespace vfleet::transport::test
