@@ -14,6 +14,7 @@ endif()
 set(VFLEET_DDS "fastdds" CACHE STRING "DDS middleware backend: fastdds or cyclonedds")
 set_property(CACHE VFLEET_DDS PROPERTY STRINGS fastdds cyclonedds)
 option(VFLEET_BUILD_TESTS "Build the unit and integration tests" ON)
+option(VFLEET_BUILD_CORE_TESTS "With the tests: also those of the middleware-free core" ON)
 option(VFLEET_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 option(VFLEET_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 

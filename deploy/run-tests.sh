@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # The test command (README, .ci/run): installs what is missing, builds both DDS variants (Fast DDS
 # into build/, Cyclone DDS into build-cyclone/), runs the decoder fuzzer for a bounded time, then
-# every test of both builds. The Cyclone build's cross-vendor tests (transport interop, the
+# every test of both builds (the Cyclone build: transport and integration tests; the
+# middleware-free core is tested once, in build/). The Cyclone build's cross-vendor tests (transport interop, the
 # mixed-vendor fleet) take their Fast DDS processes from build/. Exit status non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
 bash deploy/build.sh
-bash deploy/build.sh --cyclonedds -DVFLEET_INTEROP_BUILD="$PWD/build" -DVFLEET_BUILD_BENCHMARKS=OFF
+# The core's tests do not depend on the middleware: the Cyclone build leaves them to build/.
+bash deploy/build.sh --cyclonedds -DVFLEET_INTEROP_BUILD="$PWD/build" -DVFLEET_BUILD_BENCHMARKS=OFF \
+  -DVFLEET_BUILD_CORE_TESTS=OFF
 if [[ -x deploy/fuzz-ais.sh ]]; then
   bash deploy/fuzz-ais.sh "${VFLEET_FUZZ_SECONDS:-60}"
 fi
