@@ -121,18 +121,20 @@ int PeerProcess::Finish(std::chrono::milliseconds timeout) {
 int TestDomainId() {
   static const int id = [] {
     if (const char* forced = std::getenv("VFLEET_TEST_DOMAIN")) return std::atoi(forced);
-    // The first of 100..199 (from pid % 100 on) that no other running test process holds: an
+    // The first even id of 100..198 (from pid on) that no other running test process holds: an
     // flock on /tmp/vfleet-test-domain-N.lock, kept (close-on-exec) until this process ends.
-    const int start = static_cast<int>(::getpid() % 100);
-    for (int i = 0; i < 100; ++i) {
-      const int domain = 100 + (start + i) % 100;
+    // Even ids only: discovery reaches participant ports 0..127, i.e. 256 ports from a domain's
+    // first, and the next domain's ports begin 250 on; two ids apart, they never meet.
+    const int start = static_cast<int>(::getpid() % 50);
+    for (int i = 0; i < 50; ++i) {
+      const int domain = 100 + 2 * ((start + i) % 50);
       const std::string lock = "/tmp/vfleet-test-domain-" + std::to_string(domain) + ".lock";
       const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
       if (fd < 0) break;
       if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;
       ::close(fd);
     }
-    return 100 + start;
+    return 100 + 2 * start;
   }();
   return id;
 }

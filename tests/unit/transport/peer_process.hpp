@@ -44,9 +44,10 @@ class PeerProcess {
   std::string output_;
 };
 
-// A domain id of this test process: VFLEET_TEST_DOMAIN if set, else one of 100..199 that no other
-// running test process on this host holds (a lock file each), so parallel test processes (ctest
-// -j, other checkouts) never meet. The integration tests' fixed ids in that range run serially.
+// A domain id of this test process: VFLEET_TEST_DOMAIN if set, else an even one of 100..198 that
+// no other running test process on this host holds (a lock file each), so parallel test
+// processes (ctest -j, other checkouts) never meet, not even through neighbouring port ranges.
+// The integration tests' fixed ids in that range run serially.
 int TestDomainId();
 
 }  // namespace vfleet::transport::test
