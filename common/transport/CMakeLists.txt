@@ -5,6 +5,7 @@
 if(VFLEET_DDS STREQUAL "fastdds")
   vfleet_library(vfleet_transport
     SOURCES
+      domain_claim.cpp
       fastdds/bus.cpp
       fastdds/participant.cpp
       fastdds/profile.cpp
@@ -37,6 +38,7 @@ elseif(VFLEET_DDS STREQUAL "cyclonedds")
     DEPS vfleet_msgs vfleet_core vfleet_wire_cyclonedds)
   vfleet_library(vfleet_transport
     SOURCES
+      domain_claim.cpp
       cyclonedds/bus.cpp
       cyclonedds/participant.cpp
       cyclonedds/config.cpp

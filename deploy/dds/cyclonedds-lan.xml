@@ -26,7 +26,7 @@
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
-      <MaxAutoParticipantIndex>127</MaxAutoParticipantIndex>
+      <MaxAutoParticipantIndex>119</MaxAutoParticipantIndex>
       <Peers>
         <Peer address="192.168.1.10"/>   <!-- 2. every host of the fleet, this one included -->
         <Peer address="192.168.1.11"/>

@@ -9,9 +9,11 @@
   $VFLEET_CYCLONEDDS_CONFIG.
 
   - ParticipantIndex auto: Cyclone 0.10's default (none) finds no peer when multicast is off.
-  - MaxAutoParticipantIndex 127: participant indices 0..127 (ports 7410 + 2i on domain 0), as far as
+  - MaxAutoParticipantIndex 119: participant indices 0..119 (ports 7410 + 2i on domain 0), as far as
     the Fast DDS loopback profile's maxInitialPeersRange reaches, so that a fleet mixing both
-    builds on one host finds every participant; the default (9) stops the 11th process.
+    builds on one host finds every participant; the default (9) stops the 11th process. No
+    further: domains are 250 ports apart, and a larger index would reach the next domain's
+    discovery ports (fleets on neighbouring domains met that way). The check refuses > 119.
   - Cyclone binds its receive sockets to 0.0.0.0 but sends only from 127.0.0.1.
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
@@ -24,7 +26,7 @@
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
-      <MaxAutoParticipantIndex>127</MaxAutoParticipantIndex>
+      <MaxAutoParticipantIndex>119</MaxAutoParticipantIndex>
       <Peers>
         <Peer address="127.0.0.1"/>
       </Peers>

@@ -27,7 +27,7 @@
           <address>127.0.0.1</address>
           <address>192.168.1.10</address>   <!-- 1. this host's LAN address -->
         </interfaceWhiteList>
-        <maxInitialPeersRange>128</maxInitialPeersRange>
+        <maxInitialPeersRange>120</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
 

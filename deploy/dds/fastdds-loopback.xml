@@ -8,7 +8,9 @@
     removes Fast DDS's multicast locators (239.255.0.1), which a whitelist alone does not (§1.1).
   - Initial peers 127.0.0.1 without a port: Fast DDS sends discovery to the ports of participant
     ids 0..maxInitialPeersRange-1. The default range (4) silently stops the 5th participant on a
-    host from being found; a fleet of 30+ boats plus services runs on one host, hence 128.
+    host from being found; a fleet of 30+ boats plus services runs on one host, hence 120. No
+    more: domains are 250 ports apart, and ids from 120 on reach the next domain's discovery
+    ports (with 128, fleets on domains 60 and 61 found each other). The check refuses > 120.
 
   The bus loads this file explicitly and checks the resulting QoS in code (transport_check.cpp),
   refusing to start if any of the above does not hold. Names (profile_name, transport_id) are
@@ -23,7 +25,7 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
-        <maxInitialPeersRange>128</maxInitialPeersRange>
+        <maxInitialPeersRange>120</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>
 

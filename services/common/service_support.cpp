@@ -17,8 +17,8 @@ extern "C" void OnStopSignal(int) { g_stop.store(true); }
 
 }  // namespace
 
-void AddDdsOptions(CLI::App& app, DdsOptions& options) {
-  app.add_option("--domain", options.domain_id, "DDS domain id (default 0; each test run picks its own)")
+void AddDdsOptions(CLI::App& app, DdsOptions& options, const std::string& domain_help) {
+  app.add_option("--domain", options.domain_id, domain_help)
       ->check(CLI::Range(0, 232));
   app.add_option("--dds-profile", options.profile, transport::ProfileOptionHelp());
   app.add_flag("--lan", options.lan, "Allow a LAN profile (traffic beyond loopback); off by default");

@@ -20,7 +20,9 @@ struct DdsOptions {
 };
 
 // Adds --domain, --dds-profile and --lan to a CLI11 app.
-void AddDdsOptions(CLI::App& app, DdsOptions& options);
+void AddDdsOptions(CLI::App& app, DdsOptions& options,
+                   const std::string& domain_help = "DDS domain id of the fleet to join (default 0; "
+                                                    "vfleet-launch prints its run's)");
 
 // Creates the bus or prints why not (to stderr, prefixed with the program name) and returns null.
 std::unique_ptr<transport::Bus> MakeBus(const DdsOptions& options, const std::string& participant_name,

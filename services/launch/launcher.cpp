@@ -7,10 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <thread>
 
 #include "common/transport/bus.hpp"
+#include "common/transport/domain_claim.hpp"
 #include "services/launch/checks.hpp"
 #include "services/launch/process_group.hpp"
 #include "services/launch/record.hpp"
@@ -18,6 +20,11 @@
 
 namespace vfleet::launch {
 namespace {
+
+// The domains a run takes when neither --domain nor the scenario names one (each run its own:
+// transport::DomainClaim). The tests' fixed and claimed domains are 100 and above.
+constexpr int kFirstDefaultDomain = 20;
+constexpr int kLastDefaultDomain = 99;
 
 std::string SelfDir() {
   char buf[4096];
@@ -111,7 +118,31 @@ class Recorder {
 int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
   if (o.bin_dir.empty()) o.bin_dir = SelfDir();
-  if (!o.domain_given) o.dds.domain_id = s.domain_id.value_or(static_cast<int>(getpid() % 200) + 20);
+  if (!o.domain_given && s.domain_id) {
+    o.dds.domain_id = *s.domain_id;
+    o.domain_given = true;
+  }
+  // Held until the run ends: another vfleet-launch of this host neither takes this domain by
+  // default nor runs on it when told to.
+  std::optional<transport::DomainClaim> claim;
+  if (o.domain_given) {
+    claim = transport::DomainClaim::Take(o.dds.domain_id);
+    if (claim->outcome() == transport::DomainClaim::Outcome::kHeld) {
+      out << "vfleet-launch: DDS domain " << o.dds.domain_id << " is in use by another vfleet-launch (or a vfleet "
+          << "test) on this host; give another with --domain\n";
+      return 2;
+    }
+  } else {
+    // From a pid-dependent start, so that launches started at the same moment rarely try the same id.
+    claim = transport::DomainClaim::FirstFree(kFirstDefaultDomain, kLastDefaultDomain,
+                                              kFirstDefaultDomain + static_cast<int>(getpid() % 80));
+    if (!claim) {
+      out << "vfleet-launch: every DDS domain of " << kFirstDefaultDomain << ".." << kLastDefaultDomain
+          << " is in use by another vfleet-launch on this host; give one with --domain\n";
+      return 2;
+    }
+    o.dds.domain_id = claim->domain_id();
+  }
   for (const auto& [process, path] : o.bins) {
     const bool known = process == "physics" || process == "ais" || process == "shore" ||
                        std::any_of(s.boats.begin(), s.boats.end(),

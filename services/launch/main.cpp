@@ -21,7 +21,9 @@ int main(int argc, char** argv) {
                                 "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, boat-ID)");
   app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
   app.add_flag("--quiet", options.quiet, "No progress lines");
-  vfleet::service::AddDdsOptions(app, options.dds);
+  vfleet::service::AddDdsOptions(app, options.dds,
+                                 "DDS domain id (default: the scenario's, else a free one of 20..99; "
+                                 "refused if another vfleet-launch of this host runs on it)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

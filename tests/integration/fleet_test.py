@@ -9,6 +9,7 @@ Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
 """
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -19,7 +20,8 @@ BIN, SRC, WORK, TEST = sys.argv[1:5]
 OTHER_BIN = sys.argv[5] if len(sys.argv) > 5 else None
 SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
 MISSIONS = os.path.join(SRC, "tests/integration/missions")
-# A domain per test (and per build folder), so parallel ctest runs never meet.
+# A domain per test. Both builds use the same ids, one build after the other: a second suite run at
+# the same time on this host is refused by vfleet-launch (domain in use) rather than mixed in.
 DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143,
           "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148,
           "lan_netns": 149}[TEST]
@@ -103,6 +105,14 @@ def test_push_and_reject():
     try:
         row = wait_for(lambda: (status_row("m1")[1] or [None] * 5)[4] == "1" and status_row("m1"), 60,
                        "m1 acknowledges its first mission (revision 1)")
+        # A second fleet told to run on this one's domain is refused before it starts anything.
+        second_out = os.path.join(WORK, "push-second")
+        shutil.rmtree(second_out, ignore_errors=True)
+        second = subprocess.run([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "avoid.yaml"), "--out",
+                                 second_out, "--domain", str(DOMAIN)], capture_output=True, text=True, timeout=60)
+        check(second.returncode == 2 and f"DDS domain {DOMAIN} is in use by another vfleet-launch" in second.stdout
+              and not os.path.exists(second_out),
+              f"a second launch on the running fleet's domain is refused (exit {second.returncode}: {second.stdout.strip()})")
         # A mission the boat's own checks refuse: it must say why and keep revision 1.
         r = shore("push", "--id", "m1", "--unchecked", os.path.join(MISSIONS, "m1-broken.yaml"), "--ack-timeout", "20")
         print(r.stdout, r.stderr)
@@ -160,12 +170,26 @@ def test_late_boat():
 def test_deterministic():
     a = os.path.join(WORK, "det-a")
     b = os.path.join(WORK, "det-b")
-    launch("avoid.yaml", a, DOMAIN, ["--duration", "120"])
-    launch("avoid.yaml", b, DOMAIN + 50, ["--duration", "120"])
+    # Both fleets at once: the first on the domain its launcher picks, the second on the next id.
+    # Had they met (the same boat ids, two physics), they would not agree: neighbouring domains
+    # met through discovery before the profiles stopped participant ids at 119.
+    def start(out, extra=()):
+        shutil.rmtree(out, ignore_errors=True)
+        return subprocess.Popen([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "avoid.yaml"), "--out", out,
+                                 "--duration", "120", "--quiet", *extra], stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True)
+    first = start(a)
+    head = first.stdout.readline()
+    found = re.search(r"DDS domain (\d+)", head)
+    picked = int(found.group(1)) if found else None
+    check(picked is not None and 20 <= picked <= 99, f"a launch without --domain picks one of 20..99 ({head.strip()})")
+    second = start(b, ["--domain", str((picked or 20) + 1)])
+    for run in (first, second):
+        print(run.communicate(timeout=300)[0][-3000:])
     sa = open(os.path.join(a, "states.csv")).read()
     sb = open(os.path.join(b, "states.csv")).read()
     check(len(sa.splitlines()) > 3000, f"a long enough run to compare ({len(sa.splitlines())} rows)")
-    check(sa == sb, "two lock-step runs on different domains give identical states.csv")
+    check(sa == sb, "two lock-step runs side by side on neighbouring domains give identical states.csv")
     if sa != sb:
         for i, (x, y) in enumerate(zip(sa.splitlines(), sb.splitlines())):
             if x != y:

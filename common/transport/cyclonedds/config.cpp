@@ -227,6 +227,9 @@ class Inspector {
         Problem(max != nullptr ? max : at,
                 "Discovery/MaxAutoParticipantIndex must be at least " + std::to_string(kMinAutoParticipantIndex) +
                     " (Cyclone's default, 9, stops the 11th process on a host)");
+      } else if (value > kMaxAutoParticipantIndex) {
+        Problem(max, "Discovery/MaxAutoParticipantIndex must be at most " + std::to_string(kMaxAutoParticipantIndex) +
+                         ": discovery would reach the next domain's ports, 250 on");
       } else {
         index_ += " (max " + std::to_string(value) + ")";
         findings_.highest_participant_index = value;

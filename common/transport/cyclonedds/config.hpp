@@ -15,8 +15,8 @@
 //  - General/AllowMulticast is false; ExternalNetworkAddress, if present, is 127.0.0.1;
 //  - General/Transport, if present, is udp; TCP and SharedMemory are not enabled;
 //  - Discovery/ParticipantIndex is auto or a number (Cyclone's default, none, finds nobody without
-//    multicast), MaxAutoParticipantIndex at least kMinAutoParticipantIndex, and every
-//    Discovery/Peers/Peer is 127.0.0.1 or localhost;
+//    multicast), MaxAutoParticipantIndex in [kMinAutoParticipantIndex, kMaxAutoParticipantIndex],
+//    and every Discovery/Peers/Peer is 127.0.0.1 or localhost;
 //  - no checked value refers to an environment variable (${...}), which Cyclone would expand, or
 //    is split by a comment or CDATA section (Cyclone joins the pieces);
 //  - element and attribute names are matched regardless of case, as Cyclone matches them.
@@ -30,9 +30,12 @@ namespace vfleet::transport::cyclonedds {
 
 inline constexpr const char* kConfigEnvironmentVariable = "VFLEET_CYCLONEDDS_CONFIG";
 
-// Fast DDS's loopback profile reaches participant ids 0..127; a Cyclone process must reach (and
-// be able to take) the indices of a fleet of 30+ boats plus services on one host.
+// Fast DDS's loopback profile reaches participant ids 0..119; a Cyclone process must reach (and
+// be able to take) the indices of a fleet of 30+ boats plus services on one host,
 inline constexpr int kMinAutoParticipantIndex = 63;
+// ... and no further than the ports of its own domain: index i listens on 7400 + 250 * domain +
+// 10 + 2 * i (and + 1), so up to 119 it stays below the next domain's first port (250 on).
+inline constexpr int kMaxAutoParticipantIndex = 119;
 
 // deploy/dds/cyclonedds-loopback.xml of the source tree this library was built from.
 std::string DefaultConfigPath();

@@ -95,6 +95,11 @@ class Inspection {
               ": participants beyond that many per host would not discover each other (need >= " +
               std::to_string(kMinInitialPeersRange) + ")");
     }
+    if (udp.maxInitialPeersRange > kMaxInitialPeersRange) {
+      Problem(name + " (UDPv4) has maxInitialPeersRange " + std::to_string(udp.maxInitialPeersRange) +
+              ": discovery would reach the next domain's ports, 250 on (need <= " +
+              std::to_string(kMaxInitialPeersRange) + ")");
+    }
     std::string on;
     for (const auto& address : udp.interfaceWhiteList) on += (on.empty() ? "" : ", ") + address;
     kinds_ += (kinds_.empty() ? "" : " + ") + std::string("UDPv4 on ") +

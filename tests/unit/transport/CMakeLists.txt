@@ -21,7 +21,7 @@ if(VFLEET_DDS STREQUAL "fastdds")
   # The backend's own headers (conversions, profile loading) see the generated types and Fast DDS.
   set(backend_deps vfleet_transport_test_support vfleet_wire_fastdds fastrtps fastcdr)
   vfleet_catch_test(transport_tests
-    SOURCES convert_test.cpp profile_test.cpp
+    SOURCES convert_test.cpp profile_test.cpp domain_claim_test.cpp
     DEPS ${backend_deps})
   set(backend_bus_tests bus_fastdds_test.cpp)
   # A raw Fast DDS writer of impossible values, for this build's bus tests and the Cyclone
@@ -37,7 +37,7 @@ else()
   set(backend_deps vfleet_transport_test_support vfleet_wire_convert_cyclonedds vfleet_wire_cyclonedds
                    CycloneDDS::ddsc tinyxml2::tinyxml2)
   vfleet_catch_test(transport_tests
-    SOURCES cyclonedds_config_test.cpp
+    SOURCES cyclonedds_config_test.cpp domain_claim_test.cpp
     DEPS ${backend_deps})
   set(backend_bus_tests bus_cyclonedds_test.cpp)
 endif()

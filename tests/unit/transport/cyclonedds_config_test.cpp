@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -82,7 +83,7 @@ TEST_CASE("the deployed Cyclone configuration passes the loopback check", "[tran
   CHECK_THAT(*verified, Contains("UDPv4 on lo (127.0.0.1)"));
   CHECK_THAT(*verified, Contains("multicast off"));
   CHECK_THAT(*verified, Contains("peers 127.0.0.1"));
-  CHECK_THAT(*verified, Contains("participant index auto (max 127)"));
+  CHECK_THAT(*verified, Contains("participant index auto (max 119)"));
   CHECK_THAT(*verified, Contains("[verified]"));
 }
 
@@ -106,7 +107,10 @@ TEST_CASE("CreateBus refuses a missing or malformed Cyclone configuration, namin
                                                "configuration does not exist"));
   TempConfig broken(Deployed("</General>", "</Genral>"));
   options.profile_path = broken.path();
-  CHECK_THAT(CreateBusError(options), Contains(":19: not well-formed XML"));
+  // tinyxml2 names the line where the mismatched element opened.
+  const std::string deployed = Deployed();
+  const auto lines_before = std::count(deployed.begin(), deployed.begin() + deployed.find("<General>"), '\n');
+  CHECK_THAT(CreateBusError(options), Contains(":" + std::to_string(lines_before + 1) + ": not well-formed XML"));
   TempConfig fast_profile("<dds><profiles/></dds>");
   options.profile_path = fast_profile.path();
   CHECK_THAT(CreateBusError(options), Contains("the root element is <dds>, not <CycloneDDS>"));
@@ -152,9 +156,11 @@ TEST_CASE("the loopback check refuses every way a Cyclone configuration can leav
       {"ParticipantIndex 'none' is neither auto nor a number",
        {"<ParticipantIndex>auto", "<ParticipantIndex>none"}},
       {"MaxAutoParticipantIndex must be at least 63",
-       {"<MaxAutoParticipantIndex>127", "<MaxAutoParticipantIndex>9"}},
+       {"<MaxAutoParticipantIndex>119", "<MaxAutoParticipantIndex>9"}},
       {"MaxAutoParticipantIndex must be at least 63",
-       {"<MaxAutoParticipantIndex>127</MaxAutoParticipantIndex>", ""}},
+       {"<MaxAutoParticipantIndex>119</MaxAutoParticipantIndex>", ""}},
+      {"MaxAutoParticipantIndex must be at most 119: discovery would reach the next domain's ports",
+       {"<MaxAutoParticipantIndex>119", "<MaxAutoParticipantIndex>127"}},
       {"Peer '192.168.1.20' is not on 127.0.0.1", {"<Peer address=\"127.0.0.1\"/>", "<Peer address=\"192.168.1.20\"/>"}},
       {"Discovery/Peers must list Peer address=\"127.0.0.1\"", {"<Peer address=\"127.0.0.1\"/>", ""}},
       {"refers to an environment variable", {"<Peer address=\"127.0.0.1\"/>", "<Peer address=\"${PEER}\"/>"}},
@@ -216,8 +222,8 @@ TEST_CASE("an abbreviated element name is refused by Cyclone and not guessed",
 
 TEST_CASE("a domain whose participant ports would pass 65535 is refused", "[transport][cyclonedds][config]") {
   BusOptions options;
-  options.domain_id = 232;  // 7410 + 250 * 232 + 2 * 127 + 1 > 65535
-  CHECK_THAT(CreateBusError(options), Contains("would need UDP port 65665: choose a lower domain id"));
+  options.domain_id = 232;  // 7410 + 250 * 232 + 2 * 119 + 1 > 65535
+  CHECK_THAT(CreateBusError(options), Contains("would need UDP port 65649: choose a lower domain id"));
 }
 
 TEST_CASE("a LAN Cyclone configuration is accepted only with allow_lan, and says so",
@@ -273,7 +279,7 @@ TEST_CASE("two buses of one process on one domain must use the same configuratio
   REQUIRE(first.ok());
   auto second = CreateBus(options);
   CHECK(second.ok());
-  TempConfig other(Deployed("<MaxAutoParticipantIndex>127", "<MaxAutoParticipantIndex>100"));
+  TempConfig other(Deployed("<MaxAutoParticipantIndex>119", "<MaxAutoParticipantIndex>100"));
   options.profile_path = other.path();
   CHECK_THAT(CreateBusError(options), Contains("already runs in this process with another Cyclone DDS configuration"));
 }

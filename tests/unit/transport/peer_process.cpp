@@ -4,14 +4,16 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
+
+#include "common/transport/domain_claim.hpp"
 
 extern char** environ;
 
@@ -119,24 +121,12 @@ int PeerProcess::Finish(std::chrono::milliseconds timeout) {
 }
 
 int TestDomainId() {
-  static const int id = [] {
-    if (const char* forced = std::getenv("VFLEET_TEST_DOMAIN")) return std::atoi(forced);
-    // The first even id of 100..198 (from pid on) that no other running test process holds: an
-    // flock on /tmp/vfleet-test-domain-N.lock, kept (close-on-exec) until this process ends.
-    // Even ids only: discovery reaches participant ports 0..127, i.e. 256 ports from a domain's
-    // first, and the next domain's ports begin 250 on; two ids apart, they never meet.
-    const int start = static_cast<int>(::getpid() % 50);
-    for (int i = 0; i < 50; ++i) {
-      const int domain = 100 + 2 * ((start + i) % 50);
-      const std::string lock = "/tmp/vfleet-test-domain-" + std::to_string(domain) + ".lock";
-      const int fd = ::open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
-      if (fd < 0) break;
-      if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;
-      ::close(fd);
-    }
-    return 100 + 2 * start;
+  static const std::optional<DomainClaim> claim = []() -> std::optional<DomainClaim> {
+    if (const char* forced = std::getenv("VFLEET_TEST_DOMAIN")) return DomainClaim::Take(std::atoi(forced));
+    return DomainClaim::FirstFree(100, 139, 100 + static_cast<int>(::getpid() % 40));
   }();
-  return id;
+  if (!claim) throw std::runtime_error("every test DDS domain of 100..139 is held by another process of this host");
+  return claim->domain_id();
 }
 
 }  // namespace vfleet::transport::test

@@ -44,10 +44,10 @@ class PeerProcess {
   std::string output_;
 };
 
-// A domain id of this test process: VFLEET_TEST_DOMAIN if set, else an even one of 100..198 that
-// no other running test process on this host holds (a lock file each), so parallel test
-// processes (ctest -j, other checkouts) never meet, not even through neighbouring port ranges.
-// The integration tests' fixed ids in that range run serially.
+// A domain id of this test process: VFLEET_TEST_DOMAIN if set, else one of 100..139 that no
+// other running process of this host has claimed (transport::DomainClaim), held until this
+// process ends, so parallel test processes (ctest -j, other checkouts) never meet. The
+// integration tests' fixed ids (140 and above) run serially.
 int TestDomainId();
 
 }  // namespace vfleet::transport::test

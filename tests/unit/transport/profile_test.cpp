@@ -41,7 +41,7 @@ TEST_CASE("the deployed loopback profile passes the loopback check", "[transport
   auto verified = VerifyTransport(*loaded, false);
   INFO((verified ? *verified : ToString(verified.errors())));
   REQUIRE(verified.ok());
-  CHECK_THAT(*verified, Contains("UDPv4 on 127.0.0.1 (initial peers range 128)"));
+  CHECK_THAT(*verified, Contains("UDPv4 on 127.0.0.1 (initial peers range 120)"));
   CHECK_THAT(*verified, Contains("no multicast"));
   CHECK_THAT(*verified, Contains("[verified]"));
 }
@@ -110,6 +110,10 @@ TEST_CASE("the loopback check refuses every way a profile can leave loopback", "
   }
   SECTION("the default initial peers range of 4") {
     CHECK_THAT(Refusal(Fixture("small-peer-range.xml")), Contains("has maxInitialPeersRange 4"));
+  }
+  SECTION("an initial peers range that reaches the next domain's ports") {
+    CHECK_THAT(Refusal(Fixture("wide-peer-range.xml")),
+               Contains("has maxInitialPeersRange 128: discovery would reach the next domain's ports"));
   }
   SECTION("the deployed LAN profile, unless a LAN profile was asked for") {
     const std::string error = Refusal(Deployed("fastdds-lan.xml"));
