@@ -17,11 +17,9 @@ static_assert(static_cast<std::uint32_t>(msgs::ContactSource::kFleet) == vfleet_
 static_assert(msgs::kMaxContacts == vfleet_wire_MAX_CONTACTS);
 static_assert(msgs::kMaxNameLength == vfleet_wire_MAX_NAME);
 
-void PutContact(const msgs::Contact& in, vfleet_wire_Contact& out, WireArena& /*arena*/, const FieldPath& path,
-                Errors& errors) {
-  PutString(in.contact_id, out.contact_id, path.Field("contact_id"), errors);
-  ConvertEnum(in.source, msgs::ContactSource::kFleet, out.source, path.Field("source"), errors);
-  PutString(in.name, out.name, path.Field("name"), errors);
+// The plain members, the same name and type on both sides: one list serves both directions.
+template <typename From, typename To>
+void CopyPlainContact(const From& in, To& out) {
   out.x_m = in.x_m;
   out.y_m = in.y_m;
   out.course_rad = in.course_rad;
@@ -31,17 +29,19 @@ void PutContact(const msgs::Contact& in, vfleet_wire_Contact& out, WireArena& /*
   out.stale = in.stale;
 }
 
+void PutContact(const msgs::Contact& in, vfleet_wire_Contact& out, WireArena& /*arena*/, const FieldPath& path,
+                Errors& errors) {
+  PutString(in.contact_id, out.contact_id, path.Field("contact_id"), errors);
+  ConvertEnum(in.source, msgs::ContactSource::kFleet, out.source, path.Field("source"), errors);
+  PutString(in.name, out.name, path.Field("name"), errors);
+  CopyPlainContact(in, out);
+}
+
 void GetContact(const vfleet_wire_Contact& in, msgs::Contact& out, const FieldPath& path, Errors& errors) {
   out.contact_id = GetString(in.contact_id);
   ConvertEnum(in.source, vfleet_wire_CONTACT_FLEET, out.source, path.Field("source"), errors);
   out.name = GetString(in.name);
-  out.x_m = in.x_m;
-  out.y_m = in.y_m;
-  out.course_rad = in.course_rad;
-  out.speed_mps = in.speed_mps;
-  out.radius_m = in.radius_m;
-  out.seen_ns = in.seen_ns;
-  out.stale = in.stale;
+  CopyPlainContact(in, out);
 }
 
 void PutList(const msgs::ContactList& in, vfleet_wire_ContactList& out, WireArena& arena, const FieldPath& path,

@@ -17,13 +17,12 @@ VFLEET_ASSERT_WIRE_STRING(ActuatorCommand, vehicle_id, msgs::kMaxIdLength);
 static_assert(static_cast<std::uint32_t>(msgs::VehicleKind::kMotorboat) == vfleet_wire_VEHICLE_MOTORBOAT);
 static_assert(msgs::kMaxIdLength == vfleet_wire_MAX_ID);
 
-void PutState(const msgs::VehicleState& in, vfleet_wire_VehicleState& out, WireArena& /*arena*/, const FieldPath& path,
-              Errors& errors) {
-  PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
+// The plain members, the same name and type on both sides: one list serves both directions.
+template <typename From, typename To>
+void CopyPlainState(const From& in, To& out) {
   out.stamp_ns = in.stamp_ns;
   out.step = in.step;
   out.fleet_count = in.fleet_count;
-  ConvertEnum(in.kind, msgs::VehicleKind::kMotorboat, out.kind, path.Field("kind"), errors);
   out.x_m = in.x_m;
   out.y_m = in.y_m;
   out.heading_rad = in.heading_rad;
@@ -35,21 +34,17 @@ void PutState(const msgs::VehicleState& in, vfleet_wire_VehicleState& out, WireA
   out.length_m = in.length_m;
 }
 
+void PutState(const msgs::VehicleState& in, vfleet_wire_VehicleState& out, WireArena& /*arena*/, const FieldPath& path,
+              Errors& errors) {
+  PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
+  ConvertEnum(in.kind, msgs::VehicleKind::kMotorboat, out.kind, path.Field("kind"), errors);
+  CopyPlainState(in, out);
+}
+
 void GetState(const vfleet_wire_VehicleState& in, msgs::VehicleState& out, const FieldPath& path, Errors& errors) {
   out.vehicle_id = GetString(in.vehicle_id);
-  out.stamp_ns = in.stamp_ns;
-  out.step = in.step;
-  out.fleet_count = in.fleet_count;
   ConvertEnum(in.kind, vfleet_wire_VEHICLE_MOTORBOAT, out.kind, path.Field("kind"), errors);
-  out.x_m = in.x_m;
-  out.y_m = in.y_m;
-  out.heading_rad = in.heading_rad;
-  out.surge_mps = in.surge_mps;
-  out.sway_mps = in.sway_mps;
-  out.yaw_rate_radps = in.yaw_rate_radps;
-  out.vx_mps = in.vx_mps;
-  out.vy_mps = in.vy_mps;
-  out.length_m = in.length_m;
+  CopyPlainState(in, out);
 }
 
 void PutFleet(const msgs::FleetState& in, vfleet_wire_FleetState& out, WireArena& arena, const FieldPath& path,
@@ -65,9 +60,8 @@ void GetFleet(const vfleet_wire_FleetState& in, msgs::FleetState& out, const Fie
   GetSequence(in.states, msgs::kMaxFleet, "states", out.states, path.Field("states"), errors, GetState);
 }
 
-void PutCommand(const msgs::ActuatorCommand& in, vfleet_wire_ActuatorCommand& out, WireArena& /*arena*/,
-                const FieldPath& path, Errors& errors) {
-  PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
+template <typename From, typename To>
+void CopyPlainCommand(const From& in, To& out) {
   out.stamp_ns = in.stamp_ns;
   out.step = in.step;
   out.rudder_rad = in.rudder_rad;
@@ -77,16 +71,16 @@ void PutCommand(const msgs::ActuatorCommand& in, vfleet_wire_ActuatorCommand& ou
   out.motor_on = in.motor_on;
 }
 
+void PutCommand(const msgs::ActuatorCommand& in, vfleet_wire_ActuatorCommand& out, WireArena& /*arena*/,
+                const FieldPath& path, Errors& errors) {
+  PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
+  CopyPlainCommand(in, out);
+}
+
 void GetCommand(const vfleet_wire_ActuatorCommand& in, msgs::ActuatorCommand& out, const FieldPath& /*path*/,
                 Errors& /*errors*/) {
   out.vehicle_id = GetString(in.vehicle_id);
-  out.stamp_ns = in.stamp_ns;
-  out.step = in.step;
-  out.rudder_rad = in.rudder_rad;
-  out.sheet_rad = in.sheet_rad;
-  out.thrust_n = in.thrust_n;
-  out.steering_rad = in.steering_rad;
-  out.motor_on = in.motor_on;
+  CopyPlainCommand(in, out);
 }
 
 }  // namespace
