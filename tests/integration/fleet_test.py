@@ -366,6 +366,12 @@ def test_lan_netns():
     if os.geteuid() != 0 or not ip or subprocess.run([ip, "netns", "add", ns_a]).returncode != 0:
         print(f"SKIPPED: needs root and 'ip netns' (euid={os.geteuid()}, ip={ip})")
         sys.exit(77)
+    # Entering a namespace remounts / (--make-rslave): a chroot whose / is no mount point cannot.
+    enter = subprocess.run([ip, "netns", "exec", ns_a, "true"], capture_output=True, text=True)
+    if enter.returncode != 0:
+        subprocess.run([ip, "netns", "del", ns_a], capture_output=True)
+        print(f"SKIPPED: cannot enter a network namespace here: {enter.stderr.strip()}")
+        sys.exit(77)
     folder = os.path.join(WORK, "lan")
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(folder)
