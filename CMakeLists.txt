@@ -11,8 +11,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-set(VFLEET_DDS "fastdds" CACHE STRING "DDS middleware backend: fastdds or cyclonedds")
-set_property(CACHE VFLEET_DDS PROPERTY STRINGS fastdds cyclonedds)
+set(VFLEET_DDS "fastdds" CACHE STRING
+    "DDS middleware backend: fastdds, cyclonedds, or none (the core, the services' logic and their unit tests only)")
+set_property(CACHE VFLEET_DDS PROPERTY STRINGS fastdds cyclonedds none)
 option(VFLEET_BUILD_TESTS "Build the unit and integration tests" ON)
 option(VFLEET_BUILD_CORE_TESTS "With the tests: also those of the middleware-free core" ON)
 option(VFLEET_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
@@ -42,11 +43,13 @@ elseif(VFLEET_DDS STREQUAL "cyclonedds")
   find_package(CycloneDDS REQUIRED)
   # The Cyclone backend reads its XML configuration itself to verify it (cyclonedds/config.cpp).
   find_package(tinyxml2 REQUIRED)
-else()
-  message(FATAL_ERROR "VFLEET_DDS must be fastdds or cyclonedds, not '${VFLEET_DDS}'")
+elseif(NOT VFLEET_DDS STREQUAL "none")
+  message(FATAL_ERROR "VFLEET_DDS must be fastdds, cyclonedds or none, not '${VFLEET_DDS}'")
 endif()
 
-add_subdirectory(idl)
+if(NOT VFLEET_DDS STREQUAL "none")
+  add_subdirectory(idl)
+endif()
 add_subdirectory(common)
 add_subdirectory(services)
 

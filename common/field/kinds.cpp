@@ -37,7 +37,19 @@ std::string_view NameAt(std::size_t index, std::index_sequence<I...>) {
   return out;
 }
 
+template <std::size_t... I>
+NodeParams DefaultOfIndex(std::size_t index, std::index_sequence<I...>) {
+  NodeParams out;
+  ((index == I ? (out = std::variant_alternative_t<I, NodeParams>{}, 0) : 0), ...);
+  return out;
+}
+
 }  // namespace
+
+std::optional<NodeParams> NodeParamsForIndex(std::size_t kind) {
+  if (kind >= kKindCount) return std::nullopt;
+  return DefaultOfIndex(kind, std::make_index_sequence<kKindCount>{});
+}
 
 std::optional<NodeParams> NodeParamsForName(std::string_view name) {
   return ParamsForName(name, std::make_index_sequence<kKindCount>{});

@@ -165,6 +165,8 @@ decltype(auto) VisitKind(Params&& params, F&& f) {
 // The parameters of the kind named `name` with every parameter at its default (required ones
 // at zero), or nullopt for an unknown name.
 std::optional<NodeParams> NodeParamsForName(std::string_view name);
+// The same for the kind's index in NodeParams (the wire's FieldNode.kind), nullopt past the end.
+std::optional<NodeParams> NodeParamsForIndex(std::size_t kind);
 
 // The kind's parameters as a list in table order (at most 2 for every kind: the wire's a, b).
 inline constexpr std::size_t kMaxParams = 2;

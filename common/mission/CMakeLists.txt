@@ -1,4 +1,5 @@
-# The high-level controller: missions, phases, transitions, conditions. Pure logic.
+# Missions as plain values, their file format, their one set of checks, and the high-level
+# controller that runs them: phases, transitions, conditions, bindings. Pure logic.
 vfleet_library(vfleet_mission
   SOURCES geometry.cpp mission_yaml.cpp validate_mission.cpp controller.cpp
-  DEPS vfleet_msgs vfleet_field vfleet_config vfleet_core)
+  DEPS vfleet_field vfleet_config vfleet_core)

@@ -5,7 +5,6 @@
 #include "common/core/angles.hpp"
 #include "common/field/kinds.hpp"
 #include "common/mission/validate_mission.hpp"
-#include "common/msgs/field_tree.hpp"
 
 namespace vfleet::mission {
 namespace {
@@ -19,28 +18,23 @@ const ContactView* Find(const Situation& s, const std::string& id) {
 
 }  // namespace
 
-Result<MissionController> MissionController::Create(const msgs::Mission& mission) {
-  Errors errors = ValidateMission(mission);
-  if (!errors.empty()) return errors;
+Result<MissionController> MissionController::Create(MissionSpec mission) {
+  Result<std::vector<field::Field>> fields = CompileMission(mission);
+  if (!fields) return fields.errors();
   std::vector<CompiledPhase> phases;
   for (std::size_t i = 0; i < mission.phases.size(); ++i) {
-    const msgs::Phase& p = mission.phases[i];
-    Result<field::FieldSpec> spec = msgs::FromWire(p.field, "phases[" + std::to_string(i) + "]");
-    if (!spec) return spec.errors();
-    Result<field::Field> f = field::Compile(*spec);
-    if (!f) return f.errors();
-    CompiledPhase c{*spec, *f, {}};
-    for (const auto& t : p.transitions) {
+    CompiledPhase c{fields.value()[i], {}};
+    for (const auto& t : mission.phases[i].transitions) {
       Polygon poly;
       for (const auto& v : t.polygon) poly.emplace_back(v.x, v.y);
       c.polygons.push_back(std::move(poly));
     }
     phases.push_back(std::move(c));
   }
-  return MissionController(mission, std::move(phases));
+  return MissionController(std::move(mission), std::move(phases));
 }
 
-MissionController::MissionController(msgs::Mission mission, std::vector<CompiledPhase> phases)
+MissionController::MissionController(MissionSpec mission, std::vector<CompiledPhase> phases)
     : mission_(std::move(mission)), phases_(std::move(phases)) {}
 
 void MissionController::Enter(std::size_t phase, const Situation& s, Decision& d) {
@@ -49,9 +43,9 @@ void MissionController::Enter(std::size_t phase, const Situation& s, Decision& d
   motor_stopped_ = false;
   d.phase_changed = true;
   CompiledPhase& c = phases_[phase];
-  const msgs::Phase& p = mission_.phases[phase];
+  const PhaseSpec& p = mission_.phases[phase];
   if (p.bindings.empty()) return;
-  field::FieldSpec bound = c.spec;
+  field::FieldSpec bound = p.field;
   for (const auto& b : p.bindings) {
     const ContactView* contact = Find(s, b.contact_id);
     if (!contact) {
@@ -61,14 +55,14 @@ void MissionController::Enter(std::size_t phase, const Situation& s, Decision& d
     }
     double value = 0;
     switch (b.kind) {
-      case msgs::BindingKind::kContactCourseDeg: value = RadToDeg(contact->course_rad) + b.offset_deg; break;
-      case msgs::BindingKind::kBearingToContactDeg: {
+      case BindingKind::kContactCourseDeg: value = RadToDeg(contact->course_rad) + b.offset_deg; break;
+      case BindingKind::kBearingToContactDeg: {
         const Eigen::Vector2d d2 = contact->position - s.position;
         value = RadToDeg(std::atan2(d2.y(), d2.x())) + b.offset_deg;
         break;
       }
-      case msgs::BindingKind::kContactX: value = contact->position.x() + b.offset_deg; break;
-      case msgs::BindingKind::kContactY: value = contact->position.y() + b.offset_deg; break;
+      case BindingKind::kContactX: value = contact->position.x() + b.offset_deg; break;
+      case BindingKind::kContactY: value = contact->position.y() + b.offset_deg; break;
     }
     field::SetParam(bound.nodes[b.node].params, b.param, value);
     d.notes.push_back("phase '" + p.name + "': $" + b.name + " = " + std::to_string(value));
@@ -82,20 +76,20 @@ void MissionController::Enter(std::size_t phase, const Situation& s, Decision& d
   }
 }
 
-bool MissionController::Holds(const msgs::Transition& t, const Polygon& polygon, const Situation& s) const {
+bool MissionController::Holds(const Transition& t, const Polygon& polygon, const Situation& s) const {
   switch (t.condition) {
-    case msgs::ConditionKind::kWithinRadius:
+    case ConditionKind::kWithinRadius:
       return (s.position - Eigen::Vector2d(t.x, t.y)).norm() <= t.radius_m;
-    case msgs::ConditionKind::kContactInPolygon:
+    case ConditionKind::kContactInPolygon:
       for (const auto& c : s.contacts) {
         if ((t.contact_id.empty() || c.id == t.contact_id) && Inside(polygon, c.position)) return true;
       }
       return false;
-    case msgs::ConditionKind::kOutsidePolygonBy:
+    case ConditionKind::kOutsidePolygonBy:
       return DistanceOutside(polygon, s.position) > t.distance_m;
-    case msgs::ConditionKind::kTimeInPhase:
+    case ConditionKind::kTimeInPhase:
       return s.t_s - entered_at_s_ >= t.seconds;
-    case msgs::ConditionKind::kOperatorCommand:
+    case ConditionKind::kOperatorCommand:
       for (const auto& cmd : s.operator_commands) {
         if (cmd == t.command) return true;
       }
@@ -112,9 +106,9 @@ Decision MissionController::Step(const Situation& s) {
   }
   // At most one phase change per tick, so a chain of instantly true conditions still shows
   // each phase for one tick and cannot loop forever.
-  const msgs::Phase& phase = mission_.phases[current_];
+  const PhaseSpec& phase = mission_.phases[current_];
   for (std::size_t i = 0; i < phase.transitions.size(); ++i) {
-    const msgs::Transition& t = phase.transitions[i];
+    const Transition& t = phase.transitions[i];
     if (t.target_phase.empty() && motor_stopped_) continue;  // its only action is done
     if (!Holds(t, phases_[current_].polygons[i], s)) continue;
     if (t.stop_motor) motor_stopped_ = true;

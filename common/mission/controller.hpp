@@ -12,7 +12,7 @@
 #include "common/core/result.hpp"
 #include "common/field/field.hpp"
 #include "common/mission/geometry.hpp"
-#include "common/msgs/messages.hpp"
+#include "common/mission/mission_spec.hpp"
 
 namespace vfleet::mission {
 
@@ -41,27 +41,26 @@ struct Decision {
 
 class MissionController {
  public:
-  // Validates (ValidateMission) and compiles every phase; refuses the mission whole on error.
-  static Result<MissionController> Create(const msgs::Mission& mission);
+  // Validates and compiles every phase (CompileMission); refuses the mission whole on error.
+  static Result<MissionController> Create(MissionSpec mission);
 
   // One tick. The first call enters phase 0.
   Decision Step(const Situation& situation);
 
-  const msgs::Mission& mission() const noexcept { return mission_; }
+  const MissionSpec& mission() const noexcept { return mission_; }
   const std::string& phase() const noexcept { return mission_.phases[current_].name; }
 
  private:
   struct CompiledPhase {
-    field::FieldSpec spec;  // with placeholders where bindings go
-    field::Field field;     // compiled at entry, bindings applied
+    field::Field field;             // compiled at entry, bindings applied
     std::vector<Polygon> polygons;  // per transition (empty where none)
   };
-  MissionController(msgs::Mission mission, std::vector<CompiledPhase> phases);
+  MissionController(MissionSpec mission, std::vector<CompiledPhase> phases);
 
   void Enter(std::size_t phase, const Situation& s, Decision& d);
-  bool Holds(const msgs::Transition& t, const Polygon& polygon, const Situation& s) const;
+  bool Holds(const Transition& t, const Polygon& polygon, const Situation& s) const;
 
-  msgs::Mission mission_;
+  MissionSpec mission_;
   std::vector<CompiledPhase> phases_;
   std::size_t current_ = 0;
   bool started_ = false;

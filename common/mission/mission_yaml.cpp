@@ -1,9 +1,10 @@
 #include "common/mission/mission_yaml.hpp"
 
+#include <map>
+
 #include "common/config/yaml_reader.hpp"
 #include "common/field/yaml_codec.hpp"
 #include "common/mission/validate_mission.hpp"
-#include "common/msgs/field_tree.hpp"
 
 namespace vfleet::mission {
 namespace {
@@ -12,22 +13,38 @@ using config::MapReader;
 
 std::string Index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-std::vector<msgs::Point2> ToWire(const std::vector<Eigen::Vector2d>& points) {
-  std::vector<msgs::Point2> out;
+// The line of each part of the file that a validation error may name, by path.
+class Lines {
+ public:
+  void Note(const std::string& path, const YAML::Node& node) {
+    if (node.Mark().line >= 0) lines_[path] = node.Mark().line + 1;
+  }
+  // " (line N)" of the longest noted path that `where` starts with, or "".
+  std::string Of(const std::string& where) const {
+    std::string best;
+    int line = -1;
+    for (const auto& [path, l] : lines_) {
+      const bool prefix = where.compare(0, path.size(), path) == 0 &&
+                          (where.size() == path.size() || where[path.size()] == '.' || where[path.size()] == '[');
+      if (prefix && path.size() >= best.size()) {
+        best = path;
+        line = l;
+      }
+    }
+    return line < 0 ? std::string() : " (line " + std::to_string(line) + ")";
+  }
+
+ private:
+  std::map<std::string, int> lines_;
+};
+
+std::vector<Point2> ToPoints(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<Point2> out;
   for (const auto& p : points) out.push_back({p.x(), p.y()});
   return out;
 }
 
-void ReadPolygon(MapReader& r, msgs::Transition& t) {
-  if (auto poly = r.Points("polygon", config::Need::kRequired)) {
-    if (poly->size() < 3 || poly->size() > msgs::kMaxPolygon) {
-      r.Fail("polygon", "needs 3 to " + std::to_string(msgs::kMaxPolygon) + " vertices, got " + std::to_string(poly->size()));
-    }
-    t.polygon = ToWire(*poly);
-  }
-}
-
-void ReadCondition(const YAML::Node& node, const std::string& path, msgs::Transition& t, Errors& errors) {
+void ReadCondition(const YAML::Node& node, const std::string& path, Transition& t, Errors& errors) {
   if (!node.IsMap() || node.size() != 1) {
     errors.push_back({path, "expected one condition: within, contact_in_polygon, outside_polygon_by, "
                             "time_in_phase_s or operator" + config::LineOf(node)});
@@ -37,33 +54,31 @@ void ReadCondition(const YAML::Node& node, const std::string& path, msgs::Transi
   const YAML::Node body = node.begin()->second;
   const std::string sub = path + "." + kind;
   if (kind == "within") {
-    t.condition = msgs::ConditionKind::kWithinRadius;
+    t.condition = ConditionKind::kWithinRadius;
     MapReader r(body, sub, errors);
     t.x = r.Number("x", config::Need::kRequired).value_or(0);
     t.y = r.Number("y", config::Need::kRequired).value_or(0);
     t.radius_m = r.Number("radius_m", config::Need::kRequired).value_or(0);
-    if (r.ok() && !(t.radius_m > 0)) r.Fail("radius_m", "must be > 0");
     r.Finish();
   } else if (kind == "contact_in_polygon") {
-    t.condition = msgs::ConditionKind::kContactInPolygon;
+    t.condition = ConditionKind::kContactInPolygon;
     MapReader r(body, sub, errors);
     t.contact_id = r.String("contact", "");
-    ReadPolygon(r, t);
+    t.polygon = ToPoints(r.Points("polygon", config::Need::kRequired).value_or(std::vector<Eigen::Vector2d>{}));
     r.Finish();
   } else if (kind == "outside_polygon_by") {
-    t.condition = msgs::ConditionKind::kOutsidePolygonBy;
+    t.condition = ConditionKind::kOutsidePolygonBy;
     MapReader r(body, sub, errors);
-    ReadPolygon(r, t);
+    t.polygon = ToPoints(r.Points("polygon", config::Need::kRequired).value_or(std::vector<Eigen::Vector2d>{}));
     t.distance_m = r.Number("distance_m", config::Need::kRequired).value_or(0);
-    if (r.ok() && t.distance_m < 0) r.Fail("distance_m", "must be >= 0");
     r.Finish();
   } else if (kind == "time_in_phase_s") {
-    t.condition = msgs::ConditionKind::kTimeInPhase;
-    if (!config::ReadFiniteNumber(body, t.seconds) || t.seconds < 0) {
-      errors.push_back({sub, "expected a number of seconds >= 0" + config::LineOf(body)});
+    t.condition = ConditionKind::kTimeInPhase;
+    if (!config::ReadFiniteNumber(body, t.seconds)) {
+      errors.push_back({sub, "expected a number of seconds" + config::LineOf(body)});
     }
   } else if (kind == "operator") {
-    t.condition = msgs::ConditionKind::kOperatorCommand;
+    t.condition = ConditionKind::kOperatorCommand;
     if (!body.IsScalar() || body.Scalar().empty()) {
       errors.push_back({sub, "expected the operator command's name" + config::LineOf(body)});
     } else {
@@ -75,25 +90,25 @@ void ReadCondition(const YAML::Node& node, const std::string& path, msgs::Transi
   }
 }
 
-void ReadBindings(const YAML::Node& node, const std::string& path, msgs::Phase& phase,
-                  std::vector<msgs::Binding>& named, Errors& errors) {
-  if (!node.IsDefined()) return;
+// The phase's `bind:` map, in file order (each named once: duplicate keys are refused).
+std::vector<Binding> ReadBindings(const YAML::Node& node, const std::string& path, Lines& lines, Errors& errors) {
+  std::vector<Binding> named;
+  if (!node.IsDefined()) return named;
   if (!node.IsMap()) {
     errors.push_back({path, "expected a map of name: {course_of|bearing_to|x_of|y_of: CONTACT}" + config::LineOf(node)});
-    return;
+    return named;
   }
   for (const auto& kv : node) {
-    const std::string name = kv.first.Scalar();
-    const std::string sub = path + "." + name;
+    Binding b;
+    b.name = kv.first.Scalar();
+    const std::string sub = path + "." + b.name;
+    lines.Note(sub, kv.first);
     MapReader r(kv.second, sub, errors);
-    msgs::Binding b;
-    b.name = name;
     int kinds = 0;
-    const std::pair<const char*, msgs::BindingKind> options[] = {
-        {"course_of", msgs::BindingKind::kContactCourseDeg},
-        {"bearing_to", msgs::BindingKind::kBearingToContactDeg},
-        {"x_of", msgs::BindingKind::kContactX},
-        {"y_of", msgs::BindingKind::kContactY}};
+    const std::pair<const char*, BindingKind> options[] = {{"course_of", BindingKind::kContactCourseDeg},
+                                                           {"bearing_to", BindingKind::kBearingToContactDeg},
+                                                           {"x_of", BindingKind::kContactX},
+                                                           {"y_of", BindingKind::kContactY}};
     for (const auto& [key, kind] : options) {
       if (auto id = r.String(key, config::Need::kOptional)) {
         b.kind = kind;
@@ -106,91 +121,94 @@ void ReadBindings(const YAML::Node& node, const std::string& path, msgs::Phase& 
     r.Finish();
     named.push_back(b);
   }
-  (void)phase;
+  return named;
+}
+
+void ReadTransitions(MapReader& r, PhaseSpec& phase, Lines& lines, Errors& errors) {
+  const YAML::Node transitions = r.Node("transitions");
+  if (!transitions.IsDefined()) return;
+  if (!transitions.IsSequence()) {
+    r.Fail("transitions", "expected a list" + config::LineOf(transitions));
+    return;
+  }
+  for (std::size_t j = 0; j < transitions.size(); ++j) {
+    const std::string tpath = Index(r.PathOf("transitions"), j);
+    lines.Note(tpath, transitions[j]);
+    MapReader tr(transitions[j], tpath, errors);
+    Transition t;
+    const YAML::Node when = tr.Node("when");
+    if (!when.IsDefined()) {
+      if (tr.ok()) tr.Fail("when", "missing (the condition)");
+    } else {
+      ReadCondition(when, tr.PathOf("when"), t, errors);
+    }
+    t.target_phase = tr.String("goto", "");
+    t.stop_motor = tr.Bool("stop_motor", false);
+    tr.Finish();
+    phase.transitions.push_back(std::move(t));
+  }
+}
+
+PhaseSpec ReadPhase(const YAML::Node& node, const std::string& path, Lines& lines, Errors& errors) {
+  lines.Note(path, node);
+  MapReader r(node, path, errors);
+  PhaseSpec phase;
+  phase.name = r.String("name", config::Need::kRequired).value_or("");
+  phase.stop_motor = r.Bool("stop_motor", false);
+  const std::vector<Binding> named = ReadBindings(r.Node("bind"), r.PathOf("bind"), lines, errors);
+  std::vector<std::string> variables;
+  for (const auto& b : named) variables.push_back(b.name);
+  const YAML::Node field_node = r.Node("field");
+  if (!field_node.IsDefined()) {
+    if (r.ok()) r.Fail("field", "missing (the phase's field tree)");
+  } else {
+    Result<field::ParsedField> parsed = field::ParseFieldNodeWithVariables(field_node, r.PathOf("field"), variables);
+    if (!parsed) {
+      errors.insert(errors.end(), parsed.errors().begin(), parsed.errors().end());
+    } else {
+      phase.field = parsed->spec;
+      // One binding per use of a variable: each sets one parameter of one node.
+      for (const auto& ref : parsed->refs) {
+        for (const auto& b : named) {
+          if (b.name != ref.variable) continue;
+          Binding bound = b;
+          bound.node = static_cast<std::uint16_t>(ref.node);
+          bound.param = ref.param;
+          phase.bindings.push_back(bound);
+        }
+      }
+    }
+  }
+  ReadTransitions(r, phase, lines, errors);
+  r.Finish();
+  return phase;
 }
 
 }  // namespace
 
-Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& where, Checks checks) {
+Result<MissionSpec> ParseMission(const YAML::Node& node, const std::string& where, Checks checks) {
   Errors errors;
-  msgs::Mission mission;
+  Lines lines;
+  MissionSpec mission;
   MapReader top(node, where, errors);
   mission.name = top.String("name", "");
-  if (mission.name.size() > msgs::kMaxNameLength) top.Fail("name", "longer than " + std::to_string(msgs::kMaxNameLength) + " characters");
   const YAML::Node phases = top.Node("phases");
   top.Finish();
   const std::string phases_path = top.PathOf("phases");
-  if (top.ok() && (!phases.IsSequence() || phases.size() == 0)) {
-    errors.push_back({phases_path, "expected a list of one or more phases"});
-  } else if (top.ok() && phases.size() > msgs::kMaxPhases) {
-    errors.push_back({phases_path, "more than " + std::to_string(msgs::kMaxPhases) + " phases"});
+  if (top.ok() && !phases.IsDefined()) {
+    errors.push_back({phases_path, "missing (a list of one or more phases)"});
+  } else if (top.ok() && !phases.IsSequence()) {
+    errors.push_back({phases_path, "expected a list of one or more phases" + config::LineOf(phases)});
   } else if (top.ok()) {
     for (std::size_t i = 0; i < phases.size(); ++i) {
-      const std::string path = Index(phases_path, i);
-      MapReader r(phases[i], path, errors);
-      msgs::Phase phase;
-      phase.name = r.String("name", config::Need::kRequired).value_or("");
-      if (phase.name.size() > msgs::kMaxNameLength) r.Fail("name", "longer than " + std::to_string(msgs::kMaxNameLength) + " characters");
-      phase.stop_motor = r.Bool("stop_motor", false);
-      std::vector<msgs::Binding> named;
-      ReadBindings(r.Node("bind"), r.PathOf("bind"), phase, named, errors);
-      std::vector<std::string> variables;
-      for (const auto& b : named) variables.push_back(b.name);
-      const YAML::Node field_node = r.Node("field");
-      if (!field_node.IsDefined()) {
-        if (r.ok()) r.Fail("field", "missing (the phase's field tree)");
-      } else {
-        Result<field::ParsedField> parsed = field::ParseFieldNodeWithVariables(field_node, r.PathOf("field"), variables);
-        if (!parsed) {
-          errors.insert(errors.end(), parsed.errors().begin(), parsed.errors().end());
-        } else {
-          phase.field = msgs::ToWire(parsed->spec);
-          for (const auto& ref : parsed->refs) {
-            for (const auto& b : named) {
-              if (b.name != ref.variable) continue;
-              msgs::Binding bound = b;
-              bound.node = static_cast<std::uint16_t>(ref.node);
-              bound.param = ref.param;
-              phase.bindings.push_back(bound);
-            }
-          }
-        }
-      }
-      const YAML::Node transitions = r.Node("transitions");
-      if (transitions.IsDefined()) {
-        if (!transitions.IsSequence()) {
-          r.Fail("transitions", "expected a list");
-        } else if (transitions.size() > msgs::kMaxTransitions) {
-          r.Fail("transitions", "more than " + std::to_string(msgs::kMaxTransitions));
-        } else {
-          for (std::size_t j = 0; j < transitions.size(); ++j) {
-            const std::string tpath = Index(r.PathOf("transitions"), j);
-            MapReader tr(transitions[j], tpath, errors);
-            msgs::Transition t;
-            const YAML::Node when = tr.Node("when");
-            if (!when.IsDefined()) {
-              if (tr.ok()) tr.Fail("when", "missing (the condition)");
-            } else {
-              ReadCondition(when, tr.PathOf("when"), t, errors);
-            }
-            t.target_phase = tr.String("goto", "");
-            t.stop_motor = tr.Bool("stop_motor", false);
-            if (tr.ok() && t.target_phase.empty() && !t.stop_motor) {
-              errors.push_back({tpath, "does nothing: give it 'goto: PHASE' or 'stop_motor: true'"});
-            }
-            tr.Finish();
-            phase.transitions.push_back(std::move(t));
-          }
-        }
-      }
-      r.Finish();
-      mission.phases.push_back(std::move(phase));
+      mission.phases.push_back(ReadPhase(phases[i], Index(phases_path, i), lines, errors));
     }
   }
   if (errors.empty() && checks == Checks::kChecked) {
-    // The checks a boat makes on the wire form: unique names, existing targets, bounds.
+    // The checks a boat makes on receipt, with the file's lines where they are known.
     for (auto e : ValidateMission(mission)) {
       e.where = where.empty() ? e.where : where + "." + e.where;
+      e.message += lines.Of(e.where);
       errors.push_back(std::move(e));
     }
   }
@@ -198,11 +216,11 @@ Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& wh
   return mission;
 }
 
-Result<msgs::Mission> ParseMissionFile(const std::string& path, Checks checks) {
+Result<MissionSpec> ParseMissionFile(const std::string& path, Checks checks) {
   Errors errors;
   auto node = config::LoadFile(path, errors);
   if (!node) return errors;
-  Result<msgs::Mission> m = ParseMission(*node, "", checks);
+  Result<MissionSpec> m = ParseMission(*node, "", checks);
   if (m.ok()) return m;
   Errors out = m.errors();
   for (auto& e : out) e.where = path + ": " + e.where;

@@ -1,5 +1,6 @@
 #pragma once
-// The mission file: named phases, each a field tree with its transitions (deploy/missions/).
+// The mission file (deploy/missions/; the format: docs/conventions.md, "Mission files"):
+// named phases, each a field tree with its transitions.
 //
 //   name: patrol-and-leave
 //   phases:
@@ -19,24 +20,26 @@
 // outside_polygon_by {polygon, distance_m} | time_in_phase_s N | operator NAME.
 // Bindings: course_of ID | bearing_to ID | x_of ID | y_of ID, each with optional offset_deg
 // (an offset in metres for x_of / y_of).
+//
+// Parsing reads the text into a MissionSpec (types, keys, field trees); what the values mean is
+// checked by ValidateMission (validate_mission.hpp), the same checks a boat makes on receipt.
 
 #include <string>
 
 #include <yaml-cpp/yaml.h>
 
 #include "common/core/result.hpp"
-#include "common/msgs/messages.hpp"
+#include "common/mission/mission_spec.hpp"
 
 namespace vfleet::mission {
 
-// `where` prefixes error paths (e.g. "boats[2].mission"). The revision is left at 0: the
-// shore station numbers what it sends.
+// `where` prefixes error paths (e.g. "boats[2].mission"); errors carry the line they concern
+// where it is known.
 //
-// kChecked also applies the boat's wire checks (ValidateMission), so that a mission file that
-// parses is one a boat accepts. kStructureOnly skips them: only for testing a boat's own
-// checks (`vfleet-shore push --unchecked`).
+// kChecked also runs ValidateMission, so that a mission file that parses is one a boat accepts.
+// kStructureOnly skips it: only for testing a boat's own checks (`vfleet-shore push --unchecked`).
 enum class Checks { kChecked, kStructureOnly };
-Result<msgs::Mission> ParseMission(const YAML::Node& node, const std::string& where, Checks checks = Checks::kChecked);
-Result<msgs::Mission> ParseMissionFile(const std::string& path, Checks checks = Checks::kChecked);
+Result<MissionSpec> ParseMission(const YAML::Node& node, const std::string& where, Checks checks = Checks::kChecked);
+Result<MissionSpec> ParseMissionFile(const std::string& path, Checks checks = Checks::kChecked);
 
 }  // namespace vfleet::mission

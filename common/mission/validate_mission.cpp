@@ -1,9 +1,11 @@
 #include "common/mission/validate_mission.hpp"
 
 #include <cmath>
+#include <initializer_list>
+#include <string>
 
 #include "common/field/kinds.hpp"
-#include "common/msgs/field_tree.hpp"
+#include "common/field/validate.hpp"
 
 namespace vfleet::mission {
 namespace {
@@ -17,24 +19,46 @@ bool Finite(std::initializer_list<double> values) {
   return true;
 }
 
-void CheckTransition(const msgs::Mission& m, const msgs::Transition& t, const std::string& path, Errors& out) {
-  using msgs::ConditionKind;
-  if (static_cast<int>(t.condition) > static_cast<int>(ConditionKind::kOperatorCommand)) {
+void CheckName(const std::string& name, const std::string& path, Errors& out) {
+  if (name.size() > kMaxNameLength) {
+    out.push_back({path, "longer than " + std::to_string(kMaxNameLength) + " characters"});
+  }
+}
+
+void CheckTransition(const MissionSpec& m, const Transition& t, const std::string& path, Errors& out) {
+  if (static_cast<int>(t.condition) > static_cast<int>(kLastConditionKind)) {
     out.push_back({path + ".when", "unknown condition kind " + std::to_string(static_cast<int>(t.condition))});
     return;
   }
+  const std::string when = path + ".when." + std::string(ConditionName(t.condition));
   if (!Finite({t.x, t.y, t.radius_m, t.distance_m, t.seconds})) out.push_back({path + ".when", "non-finite number"});
   for (const auto& p : t.polygon) {
-    if (!Finite({p.x, p.y})) out.push_back({path + ".when.polygon", "non-finite vertex"});
+    if (!Finite({p.x, p.y})) out.push_back({when + ".polygon", "non-finite vertex"});
   }
-  const bool needs_polygon = t.condition == ConditionKind::kContactInPolygon || t.condition == ConditionKind::kOutsidePolygonBy;
-  if (needs_polygon && (t.polygon.size() < 3 || t.polygon.size() > msgs::kMaxPolygon)) {
-    out.push_back({path + ".when.polygon", "needs 3 to " + std::to_string(msgs::kMaxPolygon) + " vertices, got " +
-                                               std::to_string(t.polygon.size())});
+  switch (t.condition) {
+    case ConditionKind::kContactInPolygon:
+    case ConditionKind::kOutsidePolygonBy:
+      if (t.polygon.size() < 3 || t.polygon.size() > kMaxPolygon) {
+        out.push_back({when + ".polygon", "needs 3 to " + std::to_string(kMaxPolygon) + " vertices, got " +
+                                              std::to_string(t.polygon.size())});
+      }
+      if (t.condition == ConditionKind::kOutsidePolygonBy && t.distance_m < 0) {
+        out.push_back({when + ".distance_m", "must be >= 0"});
+      }
+      break;
+    case ConditionKind::kWithinRadius:
+      if (!(t.radius_m > 0)) out.push_back({when + ".radius_m", "must be > 0"});
+      break;
+    case ConditionKind::kTimeInPhase:
+      if (t.seconds < 0) out.push_back({when, "must be >= 0"});
+      break;
+    case ConditionKind::kOperatorCommand:
+      if (t.command.empty()) out.push_back({when, "empty command name"});
+      break;
   }
-  if (t.condition == ConditionKind::kWithinRadius && !(t.radius_m > 0)) out.push_back({path + ".when.within.radius_m", "must be > 0"});
-  if (t.condition == ConditionKind::kTimeInPhase && t.seconds < 0) out.push_back({path + ".when.time_in_phase_s", "must be >= 0"});
-  if (t.condition == ConditionKind::kOperatorCommand && t.command.empty()) out.push_back({path + ".when.operator", "empty command name"});
+  CheckName(t.contact_id, when + ".contact", out);
+  CheckName(t.command, when, out);
+  CheckName(t.target_phase, path + ".goto", out);
   if (!t.target_phase.empty()) {
     bool found = false;
     for (const auto& p : m.phases) found = found || p.name == t.target_phase;
@@ -44,39 +68,77 @@ void CheckTransition(const msgs::Mission& m, const msgs::Transition& t, const st
   }
 }
 
-}  // namespace
+void CheckBinding(const Binding& b, const field::FieldSpec& tree, bool tree_valid, const std::string& path,
+                  Errors& out) {
+  const std::string where = path + ".bind." + b.name;
+  if (static_cast<int>(b.kind) > static_cast<int>(kLastBindingKind)) out.push_back({where, "unknown binding kind"});
+  if (!std::isfinite(b.offset_deg)) out.push_back({where + ".offset_deg", "non-finite"});
+  if (b.contact_id.empty()) out.push_back({where, "no contact named"});
+  CheckName(b.name, path + ".bind", out);
+  CheckName(b.contact_id, where, out);
+  if (tree_valid && (b.node >= tree.nodes.size() || b.param >= field::ParamCount(tree.nodes[b.node].params))) {
+    out.push_back({where, "aims at parameter " + std::to_string(b.param) + " of node " + std::to_string(b.node) +
+                              ", which the tree does not have"});
+  }
+}
 
-Errors ValidateMission(const msgs::Mission& m) {
+// Every check; the compiled trees go to `compiled` when it is given.
+Errors Check(const MissionSpec& m, std::vector<field::Field>* compiled) {
   Errors out;
-  if (m.vehicle_id.size() > msgs::kMaxIdLength) out.push_back({"vehicle_id", "longer than " + std::to_string(msgs::kMaxIdLength) + " characters"});
-  if (m.phases.empty()) out.push_back({"phases", "a mission needs at least one phase"});
-  if (m.phases.size() > msgs::kMaxPhases) out.push_back({"phases", "more than " + std::to_string(msgs::kMaxPhases) + " phases"});
+  CheckName(m.name, "name", out);
+  if (m.phases.empty()) out.push_back({"phases", "a mission needs one or more phases"});
+  if (m.phases.size() > kMaxPhases) out.push_back({"phases", "more than " + std::to_string(kMaxPhases) + " phases"});
   for (std::size_t i = 0; i < m.phases.size(); ++i) {
-    const msgs::Phase& phase = m.phases[i];
+    const PhaseSpec& phase = m.phases[i];
     const std::string path = Index("phases", i);
     if (phase.name.empty()) out.push_back({path + ".name", "empty phase name"});
+    CheckName(phase.name, path + ".name", out);
     for (std::size_t j = 0; j < i; ++j) {
       if (phase.name == m.phases[j].name) out.push_back({path + ".name", "duplicate phase name '" + phase.name + "'"});
     }
-    Result<field::FieldSpec> spec = msgs::FromWire(phase.field, path);
-    if (!spec) out.insert(out.end(), spec.errors().begin(), spec.errors().end());
-    if (phase.transitions.size() > msgs::kMaxTransitions) out.push_back({path + ".transitions", "too many transitions"});
+    Result<field::Field> tree = field::Compile(phase.field);
+    if (!tree) {
+      for (auto e : tree.errors()) {
+        e.where = e.where == field::kRootPath ? path + ".field" : path + ".field." + e.where;
+        out.push_back(std::move(e));
+      }
+    } else if (compiled) {
+      compiled->push_back(*tree);
+    }
+    if (phase.transitions.size() > kMaxTransitions) {
+      out.push_back({path + ".transitions", "more than " + std::to_string(kMaxTransitions) + " transitions"});
+    }
     for (std::size_t j = 0; j < phase.transitions.size(); ++j) {
       CheckTransition(m, phase.transitions[j], Index(path + ".transitions", j), out);
     }
-    for (std::size_t j = 0; j < phase.bindings.size(); ++j) {
-      const msgs::Binding& b = phase.bindings[j];
-      const std::string bpath = path + ".bind." + b.name;
-      if (static_cast<int>(b.kind) > static_cast<int>(msgs::BindingKind::kContactY)) out.push_back({bpath, "unknown binding kind"});
-      if (!std::isfinite(b.offset_deg)) out.push_back({bpath + ".offset_deg", "non-finite"});
-      if (b.contact_id.empty()) out.push_back({bpath, "no contact named"});
-      if (spec.ok() && (b.node >= spec->nodes.size() || b.param >= field::ParamCount(spec->nodes[b.node].params))) {
-        out.push_back({bpath, "aims at parameter " + std::to_string(b.param) + " of node " + std::to_string(b.node) +
-                                  ", which the tree does not have"});
-      }
+    if (phase.bindings.size() > kMaxBindings) {
+      out.push_back({path + ".bind", "more than " + std::to_string(kMaxBindings) + " bindings"});
     }
+    for (const auto& b : phase.bindings) CheckBinding(b, phase.field, tree.ok(), path, out);
   }
   return out;
+}
+
+}  // namespace
+
+std::string_view ConditionName(ConditionKind kind) noexcept {
+  switch (kind) {
+    case ConditionKind::kWithinRadius: return "within";
+    case ConditionKind::kContactInPolygon: return "contact_in_polygon";
+    case ConditionKind::kOutsidePolygonBy: return "outside_polygon_by";
+    case ConditionKind::kTimeInPhase: return "time_in_phase_s";
+    case ConditionKind::kOperatorCommand: return "operator";
+  }
+  return "?";
+}
+
+Errors ValidateMission(const MissionSpec& mission) { return Check(mission, nullptr); }
+
+Result<std::vector<field::Field>> CompileMission(const MissionSpec& mission) {
+  std::vector<field::Field> compiled;
+  Errors errors = Check(mission, &compiled);
+  if (!errors.empty()) return errors;
+  return compiled;
 }
 
 }  // namespace vfleet::mission

@@ -1,2 +1,2 @@
-# The wire contract as plain C++ values, and the field tree's wire form. No middleware here.
-vfleet_library(vfleet_msgs SOURCES field_tree.cpp DEPS vfleet_field vfleet_core)
+# The wire contract as plain C++ values, with the names of their enumerators. No middleware here.
+vfleet_library(vfleet_msgs SOURCES names.cpp DEPS vfleet_mission vfleet_field vfleet_vehicle vfleet_core)

@@ -8,21 +8,23 @@
 #include <string>
 #include <vector>
 
+#include "common/field/validate.hpp"
+#include "common/mission/mission_spec.hpp"
+#include "common/vehicle/vessel_kind.hpp"
+
 namespace vfleet::msgs {
 
 inline constexpr std::size_t kMaxIdLength = 11;     // keys: string<11> (<= 16 serialized bytes)
-inline constexpr std::size_t kMaxNameLength = 31;   // names: string<31>
+inline constexpr std::size_t kMaxNameLength = mission::kMaxNameLength;  // names: string<31>
 inline constexpr std::size_t kMaxTextLength = 255;  // free text: string<255>
-inline constexpr std::size_t kMaxFieldNodes = 1024; // = field::kMaxNodes
-inline constexpr std::size_t kMaxNodeChildren = 1023;
-inline constexpr std::size_t kMaxPhases = 32;
-inline constexpr std::size_t kMaxTransitions = 16;  // per phase
-inline constexpr std::size_t kMaxPolygon = 32;      // vertices
+inline constexpr std::size_t kMaxFieldNodes = field::kMaxNodes;
+inline constexpr std::size_t kMaxNodeChildren = field::kMaxNodes - 1;
+inline constexpr std::size_t kMaxPhases = mission::kMaxPhases;
+inline constexpr std::size_t kMaxTransitions = mission::kMaxTransitions;  // per phase
+inline constexpr std::size_t kMaxPolygon = mission::kMaxPolygon;          // vertices
 inline constexpr std::size_t kMaxContacts = 256;    // per ContactList
-inline constexpr std::size_t kMaxBindings = 16;     // per phase
+inline constexpr std::size_t kMaxBindings = mission::kMaxBindings;        // per phase
 inline constexpr std::size_t kMaxFleet = 64;        // boats in one FleetState
-
-enum class VehicleKind : std::uint8_t { kSailboat = 0, kMotorboat = 1 };
 
 // physics -> everyone. One sample per vehicle per step; keyed by vehicle_id.
 struct VehicleState {
@@ -30,7 +32,7 @@ struct VehicleState {
   std::uint64_t stamp_ns = 0;     // simulation time
   std::uint64_t step = 0;         // lock-step index (0, 1, 2, ...)
   std::uint32_t fleet_count = 0;  // vehicles physics publishes at this step
-  VehicleKind kind = VehicleKind::kMotorboat;
+  vehicle::VesselKind kind = vehicle::VesselKind::kMotorboat;
   double x_m = 0, y_m = 0;        // local frame: x east, y north
   double heading_rad = 0;         // CCW from east
   double surge_mps = 0;           // forward speed through the water
@@ -54,7 +56,7 @@ struct ActuatorCommand {
   std::string vehicle_id;
   std::uint64_t stamp_ns = 0;
   std::uint64_t step = 0;
-  double rudder_rad = 0;    // sailboat: positive turns clockwise (shared/models.md 1.2)
+  double rudder_rad = 0;    // sailboat: positive turns clockwise (docs/models.md §1.2)
   double sheet_rad = 0;     // sailboat: sheet opening, delta_s^max
   double thrust_n = 0;      // motorboat
   double steering_rad = 0;  // motorboat: positive turns counter-clockwise
@@ -101,70 +103,12 @@ struct ContactList {
   std::vector<Contact> contacts;
 };
 
-// A field tree as its flat node table (common/field/spec.hpp): kind is the index of the kind in
-// field::NodeParams, a and b its first and second parameters in the order of
-// common/field/kinds.hpp, children indices into the table.
-struct FieldNode {
-  std::uint8_t kind = 0;
-  double a = 0, b = 0;
-  std::vector<std::uint16_t> children;
-};
-struct FieldTree {
-  std::vector<FieldNode> nodes;
-};
-
-// Conditions of a transition. Parameters by kind:
-//  kWithinRadius     x, y, radius: the boat is within radius of (x, y)
-//  kContactInPolygon polygon, contact_id (empty: any contact)
-//  kOutsidePolygonBy polygon, distance: the boat is outside the polygon by more than distance
-//  kTimeInPhase      seconds
-//  kOperatorCommand  command name (see FleetCommand), e.g. "resume"
-enum class ConditionKind : std::uint8_t {
-  kWithinRadius = 0, kContactInPolygon = 1, kOutsidePolygonBy = 2, kTimeInPhase = 3, kOperatorCommand = 4
-};
-struct Point2 {
-  double x = 0, y = 0;
-};
-struct Transition {
-  ConditionKind condition = ConditionKind::kTimeInPhase;
-  double x = 0, y = 0, radius_m = 0, distance_m = 0, seconds = 0;
-  std::vector<Point2> polygon;
-  std::string contact_id;
-  std::string command;
-  std::string target_phase;  // empty: stay (only actions)
-  bool stop_motor = false;   // action on firing
-};
-
-// A parameter computed when a phase starts: it sets parameter `param` (0: a, 1: b) of node
-// `node` of the phase's tree (written `$name` in the mission file).
-//  kContactCourseDeg: the course of contact_id in degrees, plus offset_deg
-//  kBearingToContactDeg: the bearing from the boat to contact_id in degrees, plus offset_deg
-//  kContactX / kContactY: the contact's position in metres, plus offset (offset_deg)
-enum class BindingKind : std::uint8_t { kContactCourseDeg = 0, kBearingToContactDeg = 1, kContactX = 2, kContactY = 3 };
-struct Binding {
-  std::string name;
-  BindingKind kind = BindingKind::kContactCourseDeg;
-  std::string contact_id;
-  double offset_deg = 0;
-  std::uint16_t node = 0;
-  std::uint8_t param = 0;
-};
-
-struct Phase {
-  std::string name;
-  FieldTree field;
-  std::vector<Transition> transitions;
-  std::vector<Binding> bindings;
-  bool stop_motor = false;  // the motor is stopped while in this phase
-};
-
 // shore -> boat; reliable + transient local, so a late or restarted boat gets it. Keyed by
 // vehicle_id; a higher revision replaces a lower one.
 struct Mission {
   std::string vehicle_id;
   std::uint32_t revision = 0;
-  std::string name;
-  std::vector<Phase> phases;  // phases[0] starts
+  mission::MissionSpec spec;  // the phases of field trees, as parsed (common/mission/)
 };
 
 enum class BoatMode : std::uint8_t { kIdle = 0, kAuto = 1, kStopped = 2, kHome = 3, kAborted = 4 };

@@ -53,11 +53,10 @@ void ReadBoat(const YAML::Node& node, const std::string& path, const std::string
   BoatConfig b;
   b.id = r.String("id", Need::kRequired).value_or("");
   if (r.ok() && !ValidId(b.id)) r.Fail("id", "'" + b.id + "': 1 to 11 letters, digits, '_' or '-'");
-  const std::string kind = r.String("kind", "motorboat");
-  if (kind == "sailboat") b.kind = msgs::VehicleKind::kSailboat;
-  else if (kind == "motorboat") b.kind = msgs::VehicleKind::kMotorboat;
-  else r.Fail("kind", "expected sailboat or motorboat, got '" + kind + "'");
-  b.length_m = r.Number("length_m", b.kind == msgs::VehicleKind::kSailboat ? 3.0 : 2.0);
+  const std::string kind = r.String("kind", std::string(vehicle::KindName(b.kind)));
+  if (auto parsed = vehicle::ParseVesselKind(kind)) b.kind = *parsed;
+  else r.Fail("kind", "expected " + std::string(vehicle::kVesselKindNames) + ", got '" + kind + "'");
+  b.length_m = r.Number("length_m", vehicle::DefaultLengthM(b.kind));
   if (!(b.length_m > 0 && b.length_m < 100)) r.Fail("length_m", "must be in ]0, 100[ m");
   b.start_delay_s = r.Number("start_delay_s", 0.0);
   if (b.start_delay_s < 0) r.Fail("start_delay_s", "must be >= 0");
@@ -73,13 +72,12 @@ void ReadBoat(const YAML::Node& node, const std::string& path, const std::string
   const YAML::Node mission = r.Node("mission");
   if (mission.IsScalar()) {
     b.mission_path = mission.Scalar().front() == '/' ? mission.Scalar() : folder + "/" + mission.Scalar();
-    Result<msgs::Mission> m = mission::ParseMissionFile(b.mission_path);
+    Result<mission::MissionSpec> m = mission::ParseMissionFile(b.mission_path);
     if (m) b.mission = *m; else errors.insert(errors.end(), m.errors().begin(), m.errors().end());
   } else if (mission.IsDefined()) {
-    Result<msgs::Mission> m = mission::ParseMission(mission, r.PathOf("mission"));
+    Result<mission::MissionSpec> m = mission::ParseMission(mission, r.PathOf("mission"));
     if (m) b.mission = *m; else errors.insert(errors.end(), m.errors().begin(), m.errors().end());
   }
-  if (b.mission) b.mission->vehicle_id = b.id;
   r.Finish();
   s.boats.push_back(std::move(b));
 }

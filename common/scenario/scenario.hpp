@@ -30,7 +30,9 @@
 
 #include "common/core/local_frame.hpp"
 #include "common/core/result.hpp"
+#include "common/mission/mission_spec.hpp"
 #include "common/msgs/messages.hpp"
+#include "common/vehicle/vessel_kind.hpp"
 
 namespace vfleet::scenario {
 
@@ -51,11 +53,11 @@ struct WindConfig {
 
 struct BoatConfig {
   std::string id;
-  msgs::VehicleKind kind = msgs::VehicleKind::kMotorboat;
+  vehicle::VesselKind kind = vehicle::VesselKind::kMotorboat;
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   double heading_rad = 0;
   double length_m = 2;
-  std::optional<msgs::Mission> mission;
+  std::optional<mission::MissionSpec> mission;
   std::string mission_path;    // where it came from ("" if inline)
   double start_delay_s = 0;    // the launcher starts this boat's process that much later (wall)
 };

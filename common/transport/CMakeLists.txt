@@ -1,23 +1,31 @@
-# The typed bus (bus.hpp, topics.hpp: middleware-free) and its DDS backend, chosen by VFLEET_DDS.
-# Only this library sees generated wire types or DDS headers: they are PRIVATE dependencies, so
-# services linking vfleet_transport get neither on their include path.
+# The typed bus (bus.hpp, topics.hpp: middleware-free) and its implementations: the in-process bus
+# (memory/, always built: unit tests of the services run on it) and the DDS backend chosen by
+# VFLEET_DDS. Only the backend sees generated wire types or DDS headers: they are PRIVATE
+# dependencies, so services linking vfleet_transport get neither on their include path.
+
+# What needs no middleware: the in-process bus, the wire's bounds and paths, the domain claim.
+vfleet_library(vfleet_transport_memory
+  SOURCES
+    memory/memory_bus.cpp
+    wire_support/bounds.cpp
+    wire_support/field_path.cpp
+    domain_claim.cpp
+  DEPS vfleet_msgs vfleet_core)
 
 if(VFLEET_DDS STREQUAL "fastdds")
   vfleet_library(vfleet_transport
     SOURCES
-      domain_claim.cpp
       fastdds/bus.cpp
       fastdds/participant.cpp
       fastdds/profile.cpp
       fastdds/transport_check.cpp
       fastdds/endpoint_qos.cpp
-      wire_support/field_path.cpp
       fastdds/convert_vehicle.cpp
       fastdds/convert_environment.cpp
       fastdds/convert_contacts.cpp
       fastdds/convert_mission.cpp
       fastdds/convert_fleet.cpp
-    DEPS vfleet_msgs vfleet_core)
+    DEPS vfleet_transport_memory vfleet_msgs vfleet_core)
   # tinyxml2 comes with fastrtps (it parses the same profiles); it reads profile names and gives
   # line-numbered syntax errors (fastdds/profile.cpp).
   target_link_libraries(vfleet_transport PRIVATE vfleet_wire_fastdds fastrtps fastcdr tinyxml2::tinyxml2)
@@ -29,27 +37,27 @@ elseif(VFLEET_DDS STREQUAL "cyclonedds")
   # The conversions alone, so that their tests need no participant.
   vfleet_library(vfleet_wire_convert_cyclonedds
     SOURCES
-      wire_support/field_path.cpp
       cyclonedds/convert_vehicle.cpp
       cyclonedds/convert_environment.cpp
       cyclonedds/convert_contacts.cpp
       cyclonedds/convert_mission.cpp
       cyclonedds/convert_fleet.cpp
-    DEPS vfleet_msgs vfleet_core vfleet_wire_cyclonedds)
+    DEPS vfleet_transport_memory vfleet_msgs vfleet_core vfleet_wire_cyclonedds)
   vfleet_library(vfleet_transport
     SOURCES
-      domain_claim.cpp
       cyclonedds/bus.cpp
       cyclonedds/participant.cpp
       cyclonedds/config.cpp
       cyclonedds/endpoint_qos.cpp
-    DEPS vfleet_msgs vfleet_core)
+    DEPS vfleet_transport_memory vfleet_msgs vfleet_core)
   target_link_libraries(vfleet_transport PRIVATE vfleet_wire_convert_cyclonedds vfleet_wire_cyclonedds
                                                  CycloneDDS::ddsc tinyxml2::tinyxml2)
   # The default configuration: the loopback one of this source tree (BusOptions::profile_path and
   # $VFLEET_CYCLONEDDS_CONFIG override it).
   target_compile_definitions(vfleet_transport PRIVATE
     VFLEET_DEFAULT_DDS_PROFILE="${PROJECT_SOURCE_DIR}/deploy/dds/cyclonedds-loopback.xml")
+elseif(VFLEET_DDS STREQUAL "none")
+  vfleet_library(vfleet_transport SOURCES memory/no_dds.cpp DEPS vfleet_transport_memory vfleet_msgs vfleet_core)
 else()
   message(FATAL_ERROR "VFLEET_DDS=${VFLEET_DDS}: no transport backend of that name")
 endif()

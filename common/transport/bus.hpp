@@ -1,8 +1,10 @@
 #pragma once
-// The typed bus: what services see of the middleware. One Bus is one DDS participant; its
-// writers and readers are typed by the plain messages of common/msgs. A backend
-// (common/transport/fastdds/ or cyclonedds/, chosen by VFLEET_DDS at configure time) implements
-// it; nothing else includes DDS.
+// The typed bus: what services see of the middleware. One Bus is one participant; its writers
+// and readers are typed by the plain messages of common/msgs. Two implementations exist in every
+// build: the DDS backend chosen by VFLEET_DDS at configure time (common/transport/fastdds/ or
+// cyclonedds/: CreateBus; nothing else includes DDS), and the in-process bus of
+// common/transport/memory/ for unit tests of the services' logic. Services take a Bus& and
+// cannot tell them apart.
 //
 // Threading: readers buffer samples from middleware threads; Take() and Wait() are called from
 // the service's own loop, so service logic is single-threaded and deterministic.
@@ -54,9 +56,33 @@ class Reader {
   virtual std::uint64_t rejected() const = 0;
 };
 
+// X(Message) for every message type that has a topic in topics.hpp: Bus declares a writer and a
+// reader factory for each, and the backends implement them with it.
+#define VFLEET_FOR_EACH_TOPIC_MESSAGE(X) \
+  X(VehicleState)                        \
+  X(FleetState)                          \
+  X(ActuatorCommand)                     \
+  X(SimClock)                            \
+  X(Wind)                                \
+  X(ContactList)                         \
+  X(Mission)                             \
+  X(BoatStatus)                          \
+  X(FleetCommand)                        \
+  X(Event)
+
+#define VFLEET_DECLARE_ENDPOINTS(Message)                                                         \
+  virtual std::unique_ptr<Writer<msgs::Message>> CreateWriter(const Topic<msgs::Message>& topic) = 0; \
+  virtual std::unique_ptr<Reader<msgs::Message>> CreateReader(const Topic<msgs::Message>& topic) = 0;
+
 class Bus {
  public:
   virtual ~Bus() = default;
+
+  // A writer or reader of `topic` on this participant. The bus must outlive it. They throw
+  // (std::runtime_error) if the middleware refuses the endpoint, and std::invalid_argument for a
+  // topic name already used with another message type: both are programming or set-up errors.
+  VFLEET_FOR_EACH_TOPIC_MESSAGE(VFLEET_DECLARE_ENDPOINTS)
+
   // Blocks until any reader of this bus has received a sample since the last call returned,
   // or until timeout; true if woken by data.
   virtual bool Wait(std::chrono::nanoseconds timeout) = 0;
@@ -69,17 +95,21 @@ class Bus {
 std::string_view BackendName();
 std::string ProfileOptionHelp();
 
-// Creates the bus, verifying in code that the loaded profile keeps traffic on loopback (unless
-// options.allow_lan): a missing or broken profile is an error, never a silent fallback.
+// Creates the DDS bus, verifying in code that the loaded profile keeps traffic on loopback
+// (unless options.allow_lan): a missing or broken profile is an error, never a silent fallback.
+// A build without DDS (-DVFLEET_DDS=none) refuses with an error saying so.
 Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& options);
 
-// One writer/reader per topic; explicitly instantiated by the backend for every topic of
-// topics.hpp. The bus must outlive them. They throw (std::runtime_error) if the middleware
-// refuses the endpoint, and std::invalid_argument for a bus of another backend or a topic name
-// already used with another message type: both are programming or set-up errors.
+#undef VFLEET_DECLARE_ENDPOINTS
+
+// bus.CreateWriter(topic) / CreateReader(topic), the way services spell it.
 template <typename T>
-std::unique_ptr<Writer<T>> MakeWriter(Bus& bus, const Topic<T>& topic);
+std::unique_ptr<Writer<T>> MakeWriter(Bus& bus, const Topic<T>& topic) {
+  return bus.CreateWriter(topic);
+}
 template <typename T>
-std::unique_ptr<Reader<T>> MakeReader(Bus& bus, const Topic<T>& topic);
+std::unique_ptr<Reader<T>> MakeReader(Bus& bus, const Topic<T>& topic) {
+  return bus.CreateReader(topic);
+}
 
 }  // namespace vfleet::transport

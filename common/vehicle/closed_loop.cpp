@@ -1,7 +1,7 @@
 #include "common/vehicle/closed_loop.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "common/core/angles.hpp"
@@ -71,72 +71,26 @@ Schedule MakeSchedule(const SimOptions& o) {
   return s;
 }
 
-std::vector<TrackSample> RunSailboat(const field::Field& field, const SailboatSetup& setup,
-                                     const Pose& start, const Environment& env,
-                                     const Schedule& schedule, double initial_speed) {
-  SailboatState initial;
-  initial.x_m = start.x_m;
-  initial.y_m = start.y_m;
-  initial.heading_rad = start.heading_rad;
-  initial.speed_mps = initial_speed;
-  SailboatModel boat(setup.model, initial, WindModel(env.wind, env.gusts), env.current_mps);
-  SailboatController controller(setup.controller);
-
-  std::vector<TrackSample> track;
-  track.reserve(static_cast<std::size_t>(schedule.ticks / schedule.sample_every + 1));
-  for (long long k = 0; k <= schedule.ticks; ++k) {
-    const double t = schedule.TimeOf(k);
-    const SailboatState& s = boat.state();
-    const Wind wind = boat.wind();  // an ideal anemometer: the true wind at the boat
-    const Eigen::Vector2d f = field.Evaluate(Eigen::Vector2d(s.x_m, s.y_m), LiveData(wind));
-    const SailboatCommand cmd = controller.Update(f, s, wind, t);
-    if (k % schedule.sample_every == 0) {
-      const SailboatForces forces = boat.Forces(cmd.input);
-      TrackSample row;
-      row.t_s = t;
-      row.x_m = s.x_m;
-      row.y_m = s.y_m;
-      row.heading_rad = s.heading_rad;
-      row.speed_mps = s.speed_mps;
-      row.desired_heading_rad = cmd.desired_heading_rad;
-      row.field_x = f.x();
-      row.field_y = f.y();
-      row.rudder_rad = forces.rudder_rad;
-      row.sheet_rad = std::clamp(cmd.input.sheet_rad, 0.0, setup.model.sheet_limit_rad);
-      row.sail_rad = forces.sail_rad;
-      row.wind_from_rad = wind.from_rad;
-      row.wind_speed_mps = wind.speed_mps;
-      track.push_back(row);
-    }
-    if (k < schedule.ticks) boat.Step(schedule.TimeOf(k + 1) - t, cmd.input);
-  }
-  return track;
-}
-
-std::vector<TrackSample> RunMotorboat(const field::Field& field, const MotorboatSetup& setup,
-                                      const Pose& start, const Environment& env,
-                                      const Schedule& schedule, double initial_speed) {
-  MotorboatState initial;
+std::vector<TrackSample> Run(const field::Field& field, const BoatSetup& setup, const Pose& start,
+                             const Environment& env, const Schedule& schedule, double initial_speed) {
+  HullState initial;
   initial.x_m = start.x_m;
   initial.y_m = start.y_m;
   initial.heading_rad = start.heading_rad;
   initial.surge_mps = initial_speed;
-  MotorboatModel boat(setup.model, initial, env.current_mps);
-  const MotorboatController controller(setup.model, setup.controller);
-  // The motorboat's hull ignores the wind, but live field nodes may read it, and the track
-  // reports it like the sailboat's does.
-  WindModel wind_model(env.wind, env.gusts);
+  const std::unique_ptr<Hull> boat = MakeHull(setup, initial, env);
+  const std::unique_ptr<Helm> helm = MakeHelm(setup);
 
   std::vector<TrackSample> track;
   track.reserve(static_cast<std::size_t>(schedule.ticks / schedule.sample_every + 1));
   for (long long k = 0; k <= schedule.ticks; ++k) {
     const double t = schedule.TimeOf(k);
-    const MotorboatState& s = boat.state();
-    wind_model.AdvanceTo(t);
-    const Wind wind = wind_model.At(t);
+    const HullState s = boat->state();
+    const Wind wind = boat->TrueWind(t);  // an ideal anemometer: the true wind at the boat
     const Eigen::Vector2d f = field.Evaluate(Eigen::Vector2d(s.x_m, s.y_m), LiveData(wind));
-    const MotorboatCommand cmd = controller.Update(f, s);
+    const HelmOutput cmd = helm->Steer(f, s, wind, t);
     if (k % schedule.sample_every == 0) {
+      const ActuatorReadings actuators = boat->Readings(cmd.actuation);
       TrackSample row;
       row.t_s = t;
       row.x_m = s.x_m;
@@ -146,37 +100,21 @@ std::vector<TrackSample> RunMotorboat(const field::Field& field, const Motorboat
       row.desired_heading_rad = cmd.desired_heading_rad;
       row.field_x = f.x();
       row.field_y = f.y();
-      row.thrust_n = cmd.input.thrust_n;
-      row.steering_rad = cmd.input.steering_rad;
+      row.rudder_rad = actuators.rudder_rad;
+      row.sheet_rad = actuators.sheet_rad;
+      row.sail_rad = actuators.sail_rad;
+      row.thrust_n = actuators.thrust_n;
+      row.steering_rad = actuators.steering_rad;
       row.wind_from_rad = wind.from_rad;
       row.wind_speed_mps = wind.speed_mps;
       track.push_back(row);
     }
-    if (k < schedule.ticks) boat.Step(schedule.TimeOf(k + 1) - t, cmd.input);
+    if (k < schedule.ticks) boat->Step(schedule.TimeOf(k + 1) - t, cmd.actuation);
   }
   return track;
 }
 
 }  // namespace
-
-std::string_view BoatKindName(BoatKind kind) noexcept {
-  return kind == BoatKind::kSailboat ? "sailboat" : "motorboat";
-}
-
-std::optional<BoatKind> ParseBoatKind(std::string_view name) noexcept {
-  if (name == "sailboat") return BoatKind::kSailboat;
-  if (name == "motorboat") return BoatKind::kMotorboat;
-  return std::nullopt;
-}
-
-BoatSetup DefaultBoatSetup(BoatKind kind) {
-  if (kind == BoatKind::kMotorboat) return MotorboatSetup{};
-  return SailboatSetup{};
-}
-
-BoatKind KindOf(const BoatSetup& setup) noexcept {
-  return std::holds_alternative<SailboatSetup>(setup) ? BoatKind::kSailboat : BoatKind::kMotorboat;
-}
 
 Result<std::vector<TrackSample>> SimulateClosedLoop(const field::Field& field,
                                                     const BoatSetup& boat, const Pose& start,
@@ -184,12 +122,7 @@ Result<std::vector<TrackSample>> SimulateClosedLoop(const field::Field& field,
                                                     const SimOptions& options) {
   Errors errors = CheckInputs(start, environment, options);
   if (!errors.empty()) return errors;
-  const Schedule schedule = MakeSchedule(options);
-  if (const auto* sail = std::get_if<SailboatSetup>(&boat)) {
-    return RunSailboat(field, *sail, start, environment, schedule, options.initial_speed_mps);
-  }
-  return RunMotorboat(field, std::get<MotorboatSetup>(boat), start, environment, schedule,
-                      options.initial_speed_mps);
+  return Run(field, boat, start, environment, MakeSchedule(options), options.initial_speed_mps);
 }
 
 }  // namespace vfleet::vehicle

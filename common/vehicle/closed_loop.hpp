@@ -7,42 +7,15 @@
 // Deterministic and free of I/O: the same inputs give a bit-identical track.
 
 #include <cstddef>
-#include <optional>
-#include <string_view>
-#include <variant>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "common/core/result.hpp"
 #include "common/field/field.hpp"
-#include "common/vehicle/motorboat_controller.hpp"
-#include "common/vehicle/motorboat_model.hpp"
-#include "common/vehicle/sailboat_controller.hpp"
-#include "common/vehicle/sailboat_model.hpp"
-#include "common/vehicle/wind.hpp"
+#include "common/vehicle/vessel.hpp"
 
 namespace vfleet::vehicle {
-
-enum class BoatKind { kSailboat, kMotorboat };
-
-// "sailboat" / "motorboat", as on the command line.
-std::string_view BoatKindName(BoatKind kind) noexcept;
-std::optional<BoatKind> ParseBoatKind(std::string_view name) noexcept;
-
-struct SailboatSetup {
-  SailboatParams model;
-  SailboatControllerParams controller;
-};
-struct MotorboatSetup {
-  MotorboatParams model;
-  MotorboatControllerParams controller;
-};
-using BoatSetup = std::variant<SailboatSetup, MotorboatSetup>;
-
-// The documented defaults of each boat: the parameter structs' defaults.
-BoatSetup DefaultBoatSetup(BoatKind kind);
-BoatKind KindOf(const BoatSetup& setup) noexcept;
 
 // A sailboat started at rest pointing into the wind stays there, in irons: its sail flaps, and
 // at zero speed the rudder has no grip (models.md §1.2). Start it off the wind.
@@ -50,12 +23,6 @@ struct Pose {
   double x_m = 0.0;
   double y_m = 0.0;
   double heading_rad = 0.0;
-};
-
-struct Environment {
-  Wind wind;  // the mean true wind (from-direction, speed); the motorboat ignores it
-  GustParams gusts;
-  Eigen::Vector2d current_mps = Eigen::Vector2d::Zero();
 };
 
 struct SimOptions {

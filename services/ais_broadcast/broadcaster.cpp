@@ -19,9 +19,10 @@ std::string MmsiId(std::uint32_t mmsi) { return std::to_string(mmsi); }  // 9 di
 
 }  // namespace
 
-Broadcaster::Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::string source_id)
+Broadcaster::Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::string source_id, Clock& clock)
     : scenario_(std::move(scenario)),
       bus_(bus),
+      clock_(clock),
       source_id_(std::move(source_id)),
       clock_in_(transport::MakeReader(bus, transport::kSimClockTopic)),
       run_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
@@ -87,7 +88,7 @@ void Broadcaster::ReadUdp() {
       start = end + 1;
       if (line.empty()) continue;
       const auto now = static_cast<std::uint64_t>(
-          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count());
+          std::chrono::duration_cast<std::chrono::nanoseconds>(clock_.Now().time_since_epoch()).count());
       for (const auto& m : decoder_.Feed(line, ++udp_lines_, now).messages) table_.Apply(m);
     }
   }

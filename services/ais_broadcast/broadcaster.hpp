@@ -12,6 +12,7 @@
 
 #include "common/ais/contacts.hpp"
 #include "common/ais/decoder.hpp"
+#include "common/core/clock.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/transport/bus.hpp"
@@ -20,7 +21,9 @@ namespace vfleet::ais_broadcast {
 
 class Broadcaster {
  public:
-  Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::string source_id = "ais");
+  // `clock` stamps the reports heard on the UDP port (a test may pass a ManualClock).
+  Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::string source_id = "ais",
+              Clock& clock = SystemClock());
   ~Broadcaster();
 
   // Loads the NMEA files and opens the UDP port; false (with the reason) on failure.
@@ -36,6 +39,7 @@ class Broadcaster {
 
   scenario::Scenario scenario_;
   transport::Bus& bus_;
+  Clock& clock_;
   std::string source_id_;
   std::string who_ = "vfleet-ais";
   std::unique_ptr<transport::Reader<msgs::SimClock>> clock_in_;

@@ -4,28 +4,32 @@
 #include <limits>
 
 #include "common/core/angles.hpp"
-#include "common/field/validate.hpp"
-#include "common/field/yaml_codec.hpp"
-#include "common/mission/validate_mission.hpp"
+#include "common/msgs/vessel_messages.hpp"
 #include "services/common/service_support.hpp"
 
 namespace vfleet::boat {
 namespace {
 
-// Return home: a long-range attractive point at the boat's start, and the contacts kept away.
+// Return home: a long-range attractive point at the boat's start, enlarged k times, and the
+// contacts kept away: {add: [{shift: {x, y, of: {scale: {k, of: attract_point_long}}}},
+// {repel_contacts: {k: 30, range_m: 60}}]}.
 field::Field HomeField(const Eigen::Vector2d& home, double k) {
-  const std::string tree = "{add: [{shift: {x: " + field::FormatNumber(home.x()) + ", y: " +
-                           field::FormatNumber(home.y()) + ", of: {scale: {k: " + field::FormatNumber(k) +
-                           ", of: attract_point_long}}}}, {repel_contacts: {k: 30, range_m: 60}}]}";
-  return field::Compile(field::ParseFieldYaml(tree).value()).value();
+  field::FieldSpec spec;
+  spec.nodes = {{field::Add{}, {1, 4}},
+                {field::Shift{home.x(), home.y()}, {2}},
+                {field::Scale{k}, {3}},
+                {field::AttractPointLong{}, {}},
+                {field::RepelContacts{30, 60}, {}}};
+  return field::Compile(spec).value();
 }
 
 }  // namespace
 
-BoatNode::BoatNode(BoatConfig config, transport::Bus& bus)
+BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
     : config_(std::move(config)),
       who_("vfleet-boat " + config_.id),
       bus_(bus),
+      clock_(clock),
       fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
       wind_in_(transport::MakeReader(bus, transport::kWindTopic)),
       contacts_in_(transport::MakeReader(bus, transport::kContactListTopic)),
@@ -35,13 +39,9 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus)
       command_out_(transport::MakeWriter(bus, transport::kActuatorCommandTopic)),
       status_out_(transport::MakeWriter(bus, transport::kBoatStatusTopic)),
       events_out_(transport::MakeWriter(bus, transport::kEventTopic)),
-      motor_(vehicle::MotorboatParams{}) {
+      helm_(vehicle::MakeHelm(vehicle::DefaultBoatSetup(config_.kind))) {
   status_.vehicle_id = config_.id;
   PublishStatus(0);  // "here, no mission yet": the shore and physics see the boat is up
-}
-
-std::uint32_t BoatNode::active_revision() const noexcept {
-  return mission_ ? mission_->mission().revision : 0;
 }
 
 bool BoatNode::Spin(std::chrono::nanoseconds max_wait) {
@@ -69,11 +69,14 @@ void BoatNode::Receive() {
   for (auto& fleet : fleet_in_->Take()) {
     for (const auto& s : fleet.states) {
       if (s.vehicle_id != config_.id) continue;
-      if (!home_) home_ = Eigen::Vector2d(s.x_m, s.y_m);
+      if (!home_) {
+        home_ = Eigen::Vector2d(s.x_m, s.y_m);
+        home_field_ = HomeField(*home_, config_.home_attraction_k);
+      }
       if (!pending_ || s.step > pending_->step) {
         pending_ = s;
         pending_fleet_ = fleet;
-        pending_since_ = std::chrono::steady_clock::now();
+        pending_since_ = clock_.Now();
       }
     }
   }
@@ -81,23 +84,23 @@ void BoatNode::Receive() {
 
 void BoatNode::OnMission(const msgs::Mission& m) {
   if (m.revision <= active_revision() || m.revision == status_.rejected_revision) return;
-  Result<mission::MissionController> controller = mission::MissionController::Create(m);
+  Result<mission::MissionController> controller = mission::MissionController::Create(m.spec);
   const std::uint64_t now = pending_ ? pending_->stamp_ns : last_status_ns_;
   if (!controller) {
     status_.rejected_revision = m.revision;
     status_.rejection = ToString(controller.errors()).substr(0, msgs::kMaxTextLength);
-    service::Log(who_, "mission '" + m.name + "' revision " + std::to_string(m.revision) +
+    service::Log(who_, "mission '" + m.spec.name + "' revision " + std::to_string(m.revision) +
                            " REJECTED, keeping revision " + std::to_string(active_revision()) + ":\n  " +
                            ToString(controller.errors()));
-    PublishEvent(msgs::EventKind::kMissionRejected, now, m.name, status_.rejection, 0, 0);
+    PublishEvent(msgs::EventKind::kMissionRejected, now, m.spec.name, status_.rejection, 0, 0);
   } else {
     mission_ = std::move(controller).value();
+    active_revision_ = m.revision;
     mode_ = msgs::BoatMode::kAuto;
-    motor_.Start();
-    status_.mission_name = m.name;
-    service::Log(who_, "mission '" + m.name + "' revision " + std::to_string(m.revision) + " accepted (" +
-                           std::to_string(m.phases.size()) + " phases)");
-    PublishEvent(msgs::EventKind::kMissionAccepted, now, m.name, "revision " + std::to_string(m.revision), 0, 0);
+    status_.mission_name = m.spec.name;
+    service::Log(who_, "mission '" + m.spec.name + "' revision " + std::to_string(m.revision) + " accepted (" +
+                           std::to_string(m.spec.phases.size()) + " phases)");
+    PublishEvent(msgs::EventKind::kMissionAccepted, now, m.spec.name, "revision " + std::to_string(m.revision), 0, 0);
   }
   reported_mode_ = mode_;
   status_dirty_ = true;
@@ -129,7 +132,7 @@ void BoatNode::OnCommand(const msgs::FleetCommand& c) {
 }
 
 bool BoatNode::StepReady() const {
-  if (std::chrono::steady_clock::now() - pending_since_ >= config_.wait_for_step) return true;
+  if (clock_.Now() - pending_since_ >= config_.wait_for_step) return true;
   // Every contact source heard of must have published this step's list.
   return contact_lists_.EveryoneHas(pending_->step);
 }
@@ -161,7 +164,7 @@ void BoatNode::Answer() {
       if (!duplicate) situation.contacts.push_back({c.contact_id, {c.x_m, c.y_m}, c.course_rad, c.speed_mps});
     }
   }
-  if (!warned_late_ && std::chrono::steady_clock::now() - pending_since_ >= config_.wait_for_step) {
+  if (!warned_late_ && clock_.Now() - pending_since_ >= config_.wait_for_step) {
     service::Log(who_, "step " + std::to_string(s.step) + ": answered without every contact list of the step "
                        "after waiting " + std::to_string(config_.wait_for_step.count()) + " ms (reported once)");
     warned_late_ = true;
@@ -169,7 +172,6 @@ void BoatNode::Answer() {
 
   // Step 2: high-level control.
   const field::Field* field = nullptr;
-  std::optional<field::Field> home;
   bool stop_motor = false;
   if (mode_ == msgs::BoatMode::kAuto && mission_) {
     mission::Decision d = mission_->Step(situation);
@@ -183,9 +185,8 @@ void BoatNode::Answer() {
     for (const auto& note : d.notes) service::Log(who_, note);
     if (status_.phase != d.phase) status_dirty_ = true;
     status_.phase = d.phase;
-  } else if (mode_ == msgs::BoatMode::kHome && home_) {
-    home = HomeField(*home_, config_.home_attraction_k);
-    field = &*home;
+  } else if (mode_ == msgs::BoatMode::kHome && home_field_) {
+    field = &*home_field_;
   }
   const bool idle = field == nullptr;
 
@@ -203,35 +204,12 @@ void BoatNode::Answer() {
   const field::Vec2 v = idle ? field::Vec2::Zero() : field->Evaluate(position, ctx);
 
   // Step 4: low-level control.
-  msgs::ActuatorCommand cmd;
-  cmd.vehicle_id = config_.id;
-  cmd.stamp_ns = s.stamp_ns;
-  cmd.step = s.step;
-  double desired = s.heading_rad;
-  if (config_.kind == msgs::VehicleKind::kSailboat) {
-    vehicle::SailboatState st{s.x_m, s.y_m, s.heading_rad, s.surge_mps, s.yaw_rate_radps};
-    const vehicle::Wind wind{wind_ ? wind_->from_rad : 0.0, wind_ ? wind_->speed_mps : 0.0};
-    if (idle || stop_motor || mode_ == msgs::BoatMode::kStopped || mode_ == msgs::BoatMode::kAborted) {
-      // Sail sheeted to the centreline: in Jaulin's model its force is then square to the hull
-      // (fs sin(delta_s) = 0), so nothing drives the boat and it coasts to rest, drifting.
-      cmd.rudder_rad = 0;
-      cmd.sheet_rad = 0;
-    } else {
-      const vehicle::SailboatCommand out = sail_.Update(v, st, wind, t_s);
-      cmd.rudder_rad = out.input.rudder_rad;
-      cmd.sheet_rad = out.input.sheet_rad;
-      desired = out.desired_heading_rad;
-    }
-  } else {
-    const bool stopped = idle || stop_motor || mode_ == msgs::BoatMode::kStopped || mode_ == msgs::BoatMode::kAborted;
-    if (stopped) motor_.Stop(); else motor_.Start();
-    vehicle::MotorboatState st{s.x_m, s.y_m, s.heading_rad, s.surge_mps, s.sway_mps, s.yaw_rate_radps};
-    const vehicle::MotorboatCommand out = motor_.Update(v, st);
-    cmd.thrust_n = out.input.thrust_n;
-    cmd.steering_rad = out.input.steering_rad;
-    cmd.motor_on = !stopped;
-    if (!stopped) desired = out.desired_heading_rad;
-  }
+  const vehicle::HullState hull = msgs::HullStateOf(s);
+  const bool halted = idle || stop_motor || mode_ == msgs::BoatMode::kStopped || mode_ == msgs::BoatMode::kAborted;
+  const vehicle::Wind wind{wind_ ? wind_->from_rad : 0.0, wind_ ? wind_->speed_mps : 0.0};
+  const vehicle::HelmOutput out = halted ? helm_->Halt(hull) : helm_->Steer(v, hull, wind, t_s);
+  const double desired = out.desired_heading_rad;
+  const msgs::ActuatorCommand cmd = msgs::CommandOf(config_.id, s.stamp_ns, s.step, out.actuation);
   if (Result<bool> sent = command_out_->Write(cmd); !sent) service::Log(who_, "command not sent: " + ToString(sent.errors()));
 
   // Status: on change, and every status_period_s.

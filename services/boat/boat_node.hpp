@@ -16,19 +16,20 @@
 #include <string>
 #include <vector>
 
+#include "common/core/clock.hpp"
+#include "common/field/field.hpp"
 #include "common/mission/controller.hpp"
 #include "common/msgs/contact_lists_by_step.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/transport/bus.hpp"
-#include "common/vehicle/motorboat_controller.hpp"
-#include "common/vehicle/sailboat_controller.hpp"
+#include "common/vehicle/vessel.hpp"
 
 namespace vfleet::boat {
 
 struct BoatConfig {
   std::string id;
-  msgs::VehicleKind kind = msgs::VehicleKind::kMotorboat;
-  // Wait up to this long (wall time) for the step's contact lists (the fleet's, from physics,
+  vehicle::VesselKind kind = vehicle::VesselKind::kMotorboat;
+  // Wait up to this long (wall time, on the node's clock) for the step's contact lists (the fleet's, from physics,
   // and every broadcaster's) before answering with what is known. Lock-step runs rely on it.
   std::chrono::milliseconds wait_for_step{2000};
   double status_period_s = 1.0;   // status at least this often (simulated time)
@@ -37,14 +38,17 @@ struct BoatConfig {
 
 class BoatNode {
  public:
-  BoatNode(BoatConfig config, transport::Bus& bus);
+  // `clock` times the waits for a step's inputs (a test may pass a ManualClock).
+  BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock = SystemClock());
 
   // Takes what arrived, acts on it, waits at most max_wait for more. False once the clock
   // says the run is finished.
   bool Spin(std::chrono::nanoseconds max_wait);
 
-  std::uint32_t active_revision() const noexcept;
+  std::uint32_t active_revision() const noexcept { return mission_ ? active_revision_ : 0; }
   const std::string& who() const noexcept { return who_; }
+  // What the boat reports (its last BoatStatus as built, published or about to be).
+  const msgs::BoatStatus& status() const noexcept { return status_; }
 
  private:
   void Receive();
@@ -59,6 +63,7 @@ class BoatNode {
   BoatConfig config_;
   std::string who_;
   transport::Bus& bus_;
+  Clock& clock_;
   std::unique_ptr<transport::Reader<msgs::FleetState>> fleet_in_;
   std::unique_ptr<transport::Reader<msgs::Wind>> wind_in_;
   std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_in_;
@@ -72,20 +77,20 @@ class BoatNode {
   // Sensors.
   std::optional<msgs::VehicleState> pending_;  // own state awaiting an answer
   msgs::FleetState pending_fleet_;             // the fleet at that step
-  std::chrono::steady_clock::time_point pending_since_;
+  Clock::TimePoint pending_since_;
   std::optional<msgs::Wind> wind_;
   msgs::ContactListsByStep contact_lists_;
   bool finished_ = false;
   std::optional<Eigen::Vector2d> home_;
+  std::optional<field::Field> home_field_;  // built once the start (home) is known
 
   // High- and low-level control.
   std::optional<mission::MissionController> mission_;
+  std::uint32_t active_revision_ = 0;
   std::vector<std::string> operator_commands_;
   msgs::BoatMode mode_ = msgs::BoatMode::kIdle;      // as commanded
   msgs::BoatMode reported_mode_ = msgs::BoatMode::kIdle;  // as reported (a mission may stop the motor)
-  std::uint32_t last_command_sequence_ = 0;
-  vehicle::SailboatController sail_;
-  vehicle::MotorboatController motor_;
+  std::unique_ptr<vehicle::Helm> helm_;
 
   // Reporting.
   msgs::BoatStatus status_;

@@ -14,7 +14,10 @@ int main(int argc, char** argv) {
   int wait_ms = 2000;
   vfleet::service::DdsOptions dds;
   app.add_option("--id", config.id, "Vehicle id (1-11 characters), as in the scenario")->required();
-  app.add_option("--kind", kind, "sailboat or motorboat")->check(CLI::IsMember({"sailboat", "motorboat"}));
+  app.add_option("--kind", kind, std::string(vfleet::vehicle::kVesselKindNames) + " (default motorboat)")
+      ->check([](const std::string& v) {
+        return vfleet::vehicle::ParseVesselKind(v) ? std::string() : "expected sailboat or motorboat, got '" + v + "'";
+      });
   app.add_option("--step-wait-ms", wait_ms, "Longest wait for a step's contacts and fleet states (default 2000)")
       ->check(CLI::Range(0, 60000));
   vfleet::service::AddDdsOptions(app, dds);
@@ -27,7 +30,7 @@ int main(int argc, char** argv) {
     std::cerr << "vfleet-boat: --id must be 1 to 11 characters\n";
     return 2;
   }
-  config.kind = kind == "sailboat" ? vfleet::msgs::VehicleKind::kSailboat : vfleet::msgs::VehicleKind::kMotorboat;
+  config.kind = *vfleet::vehicle::ParseVesselKind(kind);
   config.wait_for_step = std::chrono::milliseconds(wait_ms);
   vfleet::service::InstallStopHandlers();
   try {

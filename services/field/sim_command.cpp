@@ -93,7 +93,7 @@ double DistanceTravelled(const std::vector<vehicle::TrackSample>& track) {
 
 // Everything the closed loop needs, from the typed options; messages name the option.
 struct Parsed {
-  vehicle::BoatKind kind = vehicle::BoatKind::kMotorboat;
+  vehicle::VesselKind kind = vehicle::VesselKind::kMotorboat;
   vehicle::Pose start;
   std::optional<vehicle::Wind> wind;
   vehicle::Environment environment;
@@ -105,7 +105,7 @@ bool ParseArgs(const SimArgs& a, Parsed& p, std::ostream& err) {
     err << message << '\n';
     return false;
   };
-  const auto kind = vehicle::ParseBoatKind(a.boat);
+  const auto kind = vehicle::ParseVesselKind(a.boat);
   if (!kind) return fail("--boat: expected sailboat or motorboat, got '" + a.boat + "'");
   p.kind = *kind;
 
@@ -127,11 +127,11 @@ bool ParseArgs(const SimArgs& a, Parsed& p, std::ostream& err) {
   }
   // Defaulting the wind would give a sailboat that sits still for the whole run and a CSV
   // that looks like a controller bug; say what is missing instead.
-  if (p.kind == vehicle::BoatKind::kSailboat && !p.wind) {
+  if (p.kind == vehicle::VesselKind::kSailboat && !p.wind) {
     return fail("--wind is required for a sailboat: it cannot move without wind (e.g. --wind 90,5 "
                 "for 5 m/s from the north)");
   }
-  if (p.kind == vehicle::BoatKind::kSailboat && !(p.wind->speed_mps > 0.0)) {
+  if (p.kind == vehicle::VesselKind::kSailboat && !(p.wind->speed_mps > 0.0)) {
     return fail("--wind: a sailboat needs a wind speed > 0, got " + Num(p.wind->speed_mps));
   }
 
@@ -206,9 +206,9 @@ int Sim(const SimArgs& args, std::ostream& err) {
     TrackPlotOptions o;
     o.path = args.plot_path;
     o.extent = args.extent;
-    o.title = std::string(vehicle::BoatKindName(p.kind)) + " on " + BaseName(args.tree_path) + ": " +
+    o.title = std::string(vehicle::KindName(p.kind)) + " on " + BaseName(args.tree_path) + ": " +
               field::PrintFieldYamlFlow(f->spec());
-    o.track_label = std::string(vehicle::BoatKindName(p.kind)) + " track, " +
+    o.track_label = std::string(vehicle::KindName(p.kind)) + " track, " +
                     Fixed(track->back().t_s, 0) + " s";
     o.wind = p.wind;
     o.gust_speed_std_mps = p.environment.gusts.speed_std_mps;

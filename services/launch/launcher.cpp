@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "common/msgs/names.hpp"
 #include "common/transport/bus.hpp"
 #include "common/transport/domain_claim.hpp"
 #include "services/launch/checks.hpp"
@@ -43,17 +44,6 @@ bool MakeDirs(const std::string& path) {
     if (i < path.size()) partial += path[i];
   }
   return true;
-}
-
-const char* ModeName(msgs::BoatMode m) {
-  switch (m) {
-    case msgs::BoatMode::kIdle: return "idle";
-    case msgs::BoatMode::kAuto: return "auto";
-    case msgs::BoatMode::kStopped: return "stopped";
-    case msgs::BoatMode::kHome: return "home";
-    case msgs::BoatMode::kAborted: return "aborted";
-  }
-  return "?";
 }
 
 class Recorder {
@@ -189,7 +179,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   for (const auto& b : s.boats) {
     ProcessSpec p{"boat-" + b.id,
                   with_common("boat-" + b.id, {bin("boat-" + b.id, "vfleet-boat"), "--id", b.id, "--kind",
-                               b.kind == msgs::VehicleKind::kSailboat ? "sailboat" : "motorboat"}),
+                               std::string(vehicle::KindName(b.kind))}),
                   logs + "/boat-" + b.id + ".log"};
     if (b.start_delay_s > 0) later.emplace_back(b.start_delay_s, p); else now.push_back(p);
   }
@@ -276,7 +266,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       std::snprintf(head, sizeof head, "  t=%6.1f/%.0f s (%3.0f%%, %.1fx real time) ", record.last_t_s, duration,
                     100 * record.last_t_s / duration, wall > 0 ? record.last_t_s / wall : 0.0);
       out << head;
-      for (const auto& [id, st] : record.status) out << " " << id << ":" << (st.phase.empty() ? ModeName(st.mode) : st.phase.c_str());
+      for (const auto& [id, st] : record.status) out << " " << id << ":" << (st.phase.empty() ? std::string(msgs::ModeName(st.mode)) : st.phase);
       out << std::endl;
     }
   }

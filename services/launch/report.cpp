@@ -9,30 +9,11 @@
 #include <map>
 
 #include "common/core/angles.hpp"
+#include "common/msgs/names.hpp"
 #include "common/plot/canvas.hpp"
 
 namespace vfleet::launch {
 namespace {
-
-const char* SourceName(msgs::ContactSource s) {
-  switch (s) {
-    case msgs::ContactSource::kScripted: return "scripted";
-    case msgs::ContactSource::kAis: return "ais";
-    case msgs::ContactSource::kFleet: return "fleet";
-  }
-  return "?";
-}
-
-const char* EventName(msgs::EventKind k) {
-  switch (k) {
-    case msgs::EventKind::kCollision: return "collision";
-    case msgs::EventKind::kPhaseChange: return "phase_change";
-    case msgs::EventKind::kMissionRejected: return "mission_rejected";
-    case msgs::EventKind::kMissionAccepted: return "mission_accepted";
-    case msgs::EventKind::kInfo: return "info";
-  }
-  return "?";
-}
 
 double CompassFree(double rad) { return RadToDeg(rad); }
 
@@ -49,13 +30,13 @@ void WriteCsvAndEvents(const Record& r, const std::string& dir) {
   std::FILE* contacts = std::fopen((dir + "/contacts.csv").c_str(), "w");
   std::fprintf(contacts, "t_s,contact,source,x_m,y_m,course_deg,speed_mps,radius_m,step\n");
   for (const auto& c : r.contacts) {
-    std::fprintf(contacts, "%.3f,%s,%s,%.4f,%.4f,%.3f,%.4f,%.2f,%llu\n", c.t_s, c.id.c_str(), SourceName(c.source), c.x_m,
+    std::fprintf(contacts, "%.3f,%s,%s,%.4f,%.4f,%.3f,%.4f,%.2f,%llu\n", c.t_s, c.id.c_str(), std::string(msgs::SourceName(c.source)).c_str(), c.x_m,
                  c.y_m, CompassFree(c.course_rad), c.speed_mps, c.radius_m, static_cast<unsigned long long>(c.step));
   }
   std::fclose(contacts);
   std::ofstream events(dir + "/events.jsonl");
   for (const auto& e : r.events) {
-    nlohmann::json j = {{"t_s", static_cast<double>(e.stamp_ns) * 1e-9}, {"kind", EventName(e.kind)}, {"source", e.source},
+    nlohmann::json j = {{"t_s", static_cast<double>(e.stamp_ns) * 1e-9}, {"kind", std::string(msgs::EventName(e.kind))}, {"source", e.source},
                         {"subject", e.subject}, {"other", e.other}, {"detail", e.detail}, {"x_m", e.x_m}, {"y_m", e.y_m}};
     events << j.dump() << '\n';
   }
@@ -91,7 +72,7 @@ void WriteSummary(const scenario::Scenario& s, const Record& r, const std::vecto
   }
   for (const auto& b : s.boats) {
     nlohmann::json jb;
-    jb["kind"] = b.kind == msgs::VehicleKind::kSailboat ? "sailboat" : "motorboat";
+    jb["kind"] = std::string(vehicle::KindName(b.kind));
     jb["distance_m"] = travelled[b.id];
     if (auto it = r.status.find(b.id); it != r.status.end()) {
       jb["phase"] = it->second.phase;
@@ -149,7 +130,7 @@ bool WriteTrackPlot(const scenario::Scenario& s, const Record& r, const std::str
         heading = st.heading_rad;
       }
       const plot::Rgb colour = plot::Palette(i++);
-      canvas.LegendEntry(b.id + (b.kind == msgs::VehicleKind::kSailboat ? " (sailboat)" : " (motorboat)"), colour);
+      canvas.LegendEntry(b.id + " (" + std::string(vehicle::KindName(b.kind)) + ")", colour);
       if (pts.empty()) continue;
       canvas.Polyline(pts, colour, 2.2);
       canvas.Dot(pts.front(), colour, 5);

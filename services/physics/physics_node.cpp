@@ -1,11 +1,11 @@
 #include "services/physics/physics_node.hpp"
 
 #include <cmath>
-#include <functional>
+#include <algorithm>
 #include <limits>
-#include <thread>
 
 #include "common/core/angles.hpp"
+#include "common/msgs/vessel_messages.hpp"
 #include "services/common/service_support.hpp"
 
 namespace vfleet::physics {
@@ -20,6 +20,10 @@ vehicle::GustParams GustsOf(const scenario::WindConfig& w) {
   return g;
 }
 
+Clock::Duration Span(double seconds) {
+  return std::chrono::duration_cast<Clock::Duration>(std::chrono::duration<double>(seconds));
+}
+
 std::string Seconds(double t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", t);
@@ -28,10 +32,11 @@ std::string Seconds(double t) {
 
 }  // namespace
 
-PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, transport::Bus& bus)
+PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, transport::Bus& bus, Clock& clock)
     : scenario_(std::move(scenario)),
       options_(options),
       bus_(bus),
+      clock_(clock),
       clock_out_(transport::MakeWriter(bus, transport::kSimClockTopic)),
       run_out_(transport::MakeWriter(bus, transport::kRunStateTopic)),
       fleet_out_(transport::MakeWriter(bus, transport::kFleetStateTopic)),
@@ -45,26 +50,19 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
   period_ns_ = static_cast<std::uint64_t>(std::llround(scenario_.clock.period_s * 1e9));
   const double duration = options_.duration_s.value_or(scenario_.clock.duration_s);
   last_step_ = static_cast<std::uint64_t>(std::floor(duration / scenario_.clock.period_s + 1e-9));
+  const vehicle::Environment sea{vehicle::Wind{scenario_.wind.from_rad, scenario_.wind.speed_mps},
+                                 GustsOf(scenario_.wind), scenario_.current_mps};
   for (const auto& b : scenario_.boats) {
-    const vehicle::Wind mean{scenario_.wind.from_rad, scenario_.wind.speed_mps};
-    Boat boat{b,
-              b.kind == msgs::VehicleKind::kSailboat
-                  ? decltype(Boat::model)(vehicle::SailboatModel(
-                        vehicle::SailboatParams{}, vehicle::SailboatState{b.start.x(), b.start.y(), b.heading_rad, 0, 0},
-                        vehicle::WindModel(mean, GustsOf(scenario_.wind)), scenario_.current_mps))
-                  : decltype(Boat::model)(vehicle::MotorboatModel(
-                        vehicle::MotorboatParams{}, vehicle::MotorboatState{b.start.x(), b.start.y(), b.heading_rad, 0, 0, 0},
-                        scenario_.current_mps)),
-              {},
-              false,
-              b.start};
-    boat.command.vehicle_id = b.id;
+    vehicle::HullState start;
+    start.x_m = b.start.x();
+    start.y_m = b.start.y();
+    start.heading_rad = b.heading_rad;
+    Boat boat{b, vehicle::MakeHull(vehicle::DefaultBoatSetup(b.kind), start, sea), {}, false, b.start};
     // No step answered yet: a placeholder numbered 0 would pass for the answer to step 0.
-    boat.command.step = std::numeric_limits<std::uint64_t>::max();
-    boat.command.motor_on = false;
-    boat.command.sheet_rad = kPi / 2;
+    boat.command = msgs::CommandOf(b.id, 0, std::numeric_limits<std::uint64_t>::max(), vehicle::UnattendedActuation());
     boats_.push_back(std::move(boat));
   }
+  deadline_ = clock_.Now() + Span(options_.start_timeout_s);
 }
 
 void PhysicsNode::TakeStatuses() {
@@ -106,17 +104,11 @@ void PhysicsNode::ReportStart() {
                          std::to_string(last_step_) + " steps of " + Seconds(scenario_.clock.period_s) + " s");
 }
 
-bool PhysicsNode::WaitUntil(const std::function<bool()>& done, const std::string& what) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(scenario_.clock.step_timeout_s);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() >= deadline) {
-      ++stats_.late_steps;
-      service::Log(who_, "step " + std::to_string(step_) + ": timed out after " +
-                             Seconds(scenario_.clock.step_timeout_s) + " s waiting for " + what + "; stepping anyway");
-      return false;
-    }
-    bus_.Wait(std::chrono::milliseconds(20));
-  }
+bool PhysicsNode::TimedOut(const char* what) {
+  if (clock_.Now() < deadline_) return false;
+  ++stats_.late_steps;
+  service::Log(who_, "step " + std::to_string(step_) + ": timed out after " + Seconds(scenario_.clock.step_timeout_s) +
+                         " s waiting for " + what + "; stepping anyway");
   return true;
 }
 
@@ -128,21 +120,7 @@ msgs::VehicleState PhysicsNode::StateOf(const Boat& boat) const {
   s.fleet_count = static_cast<std::uint32_t>(boats_.size());
   s.kind = boat.config.kind;
   s.length_m = boat.config.length_m;
-  std::visit(
-      [&](const auto& model) {
-        const auto& st = model.state();
-        s.x_m = st.x_m;
-        s.y_m = st.y_m;
-        s.heading_rad = st.heading_rad;
-        s.yaw_rate_radps = st.yaw_rate_radps;
-        if constexpr (std::is_same_v<std::decay_t<decltype(model)>, vehicle::SailboatModel>) {
-          s.surge_mps = st.speed_mps;
-        } else {
-          s.surge_mps = st.surge_mps;
-          s.sway_mps = st.sway_mps;
-        }
-      },
-      boat.model);
+  msgs::SetHullState(boat.hull->state(), s);
   // Velocity over ground, as the last period actually moved the boat (current and leeway in).
   const Eigen::Vector2d now(s.x_m, s.y_m);
   const Eigen::Vector2d v = step_ == 0 ? Eigen::Vector2d(s.surge_mps * std::cos(s.heading_rad), s.surge_mps * std::sin(s.heading_rad))
@@ -183,7 +161,8 @@ void PhysicsNode::DetectCollisions() {
   };
   std::vector<Body> bodies;
   for (const auto& b : boats_) {
-    std::visit([&](const auto& m) { bodies.push_back({b.config.id, {m.state().x_m, m.state().y_m}, b.config.length_m / 2}); }, b.model);
+    const vehicle::HullState h = b.hull->state();
+    bodies.push_back({b.config.id, {h.x_m, h.y_m}, b.config.length_m / 2});
   }
   const std::size_t boat_count = bodies.size();
   for (const msgs::ContactList* list : contacts_.At(step_)) {
@@ -223,78 +202,120 @@ void PhysicsNode::DetectCollisions() {
 void PhysicsNode::Integrate() {
   const double dt = scenario_.clock.period_s;
   for (auto& b : boats_) {
-    const msgs::ActuatorCommand& c = b.command;
-    std::visit(
-        [&](auto& model) {
-          b.last_position = {model.state().x_m, model.state().y_m};
-          if constexpr (std::is_same_v<std::decay_t<decltype(model)>, vehicle::SailboatModel>) {
-            model.Step(dt, vehicle::SailboatInput{c.rudder_rad, c.sheet_rad});
-          } else {
-            model.Step(dt, vehicle::MotorboatInput{c.motor_on ? c.thrust_n : 0.0, c.steering_rad});
-          }
-        },
-        b.model);
+    const vehicle::HullState h = b.hull->state();
+    b.last_position = {h.x_m, h.y_m};
+    b.hull->Step(dt, msgs::ActuationOf(b.command));
   }
   wind_.AdvanceTo(static_cast<double>(step_ + 1) * dt);
 }
 
-void PhysicsNode::DoStep(std::chrono::steady_clock::time_point start) {
-  const bool lock_step = scenario_.clock.mode == msgs::ClockMode::kLockStep;
+void PhysicsNode::TakeContacts() {
+  for (auto& list : contacts_in_->Take()) contacts_.Add(std::move(list));
+}
+
+void PhysicsNode::TakeCommands() {
+  for (auto& c : commands_in_->Take()) {
+    for (auto& b : boats_) {
+      if (b.config.id != c.vehicle_id || c.step > step_) continue;
+      b.up = true;
+      if (c.step == step_ || !lock_step()) b.command = c;
+    }
+  }
+}
+
+void PhysicsNode::BeginStep() {
   msgs::SimClock clock;
   clock.stamp_ns = step_ * period_ns_;
   clock.step = step_;
   clock.period_ns = period_ns_;
   clock.mode = scenario_.clock.mode;
   (void)clock_out_->Write(clock);
+  stage_ = Stage::kAwaitingContacts;
+  deadline_ = clock_.Now() + Span(scenario_.clock.step_timeout_s);
+}
 
-  auto take_contacts = [&] {
-    for (auto& list : contacts_in_->Take()) contacts_.Add(std::move(list));
-  };
-  if (lock_step && options_.expect_contacts) {
-    WaitUntil([&] {
-      take_contacts();
-      return contacts_.EveryoneReached(step_);
-    }, "contacts");
-  } else {
-    take_contacts();
+Clock::TimePoint PhysicsNode::DueTime() const {
+  const double speed = scenario_.clock.mode == msgs::ClockMode::kScaled ? scenario_.clock.speed : 1.0;
+  return run_start_ + Span(static_cast<double>(step_ + 1) * scenario_.clock.period_s / speed);
+}
+
+bool PhysicsNode::PollFleet() {
+  TakeStatuses();
+  if (!FleetReady() && clock_.Now() < deadline_) return false;
+  ReportStart();
+  run_start_ = clock_.Now();
+  BeginStep();
+  return true;
+}
+
+bool PhysicsNode::PollContacts() {
+  TakeContacts();
+  // Lock-step waits for every broadcaster's list of this step; other modes take what is there.
+  if (lock_step() && options_.expect_contacts && !contacts_.EveryoneReached(step_) && !TimedOut("contacts")) {
+    return false;
   }
   PublishStates();
   DetectCollisions();
+  stage_ = Stage::kAwaitingCommands;
+  deadline_ = clock_.Now() + Span(scenario_.clock.step_timeout_s);
+  return true;
+}
 
-  auto take_commands = [&] {
-    for (auto& c : commands_in_->Take()) {
-      for (auto& b : boats_) {
-        if (b.config.id != c.vehicle_id || c.step > step_) continue;
-        b.up = true;
-        if (c.step == step_ || lock_step == false) b.command = c;
-      }
-    }
-  };
-  if (lock_step) {
-    WaitUntil([&] {
-      take_commands();
-      for (const auto& b : boats_) {
-        if (b.up && b.command.step != step_) return false;
-      }
-      return true;
-    }, "boat commands");
-    // A boat that joins late answers a step for the first time: it is waited for from then on.
-  } else {
-    const double speed = scenario_.clock.mode == msgs::ClockMode::kScaled ? scenario_.clock.speed : 1.0;
-    const auto due = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                 std::chrono::duration<double>(static_cast<double>(step_ + 1) * scenario_.clock.period_s / speed));
-    while (std::chrono::steady_clock::now() < due) {
-      bus_.Wait(std::chrono::duration_cast<std::chrono::nanoseconds>(due - std::chrono::steady_clock::now()));
-      take_commands();
-    }
+bool PhysicsNode::PollCommands() {
+  TakeCommands();
+  if (lock_step()) {
+    // Every boat that is up answers this step; a boat that joins late answers a step for the
+    // first time and is waited for from then on.
+    bool answered = true;
+    for (const auto& b : boats_) answered = answered && (!b.up || b.command.step == step_);
+    if (!answered && !TimedOut("boat commands")) return false;
+  } else if (clock_.Now() < DueTime()) {
+    return false;
   }
   TakeStatuses();
   Integrate();
   ++stats_.steps;
   ++step_;
+  if (step_ > last_step_) {
+    Finish();
+  } else {
+    BeginStep();
+  }
+  return true;
 }
 
+bool PhysicsNode::Poll() {
+  bool moved = false;
+  for (;;) {
+    bool now = false;
+    switch (stage_) {
+      case Stage::kWaitingForFleet: now = PollFleet(); break;
+      case Stage::kAwaitingContacts: now = PollContacts(); break;
+      case Stage::kAwaitingCommands: now = PollCommands(); break;
+      case Stage::kFinished: return moved;
+    }
+    if (!now) return moved;
+    moved = true;
+  }
+}
+
+bool PhysicsNode::Spin(std::chrono::nanoseconds max_wait) {
+  Poll();
+  if (finished()) return false;
+  Clock::TimePoint until = deadline_;
+  if (stage_ == Stage::kAwaitingCommands && !lock_step()) until = std::min(until, DueTime());
+  const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(until - clock_.Now());
+  bus_.Wait(std::clamp(left, std::chrono::nanoseconds(0), max_wait));
+  Poll();
+  return !finished();
+}
+
+RunStats PhysicsNode::stats() const { return stats_; }
+
 void PhysicsNode::Finish() {
+  if (stage_ == Stage::kFinished) return;
+  const bool started = stage_ != Stage::kWaitingForFleet;
+  stage_ = Stage::kFinished;
   msgs::SimClock clock;
   clock.stamp_ns = step_ * period_ns_;
   clock.step = step_;
@@ -312,6 +333,7 @@ void PhysicsNode::Finish() {
   service::Log(who_, "finished at t=" + Seconds(static_cast<double>(clock.stamp_ns) * 1e-9) + " s, " +
                          std::to_string(stats_.collisions) + " collisions, " + std::to_string(stats_.late_steps) +
                          " late steps");
+  if (started) stats_.wall_s = std::chrono::duration<double>(clock_.Now() - run_start_).count();
 }
 
 }  // namespace vfleet::physics

@@ -12,21 +12,19 @@
 // same steps by the wall clock and never wait for answers.
 
 #include <chrono>
-#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
-#include <variant>
 #include <vector>
 
+#include "common/core/clock.hpp"
 #include "common/msgs/contact_lists_by_step.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/transport/bus.hpp"
-#include "common/vehicle/motorboat_model.hpp"
-#include "common/vehicle/sailboat_model.hpp"
+#include "common/vehicle/vessel.hpp"
 #include "common/vehicle/wind.hpp"
 
 namespace vfleet::physics {
@@ -47,55 +45,68 @@ struct RunStats {
 
 class PhysicsNode {
  public:
-  PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, transport::Bus& bus);
+  // `clock` paces real-time runs and times the waits (a test may pass a ManualClock).
+  PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, transport::Bus& bus, Clock& clock = SystemClock());
 
-  // Runs the whole scenario (or until stop() turns true). Returns the statistics.
+  // Makes all the progress it can without waiting: takes what arrived, moves the run on as far
+  // as the protocol allows. True if anything moved.
+  bool Poll();
+  // Poll, then wait for data (at most max_wait, and no longer than the next deadline: a step's
+  // timeout, a real-time step's due time), then Poll again. False once the run is finished.
+  bool Spin(std::chrono::nanoseconds max_wait);
+  // Ends the run now if it has not ended: the clock says finished, the last samples are
+  // acknowledged. Idempotent.
+  void Finish();
+
+  // Runs the whole scenario, or until stop() turns true. Returns the statistics.
   template <typename StopFn>
   RunStats Run(StopFn stop) {
-    WaitForFleet(stop);
-    const auto start = std::chrono::steady_clock::now();
-    while (step_ <= last_step_ && !stop()) DoStep(start);
+    while (!stop() && Spin(std::chrono::milliseconds(50))) {
+    }
     Finish();
-    stats_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return stats_;
+    return stats();
   }
 
+  bool finished() const noexcept { return stage_ == Stage::kFinished; }
+  std::uint64_t step() const noexcept { return step_; }
+  RunStats stats() const;
   const std::string& who() const noexcept { return who_; }
 
  private:
+  // Where the lock-step protocol of the current step stands (see the top of this file).
+  enum class Stage { kWaitingForFleet, kAwaitingContacts, kAwaitingCommands, kFinished };
+
   struct Boat {
     scenario::BoatConfig config;
-    std::variant<vehicle::SailboatModel, vehicle::MotorboatModel> model;
+    std::unique_ptr<vehicle::Hull> hull;
     msgs::ActuatorCommand command;  // the last one received
     bool up = false;                // has answered at least once: waited for in lock-step
     Eigen::Vector2d last_position = Eigen::Vector2d::Zero();
   };
 
-  template <typename StopFn>
-  void WaitForFleet(StopFn stop) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options_.start_timeout_s);
-    while (!FleetReady() && !stop() && std::chrono::steady_clock::now() < deadline) {
-      bus_.Wait(std::chrono::milliseconds(50));
-      TakeStatuses();
-    }
-    ReportStart();
-  }
-
+  bool PollFleet();
+  bool PollContacts();
+  bool PollCommands();
+  void BeginStep();
+  // True once the current stage's deadline has passed; counts the step as late and says why.
+  bool TimedOut(const char* what);
   bool FleetReady();
   void TakeStatuses();
+  void TakeContacts();
+  void TakeCommands();
   void ReportStart();
-  void DoStep(std::chrono::steady_clock::time_point start);
-  bool WaitUntil(const std::function<bool()>& done, const std::string& what);
   void PublishStates();
   void DetectCollisions();
   void Integrate();
-  void Finish();
   msgs::VehicleState StateOf(const Boat& boat) const;
+  bool lock_step() const noexcept { return scenario_.clock.mode == msgs::ClockMode::kLockStep; }
+  Clock::TimePoint DueTime() const;  // real-time and scaled runs: when the current step ends
 
   scenario::Scenario scenario_;
   PhysicsOptions options_;
   std::string who_ = "vfleet-physics";
   transport::Bus& bus_;
+  Clock& clock_;
   std::unique_ptr<transport::Writer<msgs::SimClock>> clock_out_;
   std::unique_ptr<transport::Writer<msgs::SimClock>> run_out_;
   std::unique_ptr<transport::Writer<msgs::FleetState>> fleet_out_;
@@ -111,6 +122,9 @@ class PhysicsNode {
   msgs::ContactListsByStep contacts_;
   std::map<std::string, std::uint32_t> acked_revision_;
   std::set<std::pair<std::string, std::string>> touching_;  // pairs in contact now
+  Stage stage_ = Stage::kWaitingForFleet;
+  Clock::TimePoint deadline_;   // of the current stage
+  Clock::TimePoint run_start_;  // the first step's start
   std::uint64_t step_ = 0;
   std::uint64_t last_step_ = 0;
   std::uint64_t period_ns_ = 0;

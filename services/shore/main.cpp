@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/mission/mission_yaml.hpp"
+#include "common/msgs/names.hpp"
 #include "common/scenario/scenario.hpp"
 #include "services/common/service_support.hpp"
 #include "services/shore/shore_station.hpp"
@@ -48,7 +49,9 @@ int main(int argc, char** argv) {
   std::string verb, target = "*", argument;
   auto* command = app.add_subcommand("command", "Send a fleet command: stop, resume, home, abort, or operator NAME");
   command->add_option("VERB", verb, "stop | resume | home | abort | operator")->required()
-      ->check(CLI::IsMember({"stop", "resume", "home", "abort", "operator"}));
+      ->check([](const std::string& v) {
+        return vfleet::msgs::ParseCommand(v) ? std::string() : "expected stop, resume, home, abort or operator, got '" + v + "'";
+      });
   command->add_option("NAME", argument, "For 'operator': the command name transitions wait for");
   command->add_option("--id", target, "Target boat (default '*': every boat)");
 
@@ -67,7 +70,7 @@ int main(int argc, char** argv) {
         return 2;
       }
       for (const auto& b : scenario->boats) {
-        if (b.mission) missions.push_back(*b.mission);
+        if (b.mission) missions.push_back(vfleet::msgs::Mission{b.id, 0, *b.mission});
       }
     } else if (*push) {
       auto m = vfleet::mission::ParseMissionFile(
@@ -76,8 +79,7 @@ int main(int argc, char** argv) {
         std::cerr << vfleet::ToString(m.errors()) << '\n';
         return 2;
       }
-      m.value().vehicle_id = id;
-      missions.push_back(*m);
+      missions.push_back(vfleet::msgs::Mission{id, 0, *m});
     } else if (*command && verb == "operator" && argument.empty()) {
       std::cerr << "vfleet-shore command operator: give the command NAME\n";
       return 2;
@@ -98,11 +100,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*command) {
-      const FleetCommandKind kind = verb == "stop" ? FleetCommandKind::kStop
-                                    : verb == "resume" ? FleetCommandKind::kResume
-                                    : verb == "home" ? FleetCommandKind::kReturnHome
-                                    : verb == "abort" ? FleetCommandKind::kAbort
-                                                      : FleetCommandKind::kOperator;
+      const FleetCommandKind kind = *vfleet::msgs::ParseCommand(verb);
       // Wait until every boat that reports (statuses are transient local, so all of them show up
       // at once after discovery) also reads the commands: a volatile command sent earlier would
       // not reach it.
@@ -120,7 +118,12 @@ int main(int argc, char** argv) {
       std::cout << "sent '" << verb << (argument.empty() ? "" : " " + argument) << "' to " << target << "\n";
       return 0;
     }
-    const auto sent = shore.Push(missions, std::chrono::milliseconds(*push ? 5000 : 300));
+    std::vector<std::string> ids;
+    for (const auto& m : missions) ids.push_back(m.vehicle_id);
+    // What the boats already run (their statuses are transient local), so that each new
+    // revision is above anything a boat has accepted or refused.
+    shore.LearnFleet(ids, std::chrono::milliseconds(*push ? 5000 : 300));
+    const auto sent = shore.Push(missions);
     vfleet::service::Log("vfleet-shore", "pushed " + std::to_string(sent.size()) + " mission(s); waiting for acknowledgements");
     const auto missing = shore.AwaitAcks(sent, ack_ms, std::cout);
     if (*push) {

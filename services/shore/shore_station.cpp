@@ -2,28 +2,17 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <thread>
 
+#include "common/msgs/names.hpp"
 #include "services/common/service_support.hpp"
 
 namespace vfleet::shore {
-namespace {
 
-const char* ModeName(msgs::BoatMode m) {
-  switch (m) {
-    case msgs::BoatMode::kIdle: return "idle";
-    case msgs::BoatMode::kAuto: return "auto";
-    case msgs::BoatMode::kStopped: return "stopped";
-    case msgs::BoatMode::kHome: return "home";
-    case msgs::BoatMode::kAborted: return "aborted";
-  }
-  return "?";
-}
+using msgs::ModeName;
 
-}  // namespace
-
-ShoreStation::ShoreStation(transport::Bus& bus)
+ShoreStation::ShoreStation(transport::Bus& bus, Clock& clock)
     : bus_(bus),
+      clock_(clock),
       missions_out_(transport::MakeWriter(bus, transport::kMissionTopic)),
       commands_out_(transport::MakeWriter(bus, transport::kFleetCommandTopic)),
       status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
@@ -50,7 +39,7 @@ void ShoreStation::Update(std::ostream* out) {
       out->flush();
     }
     const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
-    fleet_[id] = {std::move(s), std::chrono::steady_clock::now()};
+    fleet_[id] = {std::move(s), clock_.Now()};
   }
 }
 
@@ -60,29 +49,22 @@ bool ShoreStation::Spin(std::chrono::milliseconds max_wait, std::ostream* out) {
   return !finished_;
 }
 
-std::map<std::string, std::uint32_t> ShoreStation::Push(std::vector<msgs::Mission> missions,
-                                                         std::chrono::milliseconds learn_for) {
-  // Learn what the boats already run (their statuses are transient local), so that a new
-  // revision is higher than anything a boat has accepted or refused.
-  // A boat's status may take a moment to arrive after discovery: wait (up to learn_for) until
-  // every addressed boat has been heard from, then a little longer for stragglers.
-  const auto until = std::chrono::steady_clock::now() + learn_for;
+void ShoreStation::LearnFleet(const std::vector<std::string>& ids, std::chrono::milliseconds window) {
   const auto all_heard = [&] {
-    for (const auto& m : missions) {
-      if (!fleet_.count(m.vehicle_id)) return false;
+    for (const auto& id : ids) {
+      if (!fleet_.count(id)) return false;
     }
     return true;
   };
-  while (std::chrono::steady_clock::now() < until && !all_heard() && !service::StopRequested()) {
-    bus_.Wait(std::chrono::milliseconds(20));
-    Update(nullptr);
-  }
-  const auto settle = std::chrono::steady_clock::now() + std::chrono::milliseconds(200);
-  while (std::chrono::steady_clock::now() < settle) {
-    bus_.Wait(std::chrono::milliseconds(20));
-    Update(nullptr);
-  }
-  std::map<std::string, std::uint32_t> sent;
+  const auto until = clock_.Now() + window;
+  while (clock_.Now() < until && !all_heard() && !service::StopRequested()) Spin(std::chrono::milliseconds(20), nullptr);
+  const auto settle = clock_.Now() + std::chrono::milliseconds(200);
+  while (clock_.Now() < settle && !service::StopRequested()) Spin(std::chrono::milliseconds(20), nullptr);
+}
+
+Sent ShoreStation::Push(std::vector<msgs::Mission> missions) {
+  Update(nullptr);
+  Sent sent;
   for (auto& m : missions) {
     std::uint32_t base = 0;
     if (auto it = fleet_.find(m.vehicle_id); it != fleet_.end()) {
@@ -98,31 +80,39 @@ std::map<std::string, std::uint32_t> ShoreStation::Push(std::vector<msgs::Missio
   return sent;
 }
 
-std::vector<std::string> ShoreStation::AwaitAcks(const std::map<std::string, std::uint32_t>& sent,
-                                                 std::chrono::milliseconds timeout, std::ostream& out) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+std::vector<std::string> ShoreStation::Unanswered(const Sent& sent) const {
   std::vector<std::string> waiting;
-  for (;;) {
-    Update(nullptr);
-    waiting.clear();
-    for (const auto& [id, revision] : sent) {
-      auto it = fleet_.find(id);
-      const bool answered = it != fleet_.end() && (it->second.status.mission_revision >= revision ||
-                                                   it->second.status.rejected_revision >= revision);
-      if (!answered) waiting.push_back(id);
-    }
-    if (waiting.empty() || std::chrono::steady_clock::now() >= deadline || service::StopRequested()) break;
-    bus_.Wait(std::chrono::milliseconds(50));
-  }
   for (const auto& [id, revision] : sent) {
     auto it = fleet_.find(id);
-    if (it == fleet_.end()) continue;
-    const msgs::BoatStatus& s = it->second.status;
-    if (s.mission_revision >= revision) out << id << ": acknowledged mission '" << s.mission_name << "' revision " << revision << "\n";
-    else if (s.rejected_revision >= revision) out << id << ": REJECTED revision " << revision << ": " << s.rejection << "\n";
+    const bool answered = it != fleet_.end() && (it->second.status.mission_revision >= revision ||
+                                                 it->second.status.rejected_revision >= revision);
+    if (!answered) waiting.push_back(id);
   }
-  for (const auto& id : waiting) out << id << ": no acknowledgement of revision " << sent.at(id) << "\n";
   return waiting;
+}
+
+void ShoreStation::ReportAnswers(const Sent& sent, std::ostream& out) const {
+  for (const auto& [id, revision] : sent) {
+    auto it = fleet_.find(id);
+    const msgs::BoatStatus* s = it == fleet_.end() ? nullptr : &it->second.status;
+    if (s && s->mission_revision >= revision) {
+      out << id << ": acknowledged mission '" << s->mission_name << "' revision " << revision << "\n";
+    } else if (s && s->rejected_revision >= revision) {
+      out << id << ": REJECTED revision " << revision << ": " << s->rejection << "\n";
+    } else {
+      out << id << ": no acknowledgement of revision " << revision << "\n";
+    }
+  }
+}
+
+std::vector<std::string> ShoreStation::AwaitAcks(const Sent& sent, std::chrono::milliseconds timeout, std::ostream& out) {
+  const auto deadline = clock_.Now() + timeout;
+  Update(nullptr);
+  while (!Unanswered(sent).empty() && clock_.Now() < deadline && !service::StopRequested()) {
+    Spin(std::chrono::milliseconds(50), nullptr);
+  }
+  ReportAnswers(sent, out);
+  return Unanswered(sent);
 }
 
 void ShoreStation::Command(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument) {
@@ -146,7 +136,7 @@ void ShoreStation::PrintTable(std::ostream& out) const {
     const msgs::BoatStatus& s = seen.status;
     char ago[32];  // the status's own (simulation) time: a cached status is not a fresh one
     std::snprintf(ago, sizeof ago, "t=%.1f s", static_cast<double>(s.stamp_ns) * 1e-9);
-    std::snprintf(line, sizeof line, "%-11s %-8s %-16s %-20s %8u %12s  %s\n", id.c_str(), ModeName(s.mode),
+    std::snprintf(line, sizeof line, "%-11s %-8s %-16s %-20s %8u %12s  %s\n", id.c_str(), std::string(ModeName(s.mode)).c_str(),
                   s.phase.c_str(), s.mission_name.c_str(), s.mission_revision, ago,
                   s.rejected_revision ? (std::to_string(s.rejected_revision) + ": " + s.rejection).c_str() : "");
     out << line;

@@ -1,7 +1,10 @@
 #pragma once
 // vfleet-shore's logic: the shore-station commander. Pushes missions (numbering revisions above
-// whatever the boat already has) and waits for the acknowledgements, sends fleet commands, and
+// whatever the boat already has) and follows their acknowledgements, sends fleet commands, and
 // keeps a picture of the fleet from the boats' statuses.
+//
+// The primitives (Update, Push, Unanswered, Command) never wait; the helpers built on them
+// (LearnFleet, AwaitAcks) wait on the bus up to a deadline of the station's clock.
 
 #include <chrono>
 #include <map>
@@ -10,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/core/clock.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/transport/bus.hpp"
 
@@ -17,35 +21,49 @@ namespace vfleet::shore {
 
 struct Seen {
   msgs::BoatStatus status;
-  std::chrono::steady_clock::time_point at;
+  Clock::TimePoint at;  // when it arrived, on the station's clock
 };
+
+// Revisions sent, by vehicle.
+using Sent = std::map<std::string, std::uint32_t>;
 
 class ShoreStation {
  public:
-  explicit ShoreStation(transport::Bus& bus);
-
-  // Publishes each mission with a fresh revision; returns the revisions sent, by vehicle.
-  std::map<std::string, std::uint32_t> Push(std::vector<msgs::Mission> missions,
-                                            std::chrono::milliseconds learn_for);
-  // Waits until every boat acknowledged (or rejected) its revision; returns the boats that did
-  // neither in time.
-  std::vector<std::string> AwaitAcks(const std::map<std::string, std::uint32_t>& sent,
-                                     std::chrono::milliseconds timeout, std::ostream& out);
-
-  void Command(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument);
+  explicit ShoreStation(transport::Bus& bus, Clock& clock = SystemClock());
 
   // Takes new statuses; prints changes of phase, mode or revision when `out` is given.
   void Update(std::ostream* out);
-  bool Spin(std::chrono::milliseconds max_wait, std::ostream* out);  // false once the run finished
+  // Waits for data (at most max_wait), then Update. False once the run finished.
+  bool Spin(std::chrono::milliseconds max_wait, std::ostream* out);
+
+  // Publishes each mission with a revision above anything its boat has accepted or refused (as
+  // far as the statuses heard so far tell); returns the revisions sent.
+  Sent Push(std::vector<msgs::Mission> missions);
+  // The boats that have neither acknowledged nor refused what was sent them.
+  std::vector<std::string> Unanswered(const Sent& sent) const;
+  // What each boat answered: "m1: acknowledged mission 'x' revision 3", "... REJECTED ...", or
+  // "no acknowledgement".
+  void ReportAnswers(const Sent& sent, std::ostream& out) const;
+  void Command(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument);
+
+  // Listens until every boat of `ids` has reported (statuses are transient local: a boat's
+  // arrives shortly after discovery), for at most `window`, then a little longer for stragglers.
+  void LearnFleet(const std::vector<std::string>& ids, std::chrono::milliseconds window);
+  // Waits until every boat answered its revision, or timeout; prints the answers; returns the
+  // boats that did not answer.
+  std::vector<std::string> AwaitAcks(const Sent& sent, std::chrono::milliseconds timeout, std::ostream& out);
+
   void PrintTable(std::ostream& out) const;
   const std::map<std::string, Seen>& fleet() const noexcept { return fleet_; }
   std::size_t connected_writers() const;
   // Readers of the (volatile) fleet commands: a command sent before a boat's reader has matched
   // is lost to it, so senders wait for these to cover the fleet.
   std::size_t command_readers() const;
+  bool finished() const noexcept { return finished_; }
 
  private:
   transport::Bus& bus_;
+  Clock& clock_;
   std::unique_ptr<transport::Writer<msgs::Mission>> missions_out_;
   std::unique_ptr<transport::Writer<msgs::FleetCommand>> commands_out_;
   std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_in_;

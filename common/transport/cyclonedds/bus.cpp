@@ -1,5 +1,5 @@
-// The Cyclone DDS backend of common/transport/bus.hpp: CreateBus, and MakeWriter/MakeReader for every
-// message type of topics.hpp.
+// The Cyclone DDS backend of common/transport/bus.hpp: CreateBus, a bus whose writers and
+// readers are this backend's, for every message type of topics.hpp.
 
 #include "common/transport/bus.hpp"
 
@@ -20,9 +20,7 @@ std::string ProfileOptionHelp() {
 }
 
 Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& options) {
-  return CreateParticipantBus<Participant>(options);
+  return CreateParticipantBus<Participant, cyclonedds::CycloneWriter, cyclonedds::CycloneReader>(options);
 }
-
-VFLEET_DEFINE_ENDPOINTS(Participant, cyclonedds::CycloneWriter, cyclonedds::CycloneReader)
 
 }  // namespace vfleet::transport

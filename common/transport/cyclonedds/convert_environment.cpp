@@ -8,8 +8,8 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(Wind, 3);
-VFLEET_ASSERT_MEMBERS(SimClock, 5);
+VFLEET_ASSERT_MEMBERS(msgs::Wind, 3);
+VFLEET_ASSERT_MEMBERS(msgs::SimClock, 5);
 static_assert(static_cast<std::uint32_t>(msgs::ClockMode::kLockStep) == vfleet_wire_CLOCK_LOCK_STEP);
 
 void PutWind(const msgs::Wind& in, vfleet_wire_Wind& out, WireArena& /*arena*/, const FieldPath& /*path*/,

@@ -8,9 +8,9 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(BoatStatus, 13);
-VFLEET_ASSERT_MEMBERS(FleetCommand, 4);
-VFLEET_ASSERT_MEMBERS(Event, 8);
+VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 13);
+VFLEET_ASSERT_MEMBERS(msgs::FleetCommand, 4);
+VFLEET_ASSERT_MEMBERS(msgs::Event, 8);
 VFLEET_ASSERT_WIRE_STRING(BoatStatus, vehicle_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(BoatStatus, mission_name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(BoatStatus, phase_name, msgs::kMaxNameLength);

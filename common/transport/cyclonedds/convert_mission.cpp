@@ -1,6 +1,7 @@
 #include "common/transport/cyclonedds/convert_mission.hpp"
 
 #include "common/transport/cyclonedds/wire_bounds.hpp"
+#include "common/transport/wire_support/field_nodes.hpp"
 #include "common/transport/wire_support/member_count.hpp"
 
 namespace vfleet::transport::cyclonedds {
@@ -8,13 +9,14 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(FieldNode, 4);
-VFLEET_ASSERT_MEMBERS(FieldTree, 1);
-VFLEET_ASSERT_MEMBERS(Point2, 2);
-VFLEET_ASSERT_MEMBERS(Transition, 11);
-VFLEET_ASSERT_MEMBERS(Binding, 6);
-VFLEET_ASSERT_MEMBERS(Phase, 5);
-VFLEET_ASSERT_MEMBERS(Mission, 4);
+VFLEET_ASSERT_MEMBERS(field::SpecNode, 2);
+VFLEET_ASSERT_MEMBERS(field::FieldSpec, 1);
+VFLEET_ASSERT_MEMBERS(mission::Point2, 2);
+VFLEET_ASSERT_MEMBERS(mission::Transition, 11);
+VFLEET_ASSERT_MEMBERS(mission::Binding, 6);
+VFLEET_ASSERT_MEMBERS(mission::PhaseSpec, 5);
+VFLEET_ASSERT_MEMBERS(mission::MissionSpec, 2);
+VFLEET_ASSERT_MEMBERS(msgs::Mission, 3);
 VFLEET_ASSERT_WIRE_STRING(Mission, vehicle_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(Mission, name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Phase, name, msgs::kMaxNameLength);
@@ -23,9 +25,8 @@ VFLEET_ASSERT_WIRE_STRING(Transition, command, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Transition, target_phase, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Binding, name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Binding, contact_id, msgs::kMaxNameLength);
-static_assert(static_cast<std::uint32_t>(msgs::ConditionKind::kOperatorCommand) ==
-              vfleet_wire_CONDITION_OPERATOR_COMMAND);
-static_assert(static_cast<std::uint32_t>(msgs::BindingKind::kContactY) == vfleet_wire_BINDING_CONTACT_Y);
+static_assert(static_cast<std::uint32_t>(mission::kLastConditionKind) == vfleet_wire_CONDITION_OPERATOR_COMMAND);
+static_assert(static_cast<std::uint32_t>(mission::kLastBindingKind) == vfleet_wire_BINDING_CONTACT_Y);
 static_assert(msgs::kMaxFieldNodes == vfleet_wire_MAX_FIELD_NODES);
 static_assert(msgs::kMaxNodeChildren == vfleet_wire_MAX_NODE_CHILDREN);
 static_assert(msgs::kMaxPhases == vfleet_wire_MAX_PHASES);
@@ -33,41 +34,41 @@ static_assert(msgs::kMaxTransitions == vfleet_wire_MAX_TRANSITIONS);
 static_assert(msgs::kMaxPolygon == vfleet_wire_MAX_POLYGON);
 static_assert(msgs::kMaxBindings == vfleet_wire_MAX_BINDINGS);
 
-// Node kinds and child indices are the field library's business (Validate on the boat); the
-// transport only enforces the wire bounds.
-void PutNode(const msgs::FieldNode& in, vfleet_wire_FieldNode& out, WireArena& arena, const FieldPath& path,
+// Which nodes make a valid tree is the mission checks' business (on the boat); the transport
+// enforces the wire's bounds and refuses kinds no FieldSpec has (wire_support/field_nodes.hpp).
+void PutNode(const field::SpecNode& in, vfleet_wire_FieldNode& out, WireArena& arena, const FieldPath& path,
              Errors& errors) {
-  out.kind = in.kind;
-  out.a = in.a;
-  out.b = in.b;
+  const WireNodeParams params = WireParamsOf(in);
+  out.kind = params.kind;
+  out.a = params.a;
+  out.b = params.b;
   PutSequence(in.children, msgs::kMaxNodeChildren, "children", out.children, arena, path.Field("children"), errors,
-              [](std::uint16_t child, std::uint16_t& wire, WireArena& /*arena*/, const FieldPath& /*path*/,
-                 Errors& /*errors*/) { wire = child; });
+              [](std::uint32_t child, std::uint16_t& wire, WireArena& /*arena*/, const FieldPath& at, Errors& errs) {
+                if (CheckChildIndex(child, at, errs)) wire = static_cast<std::uint16_t>(child);
+              });
 }
 
-void GetNode(const vfleet_wire_FieldNode& in, msgs::FieldNode& out, const FieldPath& path, Errors& errors) {
-  out.kind = in.kind;
-  out.a = in.a;
-  out.b = in.b;
+void GetNode(const vfleet_wire_FieldNode& in, field::SpecNode& out, const FieldPath& path, Errors& errors) {
+  NodeParamsFromWire({in.kind, in.a, in.b}, out.params, path, errors);
   GetSequence(
       in.children, msgs::kMaxNodeChildren, "children", out.children, path.Field("children"), errors,
-      [](std::uint16_t wire, std::uint16_t& child, const FieldPath& /*path*/, Errors& /*errors*/) { child = wire; });
+      [](std::uint16_t wire, std::uint32_t& child, const FieldPath& /*path*/, Errors& /*errors*/) { child = wire; });
 }
 
-void PutPoint(const msgs::Point2& in, vfleet_wire_Point2& out, WireArena& /*arena*/, const FieldPath& /*path*/,
+void PutPoint(const mission::Point2& in, vfleet_wire_Point2& out, WireArena& /*arena*/, const FieldPath& /*path*/,
               Errors& /*errors*/) {
   out.x = in.x;
   out.y = in.y;
 }
 
-void GetPoint(const vfleet_wire_Point2& in, msgs::Point2& out, const FieldPath& /*path*/, Errors& /*errors*/) {
+void GetPoint(const vfleet_wire_Point2& in, mission::Point2& out, const FieldPath& /*path*/, Errors& /*errors*/) {
   out.x = in.x;
   out.y = in.y;
 }
 
-void PutTransition(const msgs::Transition& in, vfleet_wire_Transition& out, WireArena& arena, const FieldPath& path,
+void PutTransition(const mission::Transition& in, vfleet_wire_Transition& out, WireArena& arena, const FieldPath& path,
                    Errors& errors) {
-  ConvertEnum(in.condition, msgs::ConditionKind::kOperatorCommand, out.condition, path.Field("condition"), errors);
+  ConvertEnum(in.condition, mission::kLastConditionKind, out.condition, path.Field("condition"), errors);
   out.x = in.x;
   out.y = in.y;
   out.radius_m = in.radius_m;
@@ -80,7 +81,7 @@ void PutTransition(const msgs::Transition& in, vfleet_wire_Transition& out, Wire
   out.stop_motor = in.stop_motor;
 }
 
-void GetTransition(const vfleet_wire_Transition& in, msgs::Transition& out, const FieldPath& path, Errors& errors) {
+void GetTransition(const vfleet_wire_Transition& in, mission::Transition& out, const FieldPath& path, Errors& errors) {
   ConvertEnum(in.condition, vfleet_wire_CONDITION_OPERATOR_COMMAND, out.condition, path.Field("condition"), errors);
   out.x = in.x;
   out.y = in.y;
@@ -94,17 +95,17 @@ void GetTransition(const vfleet_wire_Transition& in, msgs::Transition& out, cons
   out.stop_motor = in.stop_motor;
 }
 
-void PutBinding(const msgs::Binding& in, vfleet_wire_Binding& out, WireArena& /*arena*/, const FieldPath& path,
+void PutBinding(const mission::Binding& in, vfleet_wire_Binding& out, WireArena& /*arena*/, const FieldPath& path,
                 Errors& errors) {
   PutString(in.name, out.name, path.Field("name"), errors);
-  ConvertEnum(in.kind, msgs::BindingKind::kContactY, out.kind, path.Field("kind"), errors);
+  ConvertEnum(in.kind, mission::kLastBindingKind, out.kind, path.Field("kind"), errors);
   PutString(in.contact_id, out.contact_id, path.Field("contact_id"), errors);
   out.offset_deg = in.offset_deg;
   out.node = in.node;
   out.param = in.param;
 }
 
-void GetBinding(const vfleet_wire_Binding& in, msgs::Binding& out, const FieldPath& path, Errors& errors) {
+void GetBinding(const vfleet_wire_Binding& in, mission::Binding& out, const FieldPath& path, Errors& errors) {
   out.name = GetString(in.name);
   ConvertEnum(in.kind, vfleet_wire_BINDING_CONTACT_Y, out.kind, path.Field("kind"), errors);
   out.contact_id = GetString(in.contact_id);
@@ -113,7 +114,7 @@ void GetBinding(const vfleet_wire_Binding& in, msgs::Binding& out, const FieldPa
   out.param = in.param;
 }
 
-void PutPhase(const msgs::Phase& in, vfleet_wire_Phase& out, WireArena& arena, const FieldPath& path, Errors& errors) {
+void PutPhase(const mission::PhaseSpec& in, vfleet_wire_Phase& out, WireArena& arena, const FieldPath& path, Errors& errors) {
   PutString(in.name, out.name, path.Field("name"), errors);
   const FieldPath field = path.Field("field");
   PutSequence(in.field.nodes, msgs::kMaxFieldNodes, "nodes", out.field.nodes, arena, field.Field("nodes"), errors,
@@ -125,7 +126,7 @@ void PutPhase(const msgs::Phase& in, vfleet_wire_Phase& out, WireArena& arena, c
   out.stop_motor = in.stop_motor;
 }
 
-void GetPhase(const vfleet_wire_Phase& in, msgs::Phase& out, const FieldPath& path, Errors& errors) {
+void GetPhase(const vfleet_wire_Phase& in, mission::PhaseSpec& out, const FieldPath& path, Errors& errors) {
   out.name = GetString(in.name);
   const FieldPath field = path.Field("field");
   GetSequence(in.field.nodes, msgs::kMaxFieldNodes, "nodes", out.field.nodes, field.Field("nodes"), errors, GetNode);
@@ -139,15 +140,15 @@ void PutMission(const msgs::Mission& in, vfleet_wire_Mission& out, WireArena& ar
                 Errors& errors) {
   PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
   out.revision = in.revision;
-  PutString(in.name, out.name, path.Field("name"), errors);
-  PutSequence(in.phases, msgs::kMaxPhases, "phases", out.phases, arena, path.Field("phases"), errors, PutPhase);
+  PutString(in.spec.name, out.name, path.Field("name"), errors);
+  PutSequence(in.spec.phases, msgs::kMaxPhases, "phases", out.phases, arena, path.Field("phases"), errors, PutPhase);
 }
 
 void GetMission(const vfleet_wire_Mission& in, msgs::Mission& out, const FieldPath& path, Errors& errors) {
   out.vehicle_id = GetString(in.vehicle_id);
   out.revision = in.revision;
-  out.name = GetString(in.name);
-  GetSequence(in.phases, msgs::kMaxPhases, "phases", out.phases, path.Field("phases"), errors, GetPhase);
+  out.spec.name = GetString(in.name);
+  GetSequence(in.phases, msgs::kMaxPhases, "phases", out.spec.phases, path.Field("phases"), errors, GetPhase);
 }
 
 }  // namespace

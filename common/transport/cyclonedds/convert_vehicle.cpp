@@ -8,13 +8,13 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(VehicleState, 14);
-VFLEET_ASSERT_MEMBERS(ActuatorCommand, 8);
-VFLEET_ASSERT_MEMBERS(FleetState, 3);
+VFLEET_ASSERT_MEMBERS(msgs::VehicleState, 14);
+VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 8);
+VFLEET_ASSERT_MEMBERS(msgs::FleetState, 3);
 static_assert(msgs::kMaxFleet == vfleet_wire_MAX_FLEET);
 VFLEET_ASSERT_WIRE_STRING(VehicleState, vehicle_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(ActuatorCommand, vehicle_id, msgs::kMaxIdLength);
-static_assert(static_cast<std::uint32_t>(msgs::VehicleKind::kMotorboat) == vfleet_wire_VEHICLE_MOTORBOAT);
+static_assert(static_cast<std::uint32_t>(vehicle::kLastVesselKind) == vfleet_wire_VEHICLE_MOTORBOAT);
 static_assert(msgs::kMaxIdLength == vfleet_wire_MAX_ID);
 
 // The plain members, the same name and type on both sides: one list serves both directions.
@@ -37,7 +37,7 @@ void CopyPlainState(const From& in, To& out) {
 void PutState(const msgs::VehicleState& in, vfleet_wire_VehicleState& out, WireArena& /*arena*/, const FieldPath& path,
               Errors& errors) {
   PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
-  ConvertEnum(in.kind, msgs::VehicleKind::kMotorboat, out.kind, path.Field("kind"), errors);
+  ConvertEnum(in.kind, vehicle::kLastVesselKind, out.kind, path.Field("kind"), errors);
   CopyPlainState(in, out);
 }
 

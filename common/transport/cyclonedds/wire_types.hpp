@@ -4,7 +4,7 @@
 #include <dds/dds.h>
 
 #include "common/msgs/messages.hpp"
-#include "common/transport/backend_bus.hpp"
+#include "common/transport/bus.hpp"
 #include "common/transport/cyclonedds/convert_contacts.hpp"
 #include "common/transport/cyclonedds/convert_environment.hpp"
 #include "common/transport/cyclonedds/convert_fleet.hpp"

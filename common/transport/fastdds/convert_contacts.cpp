@@ -8,8 +8,8 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(Contact, 10);
-VFLEET_ASSERT_MEMBERS(ContactList, 4);
+VFLEET_ASSERT_MEMBERS(msgs::Contact, 10);
+VFLEET_ASSERT_MEMBERS(msgs::ContactList, 4);
 VFLEET_ASSERT_WIRE_STRING(ContactList, source_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, contact_id, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, name, msgs::kMaxNameLength);

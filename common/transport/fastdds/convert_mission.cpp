@@ -1,5 +1,6 @@
 #include "common/transport/fastdds/convert_mission.hpp"
 
+#include "common/transport/wire_support/field_nodes.hpp"
 #include "common/transport/wire_support/member_count.hpp"
 #include "common/transport/fastdds/wire_bounds.hpp"
 
@@ -8,13 +9,14 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(FieldNode, 4);
-VFLEET_ASSERT_MEMBERS(FieldTree, 1);
-VFLEET_ASSERT_MEMBERS(Point2, 2);
-VFLEET_ASSERT_MEMBERS(Transition, 11);
-VFLEET_ASSERT_MEMBERS(Binding, 6);
-VFLEET_ASSERT_MEMBERS(Phase, 5);
-VFLEET_ASSERT_MEMBERS(Mission, 4);
+VFLEET_ASSERT_MEMBERS(field::SpecNode, 2);
+VFLEET_ASSERT_MEMBERS(field::FieldSpec, 1);
+VFLEET_ASSERT_MEMBERS(mission::Point2, 2);
+VFLEET_ASSERT_MEMBERS(mission::Transition, 11);
+VFLEET_ASSERT_MEMBERS(mission::Binding, 6);
+VFLEET_ASSERT_MEMBERS(mission::PhaseSpec, 5);
+VFLEET_ASSERT_MEMBERS(mission::MissionSpec, 2);
+VFLEET_ASSERT_MEMBERS(msgs::Mission, 3);
 VFLEET_ASSERT_WIRE_STRING(Mission, vehicle_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(Mission, name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Phase, name, msgs::kMaxNameLength);
@@ -23,9 +25,8 @@ VFLEET_ASSERT_WIRE_STRING(Transition, command, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Transition, target_phase, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Binding, name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Binding, contact_id, msgs::kMaxNameLength);
-static_assert(static_cast<std::uint32_t>(msgs::ConditionKind::kOperatorCommand) ==
-              wire::CONDITION_OPERATOR_COMMAND);
-static_assert(static_cast<std::uint32_t>(msgs::BindingKind::kContactY) == wire::BINDING_CONTACT_Y);
+static_assert(static_cast<std::uint32_t>(mission::kLastConditionKind) == wire::CONDITION_OPERATOR_COMMAND);
+static_assert(static_cast<std::uint32_t>(mission::kLastBindingKind) == wire::BINDING_CONTACT_Y);
 static_assert(msgs::kMaxFieldNodes == wire::MAX_FIELD_NODES);
 static_assert(msgs::kMaxNodeChildren == wire::MAX_NODE_CHILDREN);
 static_assert(msgs::kMaxPhases == wire::MAX_PHASES);
@@ -33,38 +34,42 @@ static_assert(msgs::kMaxTransitions == wire::MAX_TRANSITIONS);
 static_assert(msgs::kMaxPolygon == wire::MAX_POLYGON);
 static_assert(msgs::kMaxBindings == wire::MAX_BINDINGS);
 
-// Node kinds and child indices are the field library's business (Validate on the boat); the
-// transport only enforces the wire bounds.
-void PutNode(const msgs::FieldNode& in, wire::FieldNode& out, const FieldPath& path, Errors& errors) {
-  out.kind(in.kind);
-  out.a(in.a);
-  out.b(in.b);
-  if (CheckCount(in.children.size(), msgs::kMaxNodeChildren, "children", path.Field("children"), errors)) {
-    out.children() = in.children;
+// Which nodes make a valid tree is the mission checks' business (on the boat); the transport
+// enforces the wire's bounds and refuses kinds no FieldSpec has (wire_support/field_nodes.hpp).
+void PutNode(const field::SpecNode& in, wire::FieldNode& out, const FieldPath& path, Errors& errors) {
+  const WireNodeParams params = WireParamsOf(in);
+  out.kind(params.kind);
+  out.a(params.a);
+  out.b(params.b);
+  const FieldPath children = path.Field("children");
+  if (!CheckCount(in.children.size(), msgs::kMaxNodeChildren, "children", children, errors)) return;
+  out.children().resize(in.children.size());
+  for (std::size_t i = 0; i < in.children.size(); ++i) {
+    if (CheckChildIndex(in.children[i], children.Item(i), errors)) {
+      out.children()[i] = static_cast<std::uint16_t>(in.children[i]);
+    }
   }
 }
 
-void GetNode(const wire::FieldNode& in, msgs::FieldNode& out, const FieldPath& path, Errors& errors) {
-  out.kind = in.kind();
-  out.a = in.a();
-  out.b = in.b();
+void GetNode(const wire::FieldNode& in, field::SpecNode& out, const FieldPath& path, Errors& errors) {
+  NodeParamsFromWire({in.kind(), in.a(), in.b()}, out.params, path, errors);
   if (CheckCount(in.children().size(), msgs::kMaxNodeChildren, "children", path.Field("children"), errors)) {
-    out.children = in.children();
+    out.children.assign(in.children().begin(), in.children().end());
   }
 }
 
-void PutPoint(const msgs::Point2& in, wire::Point2& out, const FieldPath& /*path*/, Errors& /*errors*/) {
+void PutPoint(const mission::Point2& in, wire::Point2& out, const FieldPath& /*path*/, Errors& /*errors*/) {
   out.x(in.x);
   out.y(in.y);
 }
 
-void GetPoint(const wire::Point2& in, msgs::Point2& out, const FieldPath& /*path*/, Errors& /*errors*/) {
+void GetPoint(const wire::Point2& in, mission::Point2& out, const FieldPath& /*path*/, Errors& /*errors*/) {
   out.x = in.x();
   out.y = in.y();
 }
 
-void PutTransition(const msgs::Transition& in, wire::Transition& out, const FieldPath& path, Errors& errors) {
-  ConvertEnum(in.condition, msgs::ConditionKind::kOperatorCommand, out.condition(), path.Field("condition"),
+void PutTransition(const mission::Transition& in, wire::Transition& out, const FieldPath& path, Errors& errors) {
+  ConvertEnum(in.condition, mission::kLastConditionKind, out.condition(), path.Field("condition"),
               errors);
   out.x(in.x);
   out.y(in.y);
@@ -79,7 +84,7 @@ void PutTransition(const msgs::Transition& in, wire::Transition& out, const Fiel
   out.stop_motor(in.stop_motor);
 }
 
-void GetTransition(const wire::Transition& in, msgs::Transition& out, const FieldPath& path, Errors& errors) {
+void GetTransition(const wire::Transition& in, mission::Transition& out, const FieldPath& path, Errors& errors) {
   ConvertEnum(in.condition(), wire::CONDITION_OPERATOR_COMMAND, out.condition, path.Field("condition"),
               errors);
   out.x = in.x();
@@ -95,16 +100,16 @@ void GetTransition(const wire::Transition& in, msgs::Transition& out, const Fiel
   out.stop_motor = in.stop_motor();
 }
 
-void PutBinding(const msgs::Binding& in, wire::Binding& out, const FieldPath& path, Errors& errors) {
+void PutBinding(const mission::Binding& in, wire::Binding& out, const FieldPath& path, Errors& errors) {
   PutString(in.name, out.name(), path.Field("name"), errors);
-  ConvertEnum(in.kind, msgs::BindingKind::kContactY, out.kind(), path.Field("kind"), errors);
+  ConvertEnum(in.kind, mission::kLastBindingKind, out.kind(), path.Field("kind"), errors);
   PutString(in.contact_id, out.contact_id(), path.Field("contact_id"), errors);
   out.offset_deg(in.offset_deg);
   out.node(in.node);
   out.param(in.param);
 }
 
-void GetBinding(const wire::Binding& in, msgs::Binding& out, const FieldPath& path, Errors& errors) {
+void GetBinding(const wire::Binding& in, mission::Binding& out, const FieldPath& path, Errors& errors) {
   out.name = GetString(in.name());
   ConvertEnum(in.kind(), wire::BINDING_CONTACT_Y, out.kind, path.Field("kind"), errors);
   out.contact_id = GetString(in.contact_id());
@@ -113,7 +118,7 @@ void GetBinding(const wire::Binding& in, msgs::Binding& out, const FieldPath& pa
   out.param = in.param();
 }
 
-void PutPhase(const msgs::Phase& in, wire::Phase& out, const FieldPath& path, Errors& errors) {
+void PutPhase(const mission::PhaseSpec& in, wire::Phase& out, const FieldPath& path, Errors& errors) {
   PutString(in.name, out.name(), path.Field("name"), errors);
   const FieldPath field = path.Field("field");
   ConvertSequence(in.field.nodes, msgs::kMaxFieldNodes, "nodes", out.field().nodes(), field.Field("nodes"),
@@ -125,7 +130,7 @@ void PutPhase(const msgs::Phase& in, wire::Phase& out, const FieldPath& path, Er
   out.stop_motor(in.stop_motor);
 }
 
-void GetPhase(const wire::Phase& in, msgs::Phase& out, const FieldPath& path, Errors& errors) {
+void GetPhase(const wire::Phase& in, mission::PhaseSpec& out, const FieldPath& path, Errors& errors) {
   out.name = GetString(in.name());
   const FieldPath field = path.Field("field");
   ConvertSequence(in.field().nodes(), msgs::kMaxFieldNodes, "nodes", out.field.nodes, field.Field("nodes"),
@@ -140,16 +145,16 @@ void GetPhase(const wire::Phase& in, msgs::Phase& out, const FieldPath& path, Er
 void PutMission(const msgs::Mission& in, wire::Mission& out, const FieldPath& path, Errors& errors) {
   PutString(in.vehicle_id, out.vehicle_id(), path.Field("vehicle_id"), errors);
   out.revision(in.revision);
-  PutString(in.name, out.name(), path.Field("name"), errors);
-  ConvertSequence(in.phases, msgs::kMaxPhases, "phases", out.phases(), path.Field("phases"), errors,
+  PutString(in.spec.name, out.name(), path.Field("name"), errors);
+  ConvertSequence(in.spec.phases, msgs::kMaxPhases, "phases", out.phases(), path.Field("phases"), errors,
                   PutPhase);
 }
 
 void GetMission(const wire::Mission& in, msgs::Mission& out, const FieldPath& path, Errors& errors) {
   out.vehicle_id = GetString(in.vehicle_id());
   out.revision = in.revision();
-  out.name = GetString(in.name());
-  ConvertSequence(in.phases(), msgs::kMaxPhases, "phases", out.phases, path.Field("phases"), errors,
+  out.spec.name = GetString(in.name());
+  ConvertSequence(in.phases(), msgs::kMaxPhases, "phases", out.spec.phases, path.Field("phases"), errors,
                   GetPhase);
 }
 

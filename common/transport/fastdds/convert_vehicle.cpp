@@ -8,13 +8,13 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(VehicleState, 14);
-VFLEET_ASSERT_MEMBERS(ActuatorCommand, 8);
-VFLEET_ASSERT_MEMBERS(FleetState, 3);
+VFLEET_ASSERT_MEMBERS(msgs::VehicleState, 14);
+VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 8);
+VFLEET_ASSERT_MEMBERS(msgs::FleetState, 3);
 static_assert(msgs::kMaxFleet == wire::MAX_FLEET);
 VFLEET_ASSERT_WIRE_STRING(VehicleState, vehicle_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(ActuatorCommand, vehicle_id, msgs::kMaxIdLength);
-static_assert(static_cast<std::uint32_t>(msgs::VehicleKind::kMotorboat) == wire::VEHICLE_MOTORBOAT);
+static_assert(static_cast<std::uint32_t>(vehicle::kLastVesselKind) == wire::VEHICLE_MOTORBOAT);
 static_assert(msgs::kMaxIdLength == wire::MAX_ID);
 
 void PutState(const msgs::VehicleState& in, wire::VehicleState& out, const FieldPath& path, Errors& errors) {
@@ -22,7 +22,7 @@ void PutState(const msgs::VehicleState& in, wire::VehicleState& out, const Field
   out.stamp_ns(in.stamp_ns);
   out.step(in.step);
   out.fleet_count(in.fleet_count);
-  ConvertEnum(in.kind, msgs::VehicleKind::kMotorboat, out.kind(), path.Field("kind"), errors);
+  ConvertEnum(in.kind, vehicle::kLastVesselKind, out.kind(), path.Field("kind"), errors);
   out.x_m(in.x_m);
   out.y_m(in.y_m);
   out.heading_rad(in.heading_rad);

@@ -2,7 +2,7 @@
 // Which generated wire type and Fast DDS type support carry each plain message.
 
 #include "common/msgs/messages.hpp"
-#include "common/transport/backend_bus.hpp"
+#include "common/transport/bus.hpp"
 #include "common/transport/fastdds/convert_contacts.hpp"
 #include "common/transport/fastdds/convert_environment.hpp"
 #include "common/transport/fastdds/convert_fleet.hpp"

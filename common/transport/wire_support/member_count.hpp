@@ -29,8 +29,8 @@ constexpr auto CountMembers(int) -> decltype(T{Members{}..., AnyMember{}}, std::
 template <typename T>
 inline constexpr std::size_t kMemberCount = detail::CountMembers<T>(0);
 
-#define VFLEET_ASSERT_MEMBERS(Type, count)                                         \
-  static_assert(::vfleet::transport::kMemberCount<msgs::Type> == (count), \
-                "msgs::" #Type " changed: mirror it in idl/vfleet.idl and convert it here")
+#define VFLEET_ASSERT_MEMBERS(Type, count)                       \
+  static_assert(::vfleet::transport::kMemberCount<Type> == (count), \
+                #Type " changed: mirror it in idl/vfleet.idl and convert it here")
 
 }  // namespace vfleet::transport

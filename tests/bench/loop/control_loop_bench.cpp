@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "common/field/yaml_codec.hpp"
-#include "common/msgs/field_tree.hpp"
 #include "common/transport/bus.hpp"
 
 extern char** environ;
@@ -38,12 +37,12 @@ vfleet::msgs::Mission MissionFor(const std::string& id) {
   vfleet::msgs::Mission m;
   m.vehicle_id = id;
   m.revision = 1;
-  m.name = "bench";
-  vfleet::msgs::Phase p;
+  m.spec.name = "bench";
+  vfleet::mission::PhaseSpec p;
   p.name = "run";
-  p.field = vfleet::msgs::ToWire(vfleet::field::ParseFieldYaml(
-      "{project_wind: {of: {add: [{rotate: {deg: 30, of: {add: [attract_line, go_x]}}}, {repel_contacts: {k: 50, range_m: 60}}]}}}").value());
-  m.phases.push_back(p);
+  p.field = vfleet::field::ParseFieldYaml(
+      "{project_wind: {of: {add: [{rotate: {deg: 30, of: {add: [attract_line, go_x]}}}, {repel_contacts: {k: 50, range_m: 60}}]}}}").value();
+  m.spec.phases.push_back(p);
   return m;
 }
 
@@ -106,7 +105,7 @@ int main(int argc, char** argv) {
   vfleet::msgs::VehicleState s;
   s.vehicle_id = "b1";
   s.fleet_count = 1;
-  s.kind = kind == "sailboat" ? vfleet::msgs::VehicleKind::kSailboat : vfleet::msgs::VehicleKind::kMotorboat;
+  s.kind = vfleet::vehicle::ParseVesselKind(kind).value_or(vfleet::vehicle::VesselKind::kMotorboat);
   for (int k = 0; k < warmup + round_trips; ++k) {
     s.step = static_cast<std::uint64_t>(k);
     s.stamp_ns = s.step * 100'000'000ULL;

@@ -12,7 +12,7 @@ namespace vfleet::mission {
 namespace {
 
 MissionController Make(const std::string& text) {
-  Result<msgs::Mission> m = ParseMission(YAML::Load(text), "");
+  Result<MissionSpec> m = ParseMission(YAML::Load(text), "");
   if (!m) FAIL(ToString(m.errors()));
   Result<MissionController> c = MissionController::Create(*m);
   if (!c) FAIL(ToString(c.errors()));

@@ -7,7 +7,7 @@
 namespace vfleet::mission {
 namespace {
 
-Result<msgs::Mission> Parse(const std::string& text) { return ParseMission(YAML::Load(text), ""); }
+Result<MissionSpec> Parse(const std::string& text) { return ParseMission(YAML::Load(text), ""); }
 
 const char* kGood = R"(
 name: leave-square
@@ -31,17 +31,17 @@ phases:
 )";
 
 TEST_CASE("a mission file becomes phases, transitions and bindings", "[mission][yaml]") {
-  const Result<msgs::Mission> m = Parse(kGood);
+  const Result<MissionSpec> m = Parse(kGood);
   if (!m) FAIL(ToString(m.errors()));
   REQUIRE(m->phases.size() == 3);
   CHECK(m->name == "leave-square");
   CHECK(m->phases[0].transitions.size() == 2);
-  CHECK(m->phases[0].transitions[0].condition == msgs::ConditionKind::kContactInPolygon);
+  CHECK(m->phases[0].transitions[0].condition == ConditionKind::kContactInPolygon);
   CHECK(m->phases[0].transitions[0].contact_id == "zodiac");
   CHECK(m->phases[0].transitions[0].polygon.size() == 4);
   CHECK(m->phases[0].transitions[1].seconds == 600);
   REQUIRE(m->phases[1].bindings.size() == 1);
-  CHECK(m->phases[1].bindings[0].kind == msgs::BindingKind::kContactCourseDeg);
+  CHECK(m->phases[1].bindings[0].kind == BindingKind::kContactCourseDeg);
   CHECK(m->phases[1].bindings[0].node == 0);   // the rotate is the root of that tree
   CHECK(m->phases[1].bindings[0].param == 0);  // its deg
   CHECK(m->phases[1].bindings[0].offset_deg == 90);
@@ -74,7 +74,7 @@ const Bad kBad[] = {
 TEST_CASE("malformed missions are refused with the path of the mistake", "[mission][yaml][errors]") {
   for (const Bad& b : kBad) {
     INFO(b.text);
-    const Result<msgs::Mission> m = Parse(b.text);
+    const Result<MissionSpec> m = Parse(b.text);
     REQUIRE_FALSE(m.ok());
     INFO(ToString(m.errors()));
     bool found = false;
@@ -84,9 +84,9 @@ TEST_CASE("malformed missions are refused with the path of the mistake", "[missi
 }
 
 TEST_CASE("the boat's wire checks refuse what no file would produce", "[mission][validate]") {
-  msgs::Mission m = Parse(kGood).value();
-  SECTION("a tree node of unknown kind") {
-    m.phases[0].field.nodes[0].kind = 200;
+  MissionSpec m = Parse(kGood).value();
+  SECTION("a tree node whose child is not after it (a kind index no spec can hold is refused by the transport)") {
+    m.phases[0].field.nodes[0].children[0] = 0;
     CHECK_FALSE(ValidateMission(m).empty());
   }
   SECTION("a binding aimed past the tree") {
@@ -96,13 +96,12 @@ TEST_CASE("the boat's wire checks refuse what no file would produce", "[mission]
     CHECK(e.front().where == "phases[1].bind.escape_deg");
   }
   SECTION("a non-finite radius") {
-    m.phases[0].transitions[1].condition = msgs::ConditionKind::kWithinRadius;
+    m.phases[0].transitions[1].condition = ConditionKind::kWithinRadius;
     m.phases[0].transitions[1].radius_m = std::nan("");
     CHECK_FALSE(ValidateMission(m).empty());
   }
   SECTION("an invalid tree parameter") {
-    m.phases[0].field.nodes[0].kind = 10;  // scale
-    m.phases[0].field.nodes[0].a = -1;
+    m.phases[1].field.nodes[0].params = field::Scale{-1};
     CHECK_FALSE(ValidateMission(m).empty());
   }
 }

@@ -8,6 +8,16 @@ add_library(vfleet_transport_samples STATIC sample_messages.cpp)
 target_link_libraries(vfleet_transport_samples PUBLIC vfleet_msgs)
 vfleet_warnings(vfleet_transport_samples)
 
+# What needs no middleware (the in-process bus, domain claims): tested once, with the core.
+if(VFLEET_BUILD_CORE_TESTS)
+  vfleet_catch_test(transport_core_tests SOURCES memory_bus_test.cpp domain_claim_test.cpp
+                    DEPS vfleet_transport_memory vfleet_transport_samples)
+endif()
+
+if(VFLEET_DDS STREQUAL "none")
+  return()
+endif()
+
 add_library(vfleet_transport_test_support STATIC topic_exchange.cpp peer_process.cpp)
 target_link_libraries(vfleet_transport_test_support PUBLIC vfleet_transport vfleet_transport_samples)
 vfleet_warnings(vfleet_transport_test_support)
@@ -21,7 +31,7 @@ if(VFLEET_DDS STREQUAL "fastdds")
   # The backend's own headers (conversions, profile loading) see the generated types and Fast DDS.
   set(backend_deps vfleet_transport_test_support vfleet_wire_fastdds fastrtps fastcdr)
   vfleet_catch_test(transport_tests
-    SOURCES convert_test.cpp profile_test.cpp domain_claim_test.cpp
+    SOURCES fastdds_convert_test.cpp fastdds_profile_test.cpp
     DEPS ${backend_deps})
   set(backend_bus_tests bus_fastdds_test.cpp)
   # A raw Fast DDS writer of impossible values, for this build's bus tests and the Cyclone
@@ -37,7 +47,7 @@ else()
   set(backend_deps vfleet_transport_test_support vfleet_wire_convert_cyclonedds vfleet_wire_cyclonedds
                    CycloneDDS::ddsc tinyxml2::tinyxml2)
   vfleet_catch_test(transport_tests
-    SOURCES cyclonedds_config_test.cpp domain_claim_test.cpp
+    SOURCES cyclonedds_config_test.cpp
     DEPS ${backend_deps})
   set(backend_bus_tests bus_cyclonedds_test.cpp)
 endif()

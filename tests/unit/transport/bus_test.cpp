@@ -23,15 +23,6 @@ using Catch::Matchers::Contains;
 
 const std::string kPeer = VFLEET_TRANSPORT_PEER;
 
-// A test double of Bus (as the lead's service tests use) cannot make DDS endpoints.
-TEST_CASE("MakeWriter refuses a bus that this backend did not create", "[transport][bus][integration]") {
-  struct FakeBus final : Bus {
-    bool Wait(std::chrono::nanoseconds) override { return false; }
-    std::string transport_description() const override { return "fake"; }
-  } fake;
-  CHECK_THROWS_WITH(MakeWriter(fake, kEventTopic), Contains("need a bus made by this backend's CreateBus"));
-}
-
 TEST_CASE("a topic name cannot carry two message types on one bus", "[transport][bus][integration]") {
   auto bus = MakeBus("topic-types");
   auto missions = MakeWriter(*bus, kMissionTopic);

@@ -1,6 +1,7 @@
-// The Cyclone DDS backend's conversions: every message survives msgs -> wire -> CDR bytes -> wire
-// -> msgs unchanged, values beyond a wire bound are refused with the field named, and received
-// samples with impossible values are rejected.
+// The Cyclone DDS backend's conversions: the properties every bus has (convert_properties.hpp:
+// every message survives msgs -> wire -> CDR bytes -> wire -> msgs unchanged, values beyond a
+// wire bound are refused with the field named), and received samples with impossible values are
+// rejected.
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -12,7 +13,7 @@
 #include <dds/ddsi/q_protocol.h>
 
 #include "common/transport/cyclonedds/wire_types.hpp"
-#include "tests/unit/transport/sample_messages.hpp"
+#include "tests/unit/transport/convert_properties.hpp"
 
 namespace vfleet::transport::test {
 namespace {
@@ -23,38 +24,6 @@ using cyclonedds::FromWire;
 using cyclonedds::ToWire;
 using cyclonedds::WireArena;
 using cyclonedds::WireOf;
-
-std::string Problems(const Errors& errors) { return errors.empty() ? std::string("(no error)") : ToString(errors); }
-
-template <typename T>
-std::string Problems(const Result<T>& result) {
-  return result.ok() ? std::string("(no error)") : ToString(result.errors());
-}
-
-// sample_messages has no FleetState: physics builds it from the states it publishes.
-using test::Same;
-
-msgs::FleetState SampleFleetState(std::size_t boats) {
-  msgs::FleetState fleet;
-  fleet.stamp_ns = 123'456'789'012ULL;
-  fleet.step = 4242;
-  for (std::size_t i = 0; i < boats; ++i) {
-    msgs::VehicleState state = SampleVehicleState();
-    state.vehicle_id = "boat-" + std::to_string(i);
-    state.kind = i % 2 == 0 ? msgs::VehicleKind::kSailboat : msgs::VehicleKind::kMotorboat;
-    state.x_m = 10.0 * static_cast<double>(i);
-    fleet.states.push_back(state);
-  }
-  return fleet;
-}
-
-bool Same(const msgs::FleetState& a, const msgs::FleetState& b) {
-  if (a.stamp_ns != b.stamp_ns || a.step != b.step || a.states.size() != b.states.size()) return false;
-  for (std::size_t i = 0; i < a.states.size(); ++i) {
-    if (!Same(a.states[i], b.states[i])) return false;
-  }
-  return true;
-}
 
 // A message converted for sending; `wire` points into `arena`.
 template <typename T>
@@ -107,141 +76,25 @@ void ThroughCdr(const Wire& in, const dds_topic_descriptor_t& desc, Wire& out) {
   dds_istream_fini(&is);
 }
 
-template <typename T>
-void CheckRoundTrip(const T& value) {
-  using Wire = typename WireOf<T>::Type;
-  const Sent<T> sent(value);
-  INFO(Problems(sent.errors));
-  REQUIRE(sent.errors.empty());
-  Wire received{};
-  const FreeContents free_received{&received, WireOf<T>::Descriptor()};
-  ThroughCdr(sent.wire, WireOf<T>::Descriptor(), received);
-  auto back = FromWire(received);
-  INFO(Problems(back));
-  REQUIRE(back.ok());
-  CHECK(Same(*back, value));
-}
-
-TEST_CASE("every message survives msgs -> wire -> CDR -> wire -> msgs unchanged", "[transport][convert]") {
-  SECTION("VehicleState") { CheckRoundTrip(SampleVehicleState()); }
-  SECTION("FleetState") { CheckRoundTrip(SampleFleetState(5)); }
-  SECTION("ActuatorCommand") { CheckRoundTrip(SampleActuatorCommand()); }
-  SECTION("Wind") { CheckRoundTrip(SampleWind()); }
-  SECTION("SimClock") { CheckRoundTrip(SampleSimClock()); }
-  SECTION("ContactList") { CheckRoundTrip(SampleContactList()); }
-  SECTION("Mission") { CheckRoundTrip(SampleMission()); }
-  SECTION("BoatStatus") { CheckRoundTrip(SampleBoatStatus()); }
-  SECTION("FleetCommand") { CheckRoundTrip(SampleFleetCommand()); }
-  SECTION("Event") { CheckRoundTrip(SampleEvent()); }
-  SECTION("default-constructed values") {
-    CheckRoundTrip(msgs::VehicleState{});
-    CheckRoundTrip(msgs::FleetState{});
-    CheckRoundTrip(msgs::Mission{});
-    CheckRoundTrip(msgs::ContactList{});
-    CheckRoundTrip(msgs::Event{});
+// The properties of convert_properties.hpp, through idlc's types and Cyclone's CDR streams.
+struct CycloneWire {
+  template <typename T>
+  static Errors SendErrors(const T& value) {
+    return Sent<T>(value).errors;
   }
-}
-
-TEST_CASE("values exactly at a wire bound are sent", "[transport][convert]") {
-  msgs::VehicleState state = SampleVehicleState();
-  state.vehicle_id = std::string(msgs::kMaxIdLength, 'v');
-  CheckRoundTrip(state);
-
-  CheckRoundTrip(SampleFleetState(msgs::kMaxFleet));
-
-  msgs::ContactList list = SampleContactList();
-  list.contacts.resize(msgs::kMaxContacts, list.contacts.front());
-  list.contacts.back().name = std::string(msgs::kMaxNameLength, 'n');
-  CheckRoundTrip(list);
-
-  msgs::BoatStatus status = SampleBoatStatus();
-  status.rejection = std::string(msgs::kMaxTextLength, 'x');
-  CheckRoundTrip(status);
-
-  msgs::Mission mission = SampleMission();
-  mission.phases[1].field.nodes[2].children.assign(msgs::kMaxNodeChildren, 7);
-  mission.phases[2].transitions[0].polygon.resize(msgs::kMaxPolygon, {1.5, -2.5});
-  CheckRoundTrip(mission);
-}
-
-TEST_CASE("a string beyond its wire bound is refused, naming the field", "[transport][convert]") {
-  msgs::VehicleState state = SampleVehicleState();
-  state.vehicle_id = "boat-0123456";  // 12 characters
-  CHECK_THAT(Problems(SendErrors(state)), Equals("VehicleState.vehicle_id: 12 characters exceed the wire bound of 11"));
-
-  msgs::BoatStatus status = SampleBoatStatus();
-  status.rejection = std::string(msgs::kMaxTextLength + 1, 'x');
-  CHECK_THAT(Problems(SendErrors(status)), Equals("BoatStatus.rejection: 256 characters exceed the wire bound of 255"));
-
-  msgs::Event event = SampleEvent();
-  event.other = std::string(msgs::kMaxNameLength + 1, 'o');
-  CHECK_THAT(Problems(SendErrors(event)), Equals("Event.other: 32 characters exceed the wire bound of 31"));
-
-  msgs::FleetCommand command = SampleFleetCommand();
-  command.target = std::string(12, 't');
-  CHECK_THAT(Problems(SendErrors(command)), Contains("FleetCommand.target: 12 characters"));
-}
-
-TEST_CASE("a string with an embedded NUL is refused: the wire would cut it short", "[transport][convert]") {
-  msgs::ActuatorCommand command = SampleActuatorCommand();
-  command.vehicle_id = std::string("boat\0x", 6);
-  CHECK_THAT(Problems(SendErrors(command)), Contains("ActuatorCommand.vehicle_id: contains a NUL character"));
-}
-
-TEST_CASE("a sequence beyond its wire bound is refused, naming the nested field", "[transport][convert]") {
-  SECTION("contacts") {
-    msgs::ContactList list = SampleContactList();
-    list.contacts.resize(msgs::kMaxContacts + 1);
-    CHECK_THAT(Problems(SendErrors(list)), Equals("ContactList.contacts: 257 contacts exceed the wire bound of 256"));
+  template <typename T>
+  static Result<T> RoundTrip(const T& value) {
+    using Wire = typename WireOf<T>::Type;
+    const Sent<T> sent(value);
+    if (!sent.errors.empty()) return sent.errors;
+    Wire received{};
+    const FreeContents free_received{&received, WireOf<T>::Descriptor()};
+    ThroughCdr(sent.wire, WireOf<T>::Descriptor(), received);
+    return FromWire(received);
   }
-  SECTION("states of a fleet") {
-    CHECK_THAT(Problems(SendErrors(SampleFleetState(msgs::kMaxFleet + 1))),
-               Equals("FleetState.states: 65 states exceed the wire bound of 64"));
-  }
-  SECTION("phases") {
-    msgs::Mission mission = SampleMission();
-    mission.phases.resize(msgs::kMaxPhases + 1);
-    CHECK_THAT(Problems(SendErrors(mission)), Equals("Mission.phases: 33 phases exceed the wire bound of 32"));
-  }
-  SECTION("children of a node deep in a phase's tree") {
-    msgs::Mission mission = SampleMission();
-    mission.phases[1].field.nodes[2].children.assign(msgs::kMaxNodeChildren + 1, 0);
-    CHECK_THAT(Problems(SendErrors(mission)),
-               Equals("Mission.phases[1].field.nodes[2].children: 1024 children exceed the wire bound of 1023"));
-  }
-  SECTION("nodes, transitions, polygon vertices and bindings") {
-    msgs::Mission mission = SampleMission();
-    mission.phases[0].field.nodes.resize(msgs::kMaxFieldNodes + 1);
-    mission.phases[1].transitions.resize(msgs::kMaxTransitions + 1);
-    mission.phases[2].transitions[0].polygon.resize(msgs::kMaxPolygon + 1);
-    mission.phases[3].bindings.resize(msgs::kMaxBindings + 1);
-    const Errors errors = SendErrors(mission);
-    // Every problem is reported, not only the first one.
-    CHECK(errors.size() == 4);
-    const std::string all = Problems(errors);
-    CHECK_THAT(all, Contains("Mission.phases[0].field.nodes: 1025 nodes exceed the wire bound of 1024"));
-    CHECK_THAT(all, Contains("Mission.phases[1].transitions: 17 transitions exceed the wire bound of 16"));
-    CHECK_THAT(all, Contains("Mission.phases[2].transitions[0].polygon: 33 vertices exceed the wire bound of 32"));
-    CHECK_THAT(all, Contains("Mission.phases[3].bindings: 17 bindings exceed the wire bound of 16"));
-  }
-  SECTION("a name inside a transition") {
-    msgs::Mission mission = SampleMission();
-    mission.phases[2].transitions[1].target_phase = std::string(40, 'p');
-    CHECK_THAT(Problems(SendErrors(mission)),
-               Equals("Mission.phases[2].transitions[1].target_phase: 40 characters exceed the wire bound of 31"));
-  }
-}
+};
 
-TEST_CASE("an enumerator outside its range is refused on send", "[transport][convert]") {
-  msgs::BoatStatus status = SampleBoatStatus();
-  status.mode = static_cast<msgs::BoatMode>(9);
-  CHECK_THAT(Problems(SendErrors(status)), Equals("BoatStatus.mode: enumerator value 9 is out of range (0..4)"));
-
-  msgs::Mission mission = SampleMission();
-  mission.phases[3].transitions[1].condition = static_cast<msgs::ConditionKind>(5);
-  CHECK_THAT(Problems(SendErrors(mission)),
-             Equals("Mission.phases[3].transitions[1].condition: enumerator value 5 is out of range (0..4)"));
-}
+VFLEET_CONVERSION_PROPERTY_TESTS(CycloneWire)
 
 TEST_CASE("a received sample with an impossible value is rejected, naming the field", "[transport][convert]") {
   SECTION("an enumerator another writer may send") {
@@ -271,6 +124,12 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     children._maximum = children._length = msgs::kMaxNodeChildren + 1;
     CHECK_THAT(Problems(FromWire(mission.wire)),
                Equals("Mission.phases[1].field.nodes[2].children: 1024 children exceed the wire bound of 1023"));
+  }
+  SECTION("a field node kind no tree has") {
+    Sent<msgs::Mission> mission(SampleMission());
+    mission.wire.phases._buffer[2].field.nodes._buffer[9].kind = 200;
+    CHECK_THAT(Problems(FromWire(mission.wire)),
+               Equals("Mission.phases[2].field.nodes[9].kind: unknown field node kind 200 (0..15)"));
   }
   SECTION("more states than a fleet may have") {
     Sent<msgs::FleetState> fleet(SampleFleetState(3));

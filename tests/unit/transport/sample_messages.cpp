@@ -2,6 +2,8 @@
 
 #include <tuple>
 
+#include "common/field/kinds.hpp"
+
 namespace vfleet::transport::test {
 namespace {
 
@@ -9,22 +11,25 @@ auto Tie(const msgs::Contact& c) {
   return std::tie(c.contact_id, c.source, c.name, c.x_m, c.y_m, c.course_rad, c.speed_mps, c.radius_m,
                   c.seen_ns, c.stale);
 }
-auto Tie(const msgs::FieldNode& n) { return std::tie(n.kind, n.a, n.b, n.children); }
-auto Tie(const msgs::Point2& p) { return std::tie(p.x, p.y); }
-auto Tie(const msgs::Transition& t) {
+// A node as the wire carries it: its kind's index, both parameter slots, its children.
+auto Tie(const field::SpecNode& n) {
+  return std::make_tuple(n.params.index(), field::GetParam(n.params, 0), field::GetParam(n.params, 1), n.children);
+}
+auto Tie(const mission::Point2& p) { return std::tie(p.x, p.y); }
+auto Tie(const mission::Transition& t) {
   return std::tie(t.condition, t.x, t.y, t.radius_m, t.distance_m, t.seconds, t.contact_id, t.command,
                   t.target_phase, t.stop_motor);
 }
-auto Tie(const msgs::Binding& b) {
+auto Tie(const mission::Binding& b) {
   return std::tie(b.name, b.kind, b.contact_id, b.offset_deg, b.node, b.param);
 }
 
 bool Same(const msgs::Contact& a, const msgs::Contact& b);
-bool Same(const msgs::FieldNode& a, const msgs::FieldNode& b);
-bool Same(const msgs::Point2& a, const msgs::Point2& b);
-bool Same(const msgs::Transition& a, const msgs::Transition& b);
-bool Same(const msgs::Binding& a, const msgs::Binding& b);
-bool Same(const msgs::Phase& a, const msgs::Phase& b);
+bool Same(const field::SpecNode& a, const field::SpecNode& b);
+bool Same(const mission::Point2& a, const mission::Point2& b);
+bool Same(const mission::Transition& a, const mission::Transition& b);
+bool Same(const mission::Binding& a, const mission::Binding& b);
+bool Same(const mission::PhaseSpec& a, const mission::PhaseSpec& b);
 
 template <typename T>
 bool SameElements(const std::vector<T>& a, const std::vector<T>& b) {
@@ -36,13 +41,13 @@ bool SameElements(const std::vector<T>& a, const std::vector<T>& b) {
 }
 
 bool Same(const msgs::Contact& a, const msgs::Contact& b) { return Tie(a) == Tie(b); }
-bool Same(const msgs::FieldNode& a, const msgs::FieldNode& b) { return Tie(a) == Tie(b); }
-bool Same(const msgs::Point2& a, const msgs::Point2& b) { return Tie(a) == Tie(b); }
-bool Same(const msgs::Transition& a, const msgs::Transition& b) {
+bool Same(const field::SpecNode& a, const field::SpecNode& b) { return Tie(a) == Tie(b); }
+bool Same(const mission::Point2& a, const mission::Point2& b) { return Tie(a) == Tie(b); }
+bool Same(const mission::Transition& a, const mission::Transition& b) {
   return Tie(a) == Tie(b) && SameElements(a.polygon, b.polygon);
 }
-bool Same(const msgs::Binding& a, const msgs::Binding& b) { return Tie(a) == Tie(b); }
-bool Same(const msgs::Phase& a, const msgs::Phase& b) {
+bool Same(const mission::Binding& a, const mission::Binding& b) { return Tie(a) == Tie(b); }
+bool Same(const mission::PhaseSpec& a, const mission::PhaseSpec& b) {
   return a.name == b.name && a.stop_motor == b.stop_motor && SameElements(a.field.nodes, b.field.nodes) &&
          SameElements(a.transitions, b.transitions) && SameElements(a.bindings, b.bindings);
 }
@@ -55,7 +60,7 @@ msgs::VehicleState SampleVehicleState() {
   s.stamp_ns = 123'456'789'012ULL;
   s.step = 4242;
   s.fleet_count = 31;
-  s.kind = msgs::VehicleKind::kSailboat;
+  s.kind = vehicle::VesselKind::kSailboat;
   s.x_m = -12.5;
   s.y_m = 1e6 + 0.125;
   s.heading_rad = 2.9;
@@ -120,23 +125,23 @@ msgs::Mission SampleMission() {
   msgs::Mission m;
   m.vehicle_id = "boat-07";
   m.revision = 3;
-  m.name = "survey north";
+  m.spec.name = "survey north";
   for (int p = 0; p < 4; ++p) {
-    msgs::Phase phase;
+    mission::PhaseSpec phase;
     phase.name = "phase-" + std::to_string(p);
     phase.stop_motor = p == 3;
-    // Node i has children i+1 and i+2 where they exist: a valid-looking flat table.
+    // Node i has children i+1 and i+2 where they exist: a valid-looking flat table, every kind
+    // with distinct parameters where it has them.
     const int nodes = 600;
     for (int i = 0; i < nodes; ++i) {
-      msgs::FieldNode n;
-      n.kind = static_cast<std::uint8_t>(i % 14);
-      n.a = 0.5 * i;
-      n.b = -1.0 / (i + 1);
-      for (int c = i + 1; c <= i + 2 && c < nodes; ++c) n.children.push_back(static_cast<std::uint16_t>(c));
+      field::SpecNode n{*field::NodeParamsForIndex(static_cast<std::size_t>(i) % field::kKindCount), {}};
+      field::SetParam(n.params, 0, 0.5 * i);
+      field::SetParam(n.params, 1, -1.0 / (i + 1));
+      for (int c = i + 1; c <= i + 2 && c < nodes; ++c) n.children.push_back(static_cast<std::uint32_t>(c));
       phase.field.nodes.push_back(n);
     }
-    msgs::Transition t;
-    t.condition = msgs::ConditionKind::kContactInPolygon;
+    mission::Transition t;
+    t.condition = mission::ConditionKind::kContactInPolygon;
     t.x = 1;
     t.y = 2;
     t.radius_m = 3;
@@ -148,15 +153,15 @@ msgs::Mission SampleMission() {
     t.target_phase = "phase-" + std::to_string((p + 1) % 4);
     t.stop_motor = true;
     phase.transitions.push_back(t);
-    msgs::Transition timeout;
-    timeout.condition = msgs::ConditionKind::kTimeInPhase;
+    mission::Transition timeout;
+    timeout.condition = mission::ConditionKind::kTimeInPhase;
     timeout.seconds = 600;
     phase.transitions.push_back(timeout);
-    phase.bindings.push_back({"ship_course", msgs::BindingKind::kContactCourseDeg, "227006760", 90, 3, 0});
-    phase.bindings.push_back({"ship_bearing", msgs::BindingKind::kBearingToContactDeg, "buoy-2", -15, 7, 1});
-    phase.bindings.push_back({"buoy_x", msgs::BindingKind::kContactX, "buoy-2", 2.5, 599, 0});
-    phase.bindings.push_back({"buoy_y", msgs::BindingKind::kContactY, "buoy-2", -2.5, 599, 1});
-    m.phases.push_back(phase);
+    phase.bindings.push_back({"ship_course", mission::BindingKind::kContactCourseDeg, "227006760", 90, 3, 0});
+    phase.bindings.push_back({"ship_bearing", mission::BindingKind::kBearingToContactDeg, "buoy-2", -15, 7, 1});
+    phase.bindings.push_back({"buoy_x", mission::BindingKind::kContactX, "buoy-2", 2.5, 599, 0});
+    phase.bindings.push_back({"buoy_y", mission::BindingKind::kContactY, "buoy-2", -2.5, 599, 1});
+    m.spec.phases.push_back(phase);
   }
   return m;
 }
@@ -229,8 +234,30 @@ bool Same(const msgs::ContactList& a, const msgs::ContactList& b) {
 }
 
 bool Same(const msgs::Mission& a, const msgs::Mission& b) {
-  return std::tie(a.vehicle_id, a.revision, a.name) == std::tie(b.vehicle_id, b.revision, b.name) &&
-         SameElements(a.phases, b.phases);
+  return std::tie(a.vehicle_id, a.revision, a.spec.name) == std::tie(b.vehicle_id, b.revision, b.spec.name) &&
+         SameElements(a.spec.phases, b.spec.phases);
+}
+
+msgs::FleetState SampleFleetState(std::size_t boats) {
+  msgs::FleetState fleet;
+  fleet.stamp_ns = 123'456'789'012ULL;
+  fleet.step = 4242;
+  for (std::size_t i = 0; i < boats; ++i) {
+    msgs::VehicleState state = SampleVehicleState();
+    state.vehicle_id = "boat-" + std::to_string(i);
+    state.kind = i % 2 == 0 ? vehicle::VesselKind::kSailboat : vehicle::VesselKind::kMotorboat;
+    state.x_m = 10.0 * static_cast<double>(i);
+    fleet.states.push_back(state);
+  }
+  return fleet;
+}
+
+bool Same(const msgs::FleetState& a, const msgs::FleetState& b) {
+  if (a.stamp_ns != b.stamp_ns || a.step != b.step || a.states.size() != b.states.size()) return false;
+  for (std::size_t i = 0; i < a.states.size(); ++i) {
+    if (!Same(a.states[i], b.states[i])) return false;
+  }
+  return true;
 }
 
 bool Same(const msgs::BoatStatus& a, const msgs::BoatStatus& b) {

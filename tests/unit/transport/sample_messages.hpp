@@ -3,6 +3,7 @@
 // sequences of several lengths), and field-by-field equality. Shared by the conversion tests and
 // by transport_peer, so that two processes agree on what was sent.
 
+#include <cstddef>
 #include <string>
 
 #include "common/msgs/messages.hpp"
@@ -10,6 +11,8 @@
 namespace vfleet::transport::test {
 
 msgs::VehicleState SampleVehicleState();
+// A fleet of `boats` states of both kinds, ids "boat-0", "boat-1", ...
+msgs::FleetState SampleFleetState(std::size_t boats);
 msgs::ActuatorCommand SampleActuatorCommand();
 msgs::Wind SampleWind();
 msgs::SimClock SampleSimClock();
@@ -21,6 +24,7 @@ msgs::FleetCommand SampleFleetCommand();
 msgs::Event SampleEvent();
 
 bool Same(const msgs::VehicleState& a, const msgs::VehicleState& b);
+bool Same(const msgs::FleetState& a, const msgs::FleetState& b);
 bool Same(const msgs::ActuatorCommand& a, const msgs::ActuatorCommand& b);
 bool Same(const msgs::Wind& a, const msgs::Wind& b);
 bool Same(const msgs::SimClock& a, const msgs::SimClock& b);

@@ -137,7 +137,7 @@ BeatStats Beat(const SailboatSetup& setup, double goal_y, double duration_s) {
 
 TEST_CASE("closed loop: the motorboat converges onto the 50 m circle and goes round clockwise",
           "[closed_loop][motorboat]") {
-  const auto track = Simulate(Tree(kCircle50), DefaultBoatSetup(BoatKind::kMotorboat),
+  const auto track = Simulate(Tree(kCircle50), DefaultBoatSetup(VesselKind::kMotorboat),
                               Pose{100.0, 0.0, DegToRad(90.0)}, Environment{}, 900.0);
   // Near the circle the field tilts inward by only about rho e / R rad (0.57 deg per metre of
   // radial error e), so every degree of heading lag in the steady turn (yaw damping, sideslip)
@@ -156,7 +156,7 @@ TEST_CASE("closed loop: the motorboat follows a rotated, shifted line to within 
   const Eigen::Vector2d origin(20.0, -10.0);
   const auto track = Simulate(
       Tree("{shift: {x: 20, y: -10, of: {rotate: {deg: 30, of: {add: [attract_line, go_x]}}}}}"),
-      DefaultBoatSetup(BoatKind::kMotorboat), Pose{0.0, 80.0, DegToRad(-90.0)}, Environment{},
+      DefaultBoatSetup(VesselKind::kMotorboat), Pose{0.0, 80.0, DegToRad(-90.0)}, Environment{},
       400.0);
   const auto cross_track = [&](const TrackSample& s) {
     const Eigen::Vector2d d = Eigen::Vector2d(s.x_m, s.y_m) - origin;
@@ -181,7 +181,7 @@ TEST_CASE("closed loop: a sailboat reaching along a line settles where its leewa
   // from the measured speed and checks the track against it.
   const Environment env = WindFrom(90.0, 2.0);
   const auto track =
-      Simulate(Tree("{add: [attract_line, go_x]}"), DefaultBoatSetup(BoatKind::kSailboat),
+      Simulate(Tree("{add: [attract_line, go_x]}"), DefaultBoatSetup(VesselKind::kSailboat),
                Pose{0.0, 60.0, 0.0}, env, 400.0);
   const TrackSample& last = track.back();
   const double drift = SailboatParams{}.p1 * env.wind.speed_mps;
@@ -206,7 +206,7 @@ TEST_CASE("closed loop: a sailboat follows the circle, tacking through its upwin
   const auto track = Simulate(
       Tree(std::string("{project: {wind_from_deg: 90, half_angle_deg: 45, of: ") + kCircle50 +
            "}}"),
-      DefaultBoatSetup(BoatKind::kSailboat), Pose{100.0, 0.0, DegToRad(-90.0)}, env, 900.0);
+      DefaultBoatSetup(VesselKind::kSailboat), Pose{100.0, 0.0, DegToRad(-90.0)}, env, 900.0);
   const auto radial = [](const TrackSample& s) { return Radius(s) - kRadius; };
   const ErrorStats all = Stats(track, 300.0, radial);
   CHECK(all.max_abs < 30.0);
@@ -301,13 +301,13 @@ TEST_CASE("closed loop: identical inputs give bit-identical tracks, gusts includ
   env.current_mps = Eigen::Vector2d(0.1, -0.05);
   const field::Field f = Tree(
       std::string("{project: {wind_from_deg: 60, half_angle_deg: 45, of: ") + kCircle50 + "}}");
-  for (BoatKind kind : {BoatKind::kSailboat, BoatKind::kMotorboat}) {
+  for (VesselKind kind : {VesselKind::kSailboat, VesselKind::kMotorboat}) {
     const auto a = Simulate(f, DefaultBoatSetup(kind), Pose{80.0, 10.0, 1.0}, env, 300.0);
     const auto b = Simulate(f, DefaultBoatSetup(kind), Pose{80.0, 10.0, 1.0}, env, 300.0);
     REQUIRE(a.size() == b.size());
     bool same = true;
     for (std::size_t i = 0; i < a.size(); ++i) same = same && Identical(a[i], b[i]);
-    INFO(BoatKindName(kind));
+    INFO(KindName(kind));
     CHECK(same);
   }
 }
@@ -320,10 +320,10 @@ TEST_CASE("closed loop: another gust seed gives another sailboat track",
   const field::Field f = Tree(kCircle50);
   env.gusts.seed = 1;
   const auto a =
-      Simulate(f, DefaultBoatSetup(BoatKind::kSailboat), Pose{80.0, 10.0, 1.0}, env, 300.0);
+      Simulate(f, DefaultBoatSetup(VesselKind::kSailboat), Pose{80.0, 10.0, 1.0}, env, 300.0);
   env.gusts.seed = 2;
   const auto b =
-      Simulate(f, DefaultBoatSetup(BoatKind::kSailboat), Pose{80.0, 10.0, 1.0}, env, 300.0);
+      Simulate(f, DefaultBoatSetup(VesselKind::kSailboat), Pose{80.0, 10.0, 1.0}, env, 300.0);
   CHECK(std::hypot(a.back().x_m - b.back().x_m, a.back().y_m - b.back().y_m) > 1.0);
   CHECK(a.back().wind_speed_mps != b.back().wind_speed_mps);
 }
@@ -371,7 +371,7 @@ TEST_CASE("closed loop: samples start at the start pose and come every sample pe
   SimOptions options;
   options.duration_s = 10.0;
   options.sample_period_s = 0.5;
-  auto track = SimulateClosedLoop(Tree("go_x"), DefaultBoatSetup(BoatKind::kMotorboat),
+  auto track = SimulateClosedLoop(Tree("go_x"), DefaultBoatSetup(VesselKind::kMotorboat),
                                   Pose{3.0, 4.0, 0.5}, Environment{}, options);
   REQUIRE(track.ok());
   REQUIRE(track->size() == 21);
@@ -390,7 +390,7 @@ TEST_CASE("closed loop: invalid options are reported by name, all at once", "[cl
   Environment env;
   env.wind.speed_mps = -2.0;
   auto track =
-      SimulateClosedLoop(Tree("go_x"), DefaultBoatSetup(BoatKind::kSailboat), Pose{}, env, options);
+      SimulateClosedLoop(Tree("go_x"), DefaultBoatSetup(VesselKind::kSailboat), Pose{}, env, options);
   REQUIRE_FALSE(track.ok());
   const std::string text = ToString(track.errors());
   CHECK_THAT(text, Catch::Contains("duration_s"));
@@ -399,11 +399,11 @@ TEST_CASE("closed loop: invalid options are reported by name, all at once", "[cl
 }
 
 TEST_CASE("boat kinds parse from their command-line names", "[closed_loop]") {
-  CHECK(ParseBoatKind("sailboat") == BoatKind::kSailboat);
-  CHECK(ParseBoatKind("motorboat") == BoatKind::kMotorboat);
-  CHECK_FALSE(ParseBoatKind("Sailboat").has_value());
-  CHECK(BoatKindName(BoatKind::kMotorboat) == "motorboat");
-  CHECK(KindOf(DefaultBoatSetup(BoatKind::kSailboat)) == BoatKind::kSailboat);
+  CHECK(ParseVesselKind("sailboat") == VesselKind::kSailboat);
+  CHECK(ParseVesselKind("motorboat") == VesselKind::kMotorboat);
+  CHECK_FALSE(ParseVesselKind("Sailboat").has_value());
+  CHECK(KindName(VesselKind::kMotorboat) == "motorboat");
+  CHECK(KindOf(DefaultBoatSetup(VesselKind::kSailboat)) == VesselKind::kSailboat);
 }
 
 }  // namespace vfleet::vehicle

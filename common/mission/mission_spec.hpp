@@ -1,0 +1,82 @@
+#pragma once
+// A mission as a plain value: named phases, each a field tree (a field::FieldSpec) with its
+// transitions and bindings. It is what a mission file parses into (mission_yaml.hpp), what
+// ValidateMission checks (once, with one set of checks, by the shore before it sends and by the
+// boat when it receives: validate_mission.hpp), what the wire carries (msgs::Mission holds one;
+// only the transport backends convert it) and what the controller runs (controller.hpp).
+// The file format is docs/conventions.md, "Mission files".
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/field/spec.hpp"
+
+namespace vfleet::mission {
+
+// The wire's bounds on a mission (idl/vfleet.idl); ValidateMission refuses a mission beyond
+// them, so a mission that validates is one the wire carries.
+inline constexpr std::size_t kMaxNameLength = 31;  // mission, phase, contact, command names
+inline constexpr std::size_t kMaxPhases = 32;
+inline constexpr std::size_t kMaxTransitions = 16;  // per phase
+inline constexpr std::size_t kMaxPolygon = 32;      // vertices
+inline constexpr std::size_t kMaxBindings = 16;     // per phase
+
+// Conditions of a transition. Parameters by kind:
+//  kWithinRadius     x, y, radius_m: the boat is within radius_m of (x, y)
+//  kContactInPolygon polygon, contact_id (empty: any contact)
+//  kOutsidePolygonBy polygon, distance_m: the boat is outside the polygon by more than distance_m
+//  kTimeInPhase      seconds
+//  kOperatorCommand  command name (see msgs::FleetCommand), e.g. "resume"
+// The values are the wire's: append, never renumber.
+enum class ConditionKind : std::uint8_t {
+  kWithinRadius = 0, kContactInPolygon = 1, kOutsidePolygonBy = 2, kTimeInPhase = 3, kOperatorCommand = 4
+};
+inline constexpr ConditionKind kLastConditionKind = ConditionKind::kOperatorCommand;
+
+struct Point2 {
+  double x = 0, y = 0;
+};
+
+struct Transition {
+  ConditionKind condition = ConditionKind::kTimeInPhase;
+  double x = 0, y = 0, radius_m = 0, distance_m = 0, seconds = 0;
+  std::vector<Point2> polygon;
+  std::string contact_id;
+  std::string command;
+  std::string target_phase;  // empty: stay (only actions)
+  bool stop_motor = false;   // action on firing
+};
+
+// A parameter computed when a phase starts: it sets parameter `param` (0 or 1, the order of
+// common/field/kinds.hpp) of node `node` of the phase's tree (written `$name` in the file).
+//  kContactCourseDeg: the course of contact_id in degrees, plus offset_deg
+//  kBearingToContactDeg: the bearing from the boat to contact_id in degrees, plus offset_deg
+//  kContactX / kContactY: the contact's position in metres, plus offset (offset_deg)
+enum class BindingKind : std::uint8_t { kContactCourseDeg = 0, kBearingToContactDeg = 1, kContactX = 2, kContactY = 3 };
+inline constexpr BindingKind kLastBindingKind = BindingKind::kContactY;
+
+struct Binding {
+  std::string name;
+  BindingKind kind = BindingKind::kContactCourseDeg;
+  std::string contact_id;
+  double offset_deg = 0;
+  std::uint16_t node = 0;
+  std::uint8_t param = 0;
+};
+
+struct PhaseSpec {
+  std::string name;
+  field::FieldSpec field;  // placeholders where bindings go
+  std::vector<Transition> transitions;
+  std::vector<Binding> bindings;
+  bool stop_motor = false;  // the motor is stopped while in this phase
+};
+
+struct MissionSpec {
+  std::string name;
+  std::vector<PhaseSpec> phases;  // phases[0] starts
+};
+
+}  // namespace vfleet::mission

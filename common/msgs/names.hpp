@@ -1,0 +1,18 @@
+#pragma once
+// The one spelling of each enumerator of the messages, as logs, files (events.jsonl,
+// contacts.csv) and command lines write it. Boat kinds are named in common/vehicle/vessel_kind.hpp.
+
+#include <optional>
+#include <string_view>
+
+#include "common/msgs/messages.hpp"
+
+namespace vfleet::msgs {
+
+std::string_view ModeName(BoatMode mode) noexcept;          // "idle", "auto", "stopped", "home", "aborted"
+std::string_view CommandName(FleetCommandKind kind) noexcept;  // "stop", "resume", "home", "abort", "operator"
+std::optional<FleetCommandKind> ParseCommand(std::string_view name) noexcept;
+std::string_view EventName(EventKind kind) noexcept;        // "collision", "phase_change", ...
+std::string_view SourceName(ContactSource source) noexcept;  // "scripted", "ais", "fleet"
+
+}  // namespace vfleet::msgs

@@ -1,0 +1,202 @@
+// The in-process bus (common/transport/memory/): the conversion properties every bus has
+// (convert_properties.hpp: its bound checks refuse what the DDS backends refuse, saying the same),
+// and the DDS behaviour the services rely on: reliable delivery in order, transient-local history
+// per instance for late readers, volatile topics that give late readers nothing, matching, one
+// type per topic name, the unread-sample bound, and Wait waking on data.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include "common/transport/memory/memory_bus.hpp"
+#include "tests/unit/transport/convert_properties.hpp"
+
+namespace vfleet::transport::test {
+namespace {
+
+using memory::MemoryDomain;
+
+template <typename T>
+const Topic<T>& TopicOf();
+template <> const Topic<msgs::VehicleState>& TopicOf() { return kVehicleStateTopic; }
+template <> const Topic<msgs::FleetState>& TopicOf() { return kFleetStateTopic; }
+template <> const Topic<msgs::ActuatorCommand>& TopicOf() { return kActuatorCommandTopic; }
+template <> const Topic<msgs::Wind>& TopicOf() { return kWindTopic; }
+template <> const Topic<msgs::SimClock>& TopicOf() { return kSimClockTopic; }
+template <> const Topic<msgs::ContactList>& TopicOf() { return kContactListTopic; }
+template <> const Topic<msgs::Mission>& TopicOf() { return kMissionTopic; }
+template <> const Topic<msgs::BoatStatus>& TopicOf() { return kBoatStatusTopic; }
+template <> const Topic<msgs::FleetCommand>& TopicOf() { return kFleetCommandTopic; }
+template <> const Topic<msgs::Event>& TopicOf() { return kEventTopic; }
+
+// The properties of convert_properties.hpp, through a writer and a reader on two participants.
+struct MemoryWire {
+  template <typename T>
+  static Errors SendErrors(const T& value) {
+    MemoryDomain domain;
+    auto bus = domain.Join("sender");
+    auto writer = MakeWriter(*bus, TopicOf<T>());
+    Result<bool> sent = writer->Write(value);
+    return sent.ok() ? Errors{} : sent.errors();
+  }
+  template <typename T>
+  static Result<T> RoundTrip(const T& value) {
+    MemoryDomain domain;
+    auto a = domain.Join("sender");
+    auto b = domain.Join("receiver");
+    auto reader = MakeReader(*b, TopicOf<T>());
+    auto writer = MakeWriter(*a, TopicOf<T>());
+    Result<bool> sent = writer->Write(value);
+    if (!sent) return sent.errors();
+    std::vector<T> got = reader->Take();
+    if (got.size() != 1) return Error{"RoundTrip", std::to_string(got.size()) + " samples received, expected 1"};
+    return got.front();
+  }
+};
+
+VFLEET_CONVERSION_PROPERTY_TESTS(MemoryWire)
+
+msgs::BoatStatus Status(const std::string& id, std::uint64_t stamp) {
+  msgs::BoatStatus s;
+  s.vehicle_id = id;
+  s.stamp_ns = stamp;
+  return s;
+}
+
+TEST_CASE("memory bus: every reader of a topic gets every sample, in write order, on every participant",
+          "[transport][memory]") {
+  MemoryDomain domain;
+  auto physics = domain.Join("physics");
+  auto boat1 = domain.Join("boat-1");
+  auto boat2 = domain.Join("boat-2");
+  auto r1 = MakeReader(*boat1, kSimClockTopic);
+  auto r2 = MakeReader(*boat2, kSimClockTopic);
+  auto own = MakeReader(*physics, kSimClockTopic);  // a participant hears its own writers
+  auto w = MakeWriter(*physics, kSimClockTopic);
+  CHECK(w->matched_readers() == 3);
+  CHECK(r1->matched_writers() == 1);
+  for (std::uint64_t k = 0; k < 5; ++k) {
+    msgs::SimClock c;
+    c.step = k;
+    REQUIRE(w->Write(c).ok());
+  }
+  CHECK(w->WaitForAcknowledgments(std::chrono::seconds(0)));
+  for (auto* r : {r1.get(), r2.get(), own.get()}) {
+    const auto got = r->Take();
+    REQUIRE(got.size() == 5);
+    for (std::uint64_t k = 0; k < 5; ++k) CHECK(got[k].step == k);
+    CHECK(r->Take().empty());  // taken once
+  }
+}
+
+TEST_CASE("memory bus: a late reader of a transient-local topic gets the last samples of each instance",
+          "[transport][memory]") {
+  MemoryDomain domain;
+  auto boats = domain.Join("boats");
+  auto shore = domain.Join("shore");
+  auto w = MakeWriter(*boats, kBoatStatusTopic);  // depth 1 per instance
+  REQUIRE(w->Write(Status("m1", 1)).ok());
+  REQUIRE(w->Write(Status("m2", 2)).ok());
+  REQUIRE(w->Write(Status("m1", 3)).ok());
+  auto late = MakeReader(*shore, kBoatStatusTopic);
+  const auto got = late->Take();
+  REQUIRE(got.size() == 2);
+  CHECK(got[0].vehicle_id == "m2");  // oldest first: m1's first status was replaced by its third
+  CHECK(got[1].vehicle_id == "m1");
+  CHECK(got[1].stamp_ns == 3);
+
+  SECTION("deeper histories keep that many per instance") {
+    auto events = MakeWriter(*boats, kEventTopic);  // depth 64, one instance
+    for (int i = 0; i < 70; ++i) {
+      msgs::Event e;
+      e.stamp_ns = static_cast<std::uint64_t>(i);
+      REQUIRE(events->Write(e).ok());
+    }
+    auto recorder = MakeReader(*shore, kEventTopic);
+    const auto kept = recorder->Take();
+    REQUIRE(kept.size() == 64);
+    CHECK(kept.front().stamp_ns == 6);
+    CHECK(kept.back().stamp_ns == 69);
+  }
+  SECTION("a writer's history goes with it") {
+    w.reset();
+    auto later = MakeReader(*shore, kBoatStatusTopic);
+    CHECK(later->Take().empty());
+  }
+}
+
+TEST_CASE("memory bus: a late reader of a volatile topic gets nothing written before it", "[transport][memory]") {
+  MemoryDomain domain;
+  auto bus = domain.Join("one");
+  auto w = MakeWriter(*bus, kFleetCommandTopic);
+  msgs::FleetCommand c;
+  c.target = "*";
+  REQUIRE(w->Write(c).ok());
+  auto late = MakeReader(*bus, kFleetCommandTopic);
+  CHECK(late->Take().empty());
+  REQUIRE(w->Write(c).ok());
+  CHECK(late->Take().size() == 1);
+}
+
+TEST_CASE("memory bus: a topic name carries one message type", "[transport][memory]") {
+  MemoryDomain domain;
+  auto bus = domain.Join("one");
+  auto clock = MakeReader(*bus, kSimClockTopic);
+  const Topic<msgs::Wind> clash{kSimClockTopic.name, {}};
+  CHECK_THROWS_AS(MakeWriter(*bus, clash), std::invalid_argument);
+  // The same type under two names (the clock and the run state) is fine.
+  CHECK_NOTHROW(MakeWriter(*bus, kRunStateTopic));
+}
+
+TEST_CASE("memory bus: a reader that is not taking keeps the newest samples and counts the dropped ones",
+          "[transport][memory]") {
+  MemoryDomain domain;
+  auto bus = domain.Join("one");
+  auto r = MakeReader(*bus, kVehicleStateTopic);
+  auto w = MakeWriter(*bus, kVehicleStateTopic);
+  msgs::VehicleState s;
+  for (std::size_t i = 0; i < memory::kMaxUnreadSamples + 10; ++i) {
+    s.step = i;
+    REQUIRE(w->Write(s).ok());
+  }
+  const auto got = r->Take();
+  REQUIRE(got.size() == memory::kMaxUnreadSamples);
+  CHECK(got.front().step == 10);
+  CHECK(r->rejected() == 10);
+}
+
+TEST_CASE("memory bus: Wait returns at once with data pending and wakes another thread when data comes",
+          "[transport][memory]") {
+  MemoryDomain domain;
+  auto a = domain.Join("a");
+  auto b = domain.Join("b");
+  auto r = MakeReader(*b, kWindTopic);
+  auto w = MakeWriter(*a, kWindTopic);
+  CHECK_FALSE(b->Wait(std::chrono::milliseconds(0)));
+  REQUIRE(w->Write(msgs::Wind{}).ok());
+  CHECK(b->Wait(std::chrono::milliseconds(0)));
+  CHECK_FALSE(a->Wait(std::chrono::milliseconds(0)));  // a has no reader: nothing woke it
+  std::thread writer([&] { (void)w->Write(msgs::Wind{}); });
+  CHECK(b->Wait(std::chrono::seconds(30)));  // woken by the write, long before the timeout
+  writer.join();
+  CHECK(r->Take().size() == 2);
+}
+
+TEST_CASE("memory bus: endpoints outlive the domain object; unmatched when the other side goes", "[transport][memory]") {
+  auto domain = std::make_unique<MemoryDomain>();
+  auto bus = domain->Join("one");
+  auto r = MakeReader(*bus, kWindTopic);
+  {
+    auto w = MakeWriter(*bus, kWindTopic);
+    CHECK(r->matched_writers() == 1);
+  }
+  CHECK(r->matched_writers() == 0);
+  domain.reset();
+  auto w = MakeWriter(*bus, kWindTopic);
+  REQUIRE(w->Write(msgs::Wind{}).ok());
+  CHECK(r->Take().size() == 1);
+}
+
+}  // namespace
+}  // namespace vfleet::transport::test
