@@ -31,6 +31,7 @@ struct TopicState {
 class DomainState {
  public:
   std::mutex mutex;
+  std::uint64_t deliveries = 0;  // guarded by mutex
 
   // The topic of that name, made on first use; the caller holds `mutex`.
   template <typename T>
@@ -92,6 +93,7 @@ class MemoryReader final : public Reader<T> {
 
   // With the domain's mutex held.
   void Deliver(const T& value) {
+    ++domain_->deliveries;
     if (unread_.size() >= kMaxUnreadSamples) {
       unread_.pop_front();
       ++rejected_;
@@ -197,6 +199,11 @@ MemoryDomain::~MemoryDomain() = default;
 
 std::unique_ptr<Bus> MemoryDomain::Join(const std::string& participant_name) {
   return std::make_unique<MemoryBus>(state_, participant_name);
+}
+
+std::uint64_t MemoryDomain::deliveries() const {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  return state_->deliveries;
 }
 
 }  // namespace vfleet::transport::memory

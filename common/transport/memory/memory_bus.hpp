@@ -20,6 +20,7 @@
 //
 // Thread-safe: one mutex per domain orders every delivery.
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -40,6 +41,10 @@ class MemoryDomain {
 
   // A new participant. Its writers and readers must not outlive it; the domain may go first.
   std::unique_ptr<Bus> Join(const std::string& participant_name);
+
+  // Samples delivered to readers so far: a test driving several services in one thread advances
+  // its clock only once a round of them has delivered nothing new.
+  std::uint64_t deliveries() const;
 
  private:
   std::shared_ptr<DomainState> state_;

@@ -1,0 +1,124 @@
+// vfleet-boat's logic (services/boat/boat_node.hpp) in an in-process fleet: a mission pushed and
+// acknowledged, a mission refused while the last good one keeps running, phase changes on the
+// mission's conditions, fleet commands, the motor stop of a mission's phase.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "common/core/angles.hpp"
+#include "common/mission/mission_yaml.hpp"
+#include "tests/support/in_process_fleet.hpp"
+#include "tests/support/probe.hpp"
+
+namespace vfleet::test {
+namespace {
+
+msgs::Mission MissionFromText(const std::string& id, const std::string& text,
+                              mission::Checks checks = mission::Checks::kChecked) {
+  Result<mission::MissionSpec> spec = mission::ParseMission(YAML::Load(text), "", checks);
+  if (!spec) FAIL(ToString(spec.errors()));
+  return msgs::Mission{id, 0, *spec};
+}
+
+TEST_CASE("a pushed mission is acknowledged on the boat's status and as an event", "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("patrol.yaml"));
+  Probe probe(fleet.Join("probe"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == 1 && fleet.boat("s1").active_revision() == 1; }));
+  fleet.Round();
+  probe.Take();
+  CHECK(probe.status("m1").mission_revision == 1);
+  CHECK(probe.status("m1").mission_name == "east-then-loiter");
+  CHECK(probe.status("m1").mode == msgs::BoatMode::kAuto);
+  CHECK(probe.Count(msgs::EventKind::kMissionAccepted, "m1") == 1);
+  CHECK(fleet.shore().Unanswered({{"m1", 1}, {"s1", 1}}).empty());
+}
+
+TEST_CASE("a mission the boat's checks refuse is reported, and the last good one keeps running",
+          "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("patrol.yaml"));
+  Probe probe(fleet.Join("probe"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == 1; }));
+  // Parsed without the checks, as `vfleet-shore push --unchecked` sends it.
+  const shore::Sent sent = fleet.shore().Push({MissionFromText(
+      "m1", "{name: astray, phases: [{name: a, field: go_x, transitions: [{when: {time_in_phase_s: 5}, goto: nowhere}]}]}",
+      mission::Checks::kStructureOnly)});
+  REQUIRE(sent.at("m1") == 2);
+  REQUIRE(fleet.RunUntil([&] { return fleet.shore().Unanswered(sent).empty(); }));
+  probe.Take();
+  const msgs::BoatStatus& s = probe.status("m1");
+  CHECK(s.rejected_revision == 2);
+  CHECK_THAT(s.rejection, Catch::Contains("phases[0].transitions[0].goto: unknown phase 'nowhere'"));
+  CHECK(s.mission_revision == 1);
+  CHECK(s.mission_name == "east-then-loiter");
+  CHECK(fleet.boat("m1").active_revision() == 1);
+  CHECK(probe.Count(msgs::EventKind::kMissionRejected, "m1") == 1);
+  // The next push is numbered above the refused revision and taken.
+  const shore::Sent next = fleet.shore().Push({MissionFromText("m1", "{name: west, phases: [{name: w, field: {rotate: {deg: 180, of: go_x}}}]}")});
+  CHECK(next.at("m1") == 3);
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == 3; }));
+}
+
+TEST_CASE("the boat changes phase when a transition's condition holds, and says so", "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("patrol.yaml"));
+  Probe probe(fleet.Join("probe"));
+  // s1 reaches for 30 s of simulated time, then circles; m1 loiters once within 10 m of (40, 0).
+  REQUIRE(fleet.RunUntil([&] {
+    probe.Take();
+    return probe.Entered("s1", "circle") && probe.Entered("m1", "loiter");
+  }));
+  const msgs::Event* circle = probe.FirstEvent(msgs::EventKind::kPhaseChange, "s1", "circle");
+  REQUIRE(circle != nullptr);
+  CHECK(static_cast<double>(circle->stamp_ns) * 1e-9 == Approx(30.0).margin(0.11));
+  const msgs::Event* loiter = probe.FirstEvent(msgs::EventKind::kPhaseChange, "m1", "loiter");
+  REQUIRE(loiter != nullptr);
+  CHECK(std::hypot(loiter->x_m - 40, loiter->y_m) <= 10.0);
+  fleet.Round();
+  probe.Take();
+  CHECK(probe.status("s1").phase == "circle");
+}
+
+TEST_CASE("fleet commands stop, resume and send a boat home", "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("solo.yaml"));
+  Probe probe(fleet.Join("probe"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 50; }));
+  fleet.shore().Command("m1", msgs::FleetCommandKind::kStop, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().mode == msgs::BoatMode::kStopped; }));
+  probe.Take();
+  REQUIRE(fleet.RunUntil([&] {
+    probe.Take();
+    return probe.last_command("m1").step > fleet.physics().step() - 2 && !probe.last_command("m1").motor_on;
+  }));
+  CHECK(probe.last_command("m1").thrust_n == 0);
+
+  fleet.shore().Command("*", msgs::FleetCommandKind::kResume, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().mode == msgs::BoatMode::kAuto; }));
+
+  // Home: the start, (0, 0). By now the boat runs east, away from it.
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 150; }));
+  fleet.shore().Command("m1", msgs::FleetCommandKind::kReturnHome, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().mode == msgs::BoatMode::kHome; }));
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 250; }));
+  probe.Take();
+  const msgs::VehicleState& at = probe.state("m1");
+  // Heading for home: the desired heading points at the start.
+  const double to_home = std::atan2(-at.y_m, -at.x_m);
+  CHECK(std::abs(WrapPi(fleet.boat("m1").status().desired_heading_rad - to_home)) < 0.2);
+}
+
+TEST_CASE("a phase with stop_motor stops the motor and reports the boat stopped", "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("solo.yaml"));
+  Probe probe(fleet.Join("probe"));
+  // 20 s of "run", then "stop".
+  REQUIRE(fleet.RunUntil([&] {
+    probe.Take();
+    return probe.Entered("m1", "stop");
+  }));
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 230; }));
+  probe.Take();
+  CHECK_FALSE(probe.last_command("m1").motor_on);
+  CHECK(fleet.boat("m1").status().mode == msgs::BoatMode::kStopped);
+  CHECK(fleet.boat("m1").status().phase == "stop");
+}
+
+}  // namespace
+}  // namespace vfleet::test

@@ -1,0 +1,82 @@
+// vfleet-physics' logic (services/physics/physics_node.hpp) in an in-process fleet: the
+// lock-step protocol (a step integrates only once every boat that is up has answered it), a
+// dead boat slowing the run by step_timeout_s per step without stopping it, collisions as
+// events, and runs that repeat exactly.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "tests/support/in_process_fleet.hpp"
+#include "tests/support/probe.hpp"
+
+namespace vfleet::test {
+namespace {
+
+TEST_CASE("lock-step: every step's states come once, in order, and the run ends on time", "[services][physics]") {
+  InProcessFleet fleet(ServiceScenario("pair.yaml"));
+  Probe probe(fleet.Join("probe"));
+  REQUIRE(fleet.RunToEnd());
+  probe.Take();
+  const auto& fleets = probe.fleet_states();
+  // 30 s at 10 Hz: steps 0..300.
+  REQUIRE(fleets.size() == 301);
+  for (std::size_t k = 0; k < fleets.size(); ++k) {
+    REQUIRE(fleets[k].step == k);
+    REQUIRE(fleets[k].states.size() == 2);
+  }
+  const physics::RunStats stats = fleet.physics().stats();
+  CHECK(stats.steps == 301);
+  CHECK(stats.late_steps == 0);
+  // go_x at 1.2 m/s cruise: both boats went about 30 m east in 30 s, on their own lines.
+  const msgs::VehicleState& m1 = fleets.back().states[0];
+  CHECK(m1.vehicle_id == "m1");
+  CHECK(m1.x_m > 25);
+  CHECK(std::abs(m1.y_m) < 1);
+}
+
+TEST_CASE("lock-step: physics integrates a step only with every answer of that step", "[services][physics]") {
+  InProcessFleet fleet(ServiceScenario("pair.yaml"));
+  Probe probe(fleet.Join("probe"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 40; }));
+  probe.Take();
+  // Each boat's command of step k was the one applied: its step number matches, for every k.
+  for (const auto& f : probe.fleet_states()) CHECK(f.stamp_ns == f.step * 100'000'000ULL);
+  CHECK(probe.last_command("m1").step + 1 >= fleet.physics().step());
+  CHECK(fleet.physics().stats().late_steps == 0);
+}
+
+TEST_CASE("a boat that dies slows the run down by the step timeout but does not stop it", "[services][physics]") {
+  InProcessFleet fleet(ServiceScenario("pair.yaml"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 20; }));
+  fleet.Kill("m2");
+  const Clock::TimePoint killed = fleet.clock().Now();
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 25; }));
+  // Each step waited step_timeout_s (2 s) of clock time for m2, then went on.
+  const double waited = std::chrono::duration<double>(fleet.clock().Now() - killed).count();
+  CHECK(waited >= 2.0 * 4);
+  CHECK(fleet.physics().stats().late_steps >= 4);
+}
+
+TEST_CASE("two in-process runs of a scenario give the same states, step for step", "[services][physics]") {
+  const auto run = [] {
+    InProcessFleet fleet(ServiceScenario("patrol.yaml"));
+    Probe probe(fleet.Join("probe"));
+    REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 300; }));
+    probe.Take();
+    return probe.fleet_states();
+  };
+  const auto a = run();
+  const auto b = run();
+  REQUIRE(a.size() == b.size());
+  REQUIRE(a.size() >= 300);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    for (std::size_t i = 0; i < a[k].states.size(); ++i) {
+      REQUIRE(a[k].states[i].x_m == b[k].states[i].x_m);
+      REQUIRE(a[k].states[i].y_m == b[k].states[i].y_m);
+      REQUIRE(a[k].states[i].heading_rad == b[k].states[i].heading_rad);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vfleet::test
