@@ -25,7 +25,9 @@ function(vfleet_executable name)
 endfunction()
 
 # vfleet_catch_test(NAME SOURCES... DEPS...) — a Catch2 test program in build/tests/, each
-# TEST_CASE registered with ctest on its own.
+# TEST_CASE registered with ctest on its own. `--warn NoTests` makes a registration that matches
+# no test case (a name catch_discover_tests cannot pass through, e.g. one with ';' or ']') fail
+# instead of passing with nothing run.
 function(vfleet_catch_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -35,5 +37,5 @@ function(vfleet_catch_test name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${ARG_LABELS}")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()

@@ -3,10 +3,10 @@
 # Usage: deploy/fuzz-ais.sh [SECONDS]   (default 60)
 #
 # Configures build-fuzz/ with clang++ and -DVFLEET_BUILD_FUZZERS=ON, builds only the fuzz target,
-# seeds a corpus in build-fuzz/corpus-ais/ from ../shared/data/ais/real-sample.nmea when present
-# (one file per line, and runs of 8 lines so that multi-sentence messages are in it too), and
-# runs. Exit status: 0 no crash, 1 a crash, leak or timeout (the reproducer is in
-# build-fuzz/artifacts-ais/) or a failed build, 2 bad usage.
+# seeds a corpus in build-fuzz/corpus-ais/ from the repository's real AIS sample,
+# tests/data/ais/real-sample.nmea (one file per line, and runs of 8 lines so that multi-sentence
+# messages are in it too), and runs. Exit status: 0 no crash, 1 a crash, leak or timeout (the
+# reproducer is in build-fuzz/artifacts-ais/) or a failed build, 2 bad usage.
 set -euo pipefail
 
 seconds="${1:-60}"
@@ -17,7 +17,7 @@ fi
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$root/build-fuzz"
-sample="$root/../shared/data/ais/real-sample.nmea"
+sample="$root/tests/data/ais/real-sample.nmea"
 corpus="$build/corpus-ais"
 artifacts="$build/artifacts-ais"
 jobs="${VFLEET_JOBS:-2}"
@@ -40,23 +40,22 @@ echo "fuzz-ais: building fuzz_ais_decoder"
 cmake --build "$build" --target fuzz_ais_decoder -j "$jobs"
 
 mkdir -p "$corpus" "$artifacts"
-if [[ -f "$sample" ]]; then
-  n=0
-  chunk=()
-  while IFS= read -r line || [[ -n "$line" ]]; do
-    n=$((n + 1))
-    printf '%s\n' "$line" > "$corpus/sample-line-$n"
-    chunk+=("$line")
-    if ((${#chunk[@]} == 8)); then
-      printf '%s\n' "${chunk[@]}" > "$corpus/sample-run-$n"
-      chunk=()
-    fi
-  done < "$sample"
-  echo "fuzz-ais: corpus seeded from $sample ($n lines)"
-else
-  echo "fuzz-ais: $sample not found: fuzzing from the corpus as it is"
-  printf '%s\n' '!AIVDM,1,1,,A,15RTgt0PAso;90TKcjM8h6g208CQ,0*4A' > "$corpus/seed-type1"
+if [[ ! -f "$sample" ]]; then
+  echo "fuzz-ais: $sample not found: the seeds come from it (a broken checkout?)" >&2
+  exit 1
 fi
+n=0
+chunk=()
+while IFS= read -r line || [[ -n "$line" ]]; do
+  n=$((n + 1))
+  printf '%s\n' "$line" > "$corpus/sample-line-$n"
+  chunk+=("$line")
+  if ((${#chunk[@]} == 8)); then
+    printf '%s\n' "${chunk[@]}" > "$corpus/sample-run-$n"
+    chunk=()
+  fi
+done < "$sample"
+echo "fuzz-ais: corpus seeded from $sample ($n lines)"
 
 # libFuzzer's progress (thousands of lines) goes to a log; the console gets its final stats, or
 # the log's end on a failure.

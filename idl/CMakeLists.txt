@@ -9,7 +9,7 @@ if(VFLEET_DDS STREQUAL "fastdds")
   set(gen_root ${CMAKE_CURRENT_BINARY_DIR}/fastdds)
   set(gen ${gen_root}/vfleet_wire)
   set(gen_files ${gen}/vfleet.cxx ${gen}/vfleet.h ${gen}/vfleetPubSubTypes.cxx ${gen}/vfleetPubSubTypes.h)
-  # No -typeobject: Fast DDS type objects never match Cyclone writers (shared/dds-notes.md §2).
+  # No -typeobject: Fast DDS type objects never match Cyclone writers (docs/dds.md §2).
   add_custom_command(
     OUTPUT ${gen_files}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
@@ -29,7 +29,7 @@ endif()
 if(VFLEET_DDS STREQUAL "cyclonedds")
   # Generated into <build>/idl/cyclonedds/vfleet_wire_c/, included as "vfleet_wire_c/vfleet.h".
   # -t: no type information (it delays Cyclone -> Fast DDS matching by 1 s, and Fast DDS 2.9 does
-  # not use it); -x final: the extensibility both vendors agree on (shared/dds-notes.md §2).
+  # not use it); -x final: the extensibility both vendors agree on (docs/dds.md §2).
   find_program(IDLC_EXECUTABLE idlc REQUIRED)  # Debian: cyclonedds-tools
   set(gen_root ${CMAKE_CURRENT_BINARY_DIR}/cyclonedds)
   set(gen ${gen_root}/vfleet_wire_c)

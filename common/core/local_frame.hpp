@@ -23,6 +23,7 @@ class LocalFrame {
 
   GeoPoint origin() const noexcept { return origin_; }
   Eigen::Vector2d ToLocal(GeoPoint p) const;  // east, north in metres
+  // The point of the sea surface whose ToLocal is local_m (inverse to well below a micrometre).
   GeoPoint ToGeo(const Eigen::Vector2d& local_m) const;
 
  private:

@@ -1,5 +1,5 @@
 #pragma once
-// The field tree's text form (shared/conventions.md), YAML or JSON:
+// The field tree's text form (docs/conventions.md), YAML or JSON:
 //   circular                                     an atom by name
 //   {attract_circle: {rho: 0.5, r0: 1.0}}        an atom with parameters
 //   {rotate: {deg: 30, of: NODE}}                an operation with its child under `of`

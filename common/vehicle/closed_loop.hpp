@@ -18,7 +18,7 @@
 namespace vfleet::vehicle {
 
 // A sailboat started at rest pointing into the wind stays there, in irons: its sail flaps, and
-// at zero speed the rudder has no grip (models.md §1.2). Start it off the wind.
+// at zero speed the rudder has no grip (docs/models.md §1.2). Start it off the wind.
 struct Pose {
   double x_m = 0.0;
   double y_m = 0.0;

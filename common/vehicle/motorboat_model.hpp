@@ -1,6 +1,6 @@
 #pragma once
 // A small robot motorboat: a 3-DOF (surge, sway, yaw) surface vessel in Fossen's form
-// (shared/models.md §2.1), M nu' + C(nu) nu + D(nu) nu = tau, with one steerable thruster
+// (docs/models.md §2.1), M nu' + C(nu) nu + D(nu) nu = tau, with one steerable thruster
 // (an outboard) at the stern: the paper's "motor thrust and angle" (section 3, step 4).
 //
 // Why this and not the unicycle of §2.3: the inputs are a force and an angle, as on the real

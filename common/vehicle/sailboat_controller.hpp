@@ -1,7 +1,7 @@
 #pragma once
 // The sailboat's low-level controller: the paper's section 3, step 4 ("the low-level controller
 // sets the maximum sail angle and the rudder angle proportionally to the heading error"), with
-// the rudder and sheet laws of Jaulin & Le Bars' line follower (shared/models.md §1.4,
+// the rudder and sheet laws of Jaulin & Le Bars' line follower (docs/models.md §1.4,
 // steps 10-12). The desired heading is the field vector's direction: the field, not this
 // controller, keeps it out of the no-go zone (the `project` operation).
 //

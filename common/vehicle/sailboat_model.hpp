@@ -1,5 +1,5 @@
 #pragma once
-// Jaulin's 5-state sailboat (shared/models.md §1.1-1.2, variant A, the roblib textbook model):
+// Jaulin's 5-state sailboat (docs/models.md §1.1-1.2, variant A, the roblib textbook model):
 // state (x, y, theta, v, omega), inputs rudder delta_r and sheet opening delta_s^max.
 //
 // Deviations from §1.2, each identical to it for v >= 0 (a boat making headway):

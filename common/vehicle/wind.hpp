@@ -1,9 +1,9 @@
 #pragma once
 // True wind for the boat models: a mean wind plus optional seeded gusts.
 //
-// Our convention (shared/conventions.md): the wind is given by the direction it blows FROM,
+// Our convention (docs/conventions.md): the wind is given by the direction it blows FROM,
 // in radians counter-clockwise from east, and its speed. Jaulin's equations
-// (shared/models.md §1) use psi, the direction it blows TOWARD; TowardRad() is the one place
+// (docs/models.md §0) use psi, the direction it blows TOWARD; TowardRad() is the one place
 // where the two meet, at the model's boundary.
 
 #include <cstdint>
@@ -19,7 +19,7 @@ struct Wind {
   double speed_mps = 0.0;  // >= 0
 };
 
-// psi of shared/models.md §1: the direction the wind blows toward, wrapped to (-pi, pi].
+// psi of docs/models.md §0: the direction the wind blows toward, wrapped to (-pi, pi].
 double TowardRad(const Wind& wind) noexcept;
 // The air's velocity over ground, speed * (cos psi, sin psi).
 Eigen::Vector2d WindVelocity(const Wind& wind) noexcept;

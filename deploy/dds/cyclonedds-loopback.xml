@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   vfleet's default Cyclone DDS configuration: UDP on the loopback interface only, no multicast,
-  unicast discovery of the participants on this host (shared/dds-notes.md §1.3).
+  unicast discovery of the participants on this host (docs/dds.md §1.3).
 
   Every vfleet process built with -DVFLEET_DDS=cyclonedds reads this file itself, checks it in code
   (common/transport/cyclonedds/config.hpp) and hands exactly this text to dds_create_domain;

@@ -3,7 +3,7 @@
   vfleet's default Fast DDS profile: every byte stays on 127.0.0.1.
 
   - UDPv4 only, on the loopback interface only (no SHM: it cannot reach Cyclone DDS and measured
-    no faster for our small samples; shared/dds-notes.md §1.2 and §4).
+    no faster for our small samples; docs/dds.md §1.2 and §4).
   - Unicast discovery only: setting metatrafficUnicastLocatorList and defaultUnicastLocatorList
     removes Fast DDS's multicast locators (239.255.0.1), which a whitelist alone does not (§1.1).
   - Initial peers 127.0.0.1 without a port: Fast DDS sends discovery to the ports of participant

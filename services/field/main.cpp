@@ -22,7 +22,7 @@ bool ParsePair(const std::string& text, Eigen::Vector2d& out) {
 int main(int argc, char** argv) {
   CLI::App app{
       "vfleet-field: evaluate, check, plot and simulate vector-field trees (the YAML format of "
-      "shared/conventions.md; see deploy/examples/fields/)."};
+      "docs/conventions.md; see deploy/examples/fields/)."};
   app.require_subcommand(1);
 
   std::string tree;

@@ -7,7 +7,7 @@
 //   rudder_deg,sheet_deg,sail_deg,thrust_n,steering_deg,wind_from_deg,wind_speed_mps
 // Headings and the wind's from-direction: degrees CCW from east, wrapped to (-180, 180].
 // Actuators keep the models' signs: rudder_deg > 0 turns the sailboat CLOCKWISE (Jaulin's
-// convention, shared/models.md), steering_deg > 0 turns the motorboat counter-clockwise; sheet_deg
+// convention, docs/models.md), steering_deg > 0 turns the motorboat counter-clockwise; sheet_deg
 // is the commanded sheet opening, sail_deg the angle the sail takes. Columns that do not apply to
 // the boat are 0. speed_mps is through the water; x, y over ground.
 

@@ -11,3 +11,7 @@ add_test(NAME "cli: vfleet-field sim tracks, plots and refusals"
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/field_sim_test.py $<TARGET_FILE:vfleet-field>
                  ${PROJECT_SOURCE_DIR}/deploy/examples/sim)
 set_tests_properties("cli: vfleet-field sim tracks, plots and refusals" PROPERTIES LABELS cli)
+add_test(NAME "cli: vfleet-ais exit codes, messages and outputs"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/ais_cli_test.py $<TARGET_FILE:vfleet-ais>
+                 $<TARGET_FILE:ais_gpsdecode_compare> ${PROJECT_SOURCE_DIR}/tests/data/ais)
+set_tests_properties("cli: vfleet-ais exit codes, messages and outputs" PROPERTIES LABELS cli)

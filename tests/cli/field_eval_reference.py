@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks `vfleet-field eval` against an independent reading of the paper's equations.
 
-The reference below is written from shared/conventions.md and the paper alone, in Python, with
+The reference below is written from docs/conventions.md and the paper alone, in Python, with
 none of the C++ code's structure: random trees of depth <= 4 are generated as JSON (which the
 tree format accepts), evaluated here and by the binary at random points, and compared to 1e-9
 relative. Usage: field_eval_reference.py VFLEET_FIELD [TREES] [SEED]

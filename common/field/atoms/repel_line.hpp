@@ -7,7 +7,7 @@
 
 namespace vfleet::field {
 
-// Paper (8), read as its text says (shared/conventions.md): the x axis repels with magnitude
+// Paper (8), read as its text says (docs/conventions.md): the x axis repels with magnitude
 // 1/distance, f(x, y) = (0, 1/y). Equation (8) as printed, (x, 0)/(x sqrt(x^2+y^2)) = (1/r, 0),
 // contradicts that text and is not used. Singular on the line itself: see singular.hpp.
 inline Vec2 EvaluateAtom(const RepelLine&, const Vec2& p) noexcept {

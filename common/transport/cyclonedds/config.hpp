@@ -7,7 +7,7 @@
 // ($CYCLONEDDS_URI plays no part). Cyclone refuses unknown elements itself.
 // Cyclone merges what a file says over its defaults, which send multicast on the machine's
 // external interface: so the settings that keep traffic on loopback must be present, not merely
-// not contradicted (shared/dds-notes.md §0, §1.3).
+// not contradicted (docs/dds.md §0, §1.3).
 //
 // Loopback-only means all of, in the one <Domain> that applies:
 //  - General/Interfaces lists only NetworkInterface name="lo" (or address="127.0.0.1"), with no

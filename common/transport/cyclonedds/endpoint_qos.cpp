@@ -30,7 +30,7 @@ QosPtr Common(const Qos& qos) {
 QosPtr MakeWriterQos(const Qos& qos) {
   QosPtr out = Common(qos);
   // What a late joiner is replayed: Cyclone replays durability_service history, whose default is
-  // KEEP_LAST 1, not the writer's history (shared/dds-notes.md §2).
+  // KEEP_LAST 1, not the writer's history (docs/dds.md §2).
   dds_qset_durability_service(out.get(), 0, DDS_HISTORY_KEEP_LAST, qos.history_depth, DDS_LENGTH_UNLIMITED,
                               DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   return out;

@@ -1,6 +1,6 @@
 #pragma once
 // Writer and reader QoS for a topic of topics.hpp, chosen to match the Fast DDS backend's on the
-// wire (shared/dds-notes.md §2): same reliability, durability, history; XCDR1 (Cyclone's default
+// wire (docs/dds.md §2): same reliability, durability, history; XCDR1 (Cyclone's default
 // writer representation, the only one Fast DDS 2.9 speaks).
 
 #include <dds/dds.h>

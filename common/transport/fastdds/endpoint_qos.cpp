@@ -52,7 +52,7 @@ dds::DataWriterQos MakeWriterQos(const Qos& qos, std::uint32_t max_serialized_si
   out.durability_service().history_kind = dds::KEEP_LAST_HISTORY_QOS;
   out.durability_service().history_depth = qos.history_depth;
   // Fast DDS's default is 3 s: a late joiner (or a lost sample's repair) would wait that long for
-  // the next heartbeat (shared/dds-notes.md §2).
+  // the next heartbeat (docs/dds.md §2).
   out.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
   return out;
 }

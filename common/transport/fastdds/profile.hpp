@@ -2,7 +2,7 @@
 // Finding and loading the Fast DDS XML profile a bus starts from.
 //
 // Fast DDS only logs a missing or broken profile and carries on with its defaults (UDP on every
-// interface plus multicast; shared/dds-notes.md §0), so each step here is checked and reported as
+// interface plus multicast; docs/dds.md §0), so each step here is checked and reported as
 // an Error naming the file. Whether the loaded QoS is loopback-only is checked separately
 // (transport_check.hpp), on the very QoS the participant is then created with.
 

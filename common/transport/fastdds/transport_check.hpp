@@ -1,6 +1,6 @@
 #pragma once
 // The loopback-only rule, checked in code on the participant QoS a profile produced (Fast DDS
-// never says when it fell back to its defaults; shared/dds-notes.md §0 and §1.1).
+// never says when it fell back to its defaults; docs/dds.md §0 and §1.1).
 //
 // Loopback-only means all of:
 //  - useBuiltinTransports is false and userTransports is not empty;

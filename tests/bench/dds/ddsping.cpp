@@ -157,7 +157,7 @@ wire::ActuatorCommand AnswerTo(const wire::VehicleState& state) {
 }
 
 // The pong's listener: answers each state from the middleware thread once a writer is set, the
-// way ddsperf and shared/dds-notes.md's fast_pp do; until then (or in --pong-thread mode) it
+// way ddsperf and docs/dds.md's fast_pp do; until then (or in --pong-thread mode) it
 // hands states to a Mailbox.
 class Echo final : public dds::DataReaderListener {
  public:

@@ -1,7 +1,7 @@
 // Field-by-field agreement of "vfleet-ais decode" with gpsd's "gpsdecode -j", the outside
-// reference, on every message both decode: the shared sample (merged and split type 24 modes)
+// reference, on every message both decode: the repository's sample (merged and split type 24 modes)
 // and a generated corpus of random messages of every supported type. Exit 0 on agreement, 1 on
-// any difference, 77 (skipped) without gpsdecode or without the sample.
+// any difference, 77 (skipped) without gpsdecode.
 //
 //   ais_gpsdecode_compare VFLEET_AIS_BINARY SAMPLE_DIR [WORK_DIR]
 //
@@ -195,8 +195,8 @@ int main(int argc, char** argv) {
     return 77;
   }
   if (!std::filesystem::is_regular_file(sample)) {
-    std::cout << "SKIPPED: " << sample << " not found (the shared AIS sample is not present)\n";
-    return 77;
+    std::cout << "FAILED: " << sample << " not found (the repository's AIS sample: tests/data/ais/)\n";
+    return 1;
   }
   const std::string corpus = work + "/ais-gpsdecode-random.nmea";
   std::ofstream(corpus) << RandomCorpus(3000);

@@ -368,7 +368,7 @@ TEST_CASE("Type 27: gpsd's regression example and unknown codes") {
   CHECK_FALSE(DecodeBits(test::Type27Bits({}).substr(0, 95)));
 }
 
-TEST_CASE("Types not decoded here are reported as unsupported; undefined types are errors") {
+TEST_CASE("Types not decoded here are reported as unsupported: undefined types are errors") {
   // Type 4 (base station report), 168 bits.
   const auto m = DecodeBits(test::BitWriter().U(4, 6).U(0, 2).U(2393200, 30).U(0, 130).bits());
   REQUIRE(m);

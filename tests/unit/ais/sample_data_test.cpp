@@ -1,7 +1,5 @@
-// Tests on ../shared/data/ais/real-sample.nmea (see its SOURCES.md): real receiver output mixed
-// with other projects' deliberately damaged lines. A program of its own so that it can report
-// itself skipped (exit 77) where the shared data is not present; Catch2 v2 has no SKIP.
-#define CATCH_CONFIG_RUNNER
+// Tests on tests/data/ais/real-sample.nmea (see its SOURCES.md): real receiver output mixed
+// with other projects' deliberately damaged lines.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -23,11 +21,8 @@ using namespace vfleet::ais;
 
 namespace {
 
-// The folder is fixed at build time; the environment may point elsewhere (used to test the skip).
-std::string SampleDir() {
-  const char* dir = std::getenv("VFLEET_AIS_SAMPLE_DIR");
-  return dir != nullptr ? std::string(dir) : std::string(VFLEET_AIS_SAMPLE_DIR);
-}
+// The repository's sample (its folder is fixed at build time).
+std::string SampleDir() { return VFLEET_AIS_SAMPLE_DIR; }
 
 const std::string kSample = SampleDir() + "/real-sample.nmea";
 
@@ -151,7 +146,7 @@ TEST_CASE("Every line with a wrong checksum is rejected for its checksum") {
   CHECK(wrong >= 7);  // SOURCES.md: "lines with bad or missing checksums"
 }
 
-TEST_CASE("Every clean sentence is used; only fragment or message problems can reject it") {
+TEST_CASE("Every clean sentence is used: only fragment or message problems can reject it") {
   const auto lines = SampleLines();
   const Outcome o = DecodeAll(lines);
   std::size_t clean = 0;
@@ -271,12 +266,4 @@ TEST_CASE("The sample becomes a consistent contact table") {
   const Contact* prins = table.Find(244710865);
   REQUIRE(prins);
   CHECK(prins->name == "PRINSES CHRISTINA");
-}
-
-int main(int argc, char** argv) {
-  if (!std::filesystem::is_regular_file(kSample)) {
-    std::cout << "SKIPPED: " << kSample << " not found (the shared AIS sample is not present)\n";
-    return 77;
-  }
-  return Catch::Session().run(argc, argv);
 }

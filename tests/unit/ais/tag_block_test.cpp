@@ -50,7 +50,7 @@ TEST_CASE("Tag block errors: checksum, format, values") {
   CHECK(ParseTagBlock(Tag("x:vendor,c:5"))->unix_time == std::optional<std::int64_t>(5));
 }
 
-TEST_CASE("A sentence keeps its tag block; a bad tag block rejects the line") {
+TEST_CASE("A sentence keeps its tag block: a bad tag block rejects the line") {
   const auto s = ParseSentence(
       "\\s:rORBCOMM104,q:u,c:1418172113,T:2014-12-10 00.41.53*55\\!AIVDM,1,1,,B,13F?Vv700<DJuLEtvep`iToV0<00,0*78");
   REQUIRE(s);

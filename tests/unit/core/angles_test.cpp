@@ -7,7 +7,7 @@
 namespace vfleet {
 namespace {
 
-TEST_CASE("WrapPi maps into (-pi, pi]", "[core][angles]") {
+TEST_CASE("WrapPi maps into (-pi, pi), pi included", "[core][angles]") {
   CHECK(WrapPi(kPi) == Approx(kPi));
   CHECK(WrapPi(-kPi) == Approx(kPi));
   CHECK(WrapPi(3 * kPi / 2) == Approx(-kPi / 2));
@@ -32,6 +32,9 @@ TEST_CASE("the local frame is east-north metres about its origin", "[core][frame
   CHECK(frame.ToLocal({48.38, -4.48}).x() > 0);  // east is +x
   const GeoPoint back = frame.ToGeo({123.0, -456.0});
   CHECK((frame.ToLocal(back) - Eigen::Vector2d(123, -456)).norm() < 1e-6);
+  // Far out the surface drops centimetres below the tangent plane; the inverse still holds.
+  const GeoPoint far = frame.ToGeo({9000.0, -7000.0});
+  CHECK((frame.ToLocal(far) - Eigen::Vector2d(9000, -7000)).norm() < 1e-6);
 }
 
 TEST_CASE("Result holds a value or errors, and refuses an error-less failure", "[core][result]") {

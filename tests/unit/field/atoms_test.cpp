@@ -1,4 +1,5 @@
-// Each atom against the paper's equation, written out again here from shared/paper/ (1)-(8).
+// Each atom against the paper's equation (1)-(8), written out again here from the formulas of
+// docs/conventions.md ("Atoms"; the paper's printed forms are in "Discrepancies in the paper").
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Each operation against its definition (shared/conventions.md), and the algebraic properties
+// Each operation against its definition (docs/conventions.md), and the algebraic properties
 // that follow from those definitions, on random trees.
 #include <catch2/catch.hpp>
 

@@ -68,7 +68,7 @@ phases:
   CHECK(c.Step(At(120.5, 0, 0)).phase == "c");
 }
 
-TEST_CASE("a contact entering a polygon switches phase; the binding takes its course", "[mission][controller]") {
+TEST_CASE("a contact entering a polygon switches phase: the binding takes its course", "[mission][controller]") {
   MissionController c = Make(R"(
 phases:
   - name: hold
@@ -94,7 +94,7 @@ phases:
   REQUIRE_FALSE(d.notes.empty());
 }
 
-TEST_CASE("a stop-motor action fires once and holds; operator commands move on", "[mission][controller]") {
+TEST_CASE("a stop-motor action fires once and holds: operator commands move on", "[mission][controller]") {
   MissionController c = Make(R"(
 phases:
   - name: run

@@ -30,7 +30,7 @@ TEST_CASE("the Cyclone bus reports the configuration it verified", "[transport][
 // A raw Cyclone writer trying to send an enumerator the IDL does not have: Cyclone's serializer
 // refuses it (so a Cyclone peer cannot send one; a Fast DDS one can: interop_test.cpp), and the
 // good sample after it arrives alone.
-TEST_CASE("an out-of-range enumerator never leaves a Cyclone writer; the next sample arrives alone",
+TEST_CASE("an out-of-range enumerator never leaves a Cyclone writer: the next sample arrives alone",
           "[transport][bus][integration]") {
   auto bus = MakeBus("rejects");
   auto reader = MakeReader(*bus, kBoatStatusTopic);

@@ -121,7 +121,7 @@ TEST_CASE("15 processes that join late all get every transient-local topic", "[t
 }
 
 // A fleet of 30+ boats plus services shares one host: with Fast DDS's default initial peers
-// range (4) the 5th participant would never be found (shared/dds-notes.md §1.1).
+// range (4) the 5th participant would never be found (docs/dds.md §1.1).
 TEST_CASE("40 participants on one host all find the shore's Mission", "[transport][bus][integration]") {
   constexpr int kBoats = 39;
   auto shore = MakeBus("shore");

@@ -87,7 +87,7 @@ TEST_CASE("the deployed Cyclone configuration passes the loopback check", "[tran
   CHECK_THAT(*verified, Contains("[verified]"));
 }
 
-TEST_CASE("the default configuration is the source tree's; the variable and profile_path replace it",
+TEST_CASE("the default configuration is the source tree's: the variable and profile_path replace it",
           "[transport][cyclonedds][config]") {
   ScopedEnv unset(cyclonedds::kConfigEnvironmentVariable, nullptr);
   CHECK(cyclonedds::ResolveConfigPath(BusOptions{}) == kDeployed);

@@ -2,7 +2,7 @@
 // (VFLEET_INTEROP_PEER, transport_peer of a build on the other backend) on the other. Every topic
 // must cross unchanged in both directions, and transient-local data must reach a late joiner of
 // either vendor (type names, @final/XCDR1, keys, QoS and durability-service depth all have to
-// agree: shared/dds-notes.md §2).
+// agree: docs/dds.md §2).
 #include <catch2/catch.hpp>
 
 #include <string>

@@ -183,7 +183,7 @@ TEST_CASE("memory bus: Wait returns at once with data pending and wakes another 
   CHECK(r->Take().size() == 2);
 }
 
-TEST_CASE("memory bus: endpoints outlive the domain object; unmatched when the other side goes", "[transport][memory]") {
+TEST_CASE("memory bus: endpoints outlive the domain object: unmatched when the other side goes", "[transport][memory]") {
   auto domain = std::make_unique<MemoryDomain>();
   auto bus = domain->Join("one");
   auto r = MakeReader(*bus, kWindTopic);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Test fixture: SHM plus UDPv4 on 127.0.0.1 (shared/dds-notes.md 1.2): loopback-only, accepted. -->
+<!-- Test fixture: SHM plus UDPv4 on 127.0.0.1 (docs/dds.md 1.2): loopback-only, accepted. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>

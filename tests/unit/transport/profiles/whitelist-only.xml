@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Test fixture: loopback whitelist but no locator lists: Fast DDS then still multicasts discovery (dds-notes 1.1). The bus must refuse it. -->
+<!-- Test fixture: loopback whitelist but no locator lists: Fast DDS then still multicasts discovery (docs/dds.md §1.1). The bus must refuse it. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
