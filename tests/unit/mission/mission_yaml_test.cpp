@@ -1,6 +1,8 @@
 // Mission files: the format, its errors (with paths), and the wire checks a boat makes.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "common/mission/mission_yaml.hpp"
 #include "common/mission/validate_mission.hpp"
 
@@ -81,6 +83,45 @@ TEST_CASE("malformed missions are refused with the path of the mistake", "[missi
     for (const auto& e : m.errors()) found = found || (e.where == b.where && e.message.find(b.what) != std::string::npos);
     CHECK(found);
   }
+}
+
+TEST_CASE("what the checks find in a file is reported with the file's line", "[mission][yaml][errors]") {
+  const Result<MissionSpec> m = Parse(R"(name: lines
+phases:
+  - name: a
+    field: go_x
+    transitions:
+      - when: {within: {x: 0, y: 0, radius_m: -3}}
+        goto: b
+)");
+  REQUIRE_FALSE(m.ok());
+  const std::string all = ToString(m.errors());
+  CHECK_THAT(all, Catch::Contains("phases[0].transitions[0].when.within.radius_m: must be > 0 (line 6)"));
+  CHECK_THAT(all, Catch::Contains("phases[0].transitions[0].goto: unknown phase 'b' (line 6)"));
+}
+
+TEST_CASE("names longer than the wire carries are refused by the checks, not cut", "[mission][validate]") {
+  MissionSpec m = Parse(kGood).value();
+  m.phases[0].transitions[0].contact_id = std::string(40, 'z');
+  m.phases[2].name = std::string(32, 'p');
+  const std::string all = ToString(ValidateMission(m));
+  CHECK_THAT(all, Catch::Contains("phases[0].transitions[0].when.contact_in_polygon.contact: longer than 31 characters"));
+  CHECK_THAT(all, Catch::Contains("phases[2].name: longer than 31 characters"));
+}
+
+TEST_CASE("CompileMission keeps each phase's compiled tree, the same field as compiling it alone",
+          "[mission][validate]") {
+  const MissionSpec m = Parse(kGood).value();
+  const Result<std::vector<field::Field>> fields = CompileMission(m);
+  REQUIRE(fields.ok());
+  REQUIRE(fields->size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const field::Field alone = field::Compile(m.phases[i].field).value();
+    CHECK(fields.value()[i].Evaluate({12.5, -3}).x() == alone.Evaluate({12.5, -3}).x());
+  }
+  MissionSpec broken = m;
+  broken.phases[2].field.nodes[0].params = field::Gain{std::nan("")};
+  CHECK_FALSE(CompileMission(broken).ok());
 }
 
 TEST_CASE("the boat's wire checks refuse what no file would produce", "[mission][validate]") {

@@ -58,6 +58,21 @@ TEST_CASE("a mission the boat's checks refuse is reported, and the last good one
   REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == 3; }));
 }
 
+TEST_CASE("a tree no file would produce is refused on receipt, naming the node", "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("solo.yaml"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == 1; }));
+  mission::MissionSpec spec;
+  spec.name = "bad-tree";
+  // scale with k = -1: the YAML reader refuses it, a writer on the wire need not.
+  spec.phases.push_back({"p", field::FieldSpec{{{field::Scale{-1}, {1}}, {field::GoX{}, {}}}}, {}, {}, false});
+  const shore::Sent sent = fleet.shore().Push({msgs::Mission{"m1", 0, spec}});
+  REQUIRE(fleet.RunUntil([&] { return fleet.shore().Unanswered(sent).empty(); }));
+  const msgs::BoatStatus& s = fleet.boat("m1").status();
+  CHECK(s.rejected_revision == sent.at("m1"));
+  CHECK_THAT(s.rejection, Catch::Contains("phases[0].field.scale.k: must be finite and > 0, got -1"));
+  CHECK(fleet.boat("m1").active_revision() == 1);
+}
+
 TEST_CASE("the boat changes phase when a transition's condition holds, and says so", "[services][boat]") {
   InProcessFleet fleet(ServiceScenario("patrol.yaml"));
   Probe probe(fleet.Join("probe"));

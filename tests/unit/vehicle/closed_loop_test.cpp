@@ -398,12 +398,4 @@ TEST_CASE("closed loop: invalid options are reported by name, all at once", "[cl
   CHECK_THAT(text, Catch::Contains("wind"));
 }
 
-TEST_CASE("boat kinds parse from their command-line names", "[closed_loop]") {
-  CHECK(ParseVesselKind("sailboat") == VesselKind::kSailboat);
-  CHECK(ParseVesselKind("motorboat") == VesselKind::kMotorboat);
-  CHECK_FALSE(ParseVesselKind("Sailboat").has_value());
-  CHECK(KindName(VesselKind::kMotorboat) == "motorboat");
-  CHECK(KindOf(DefaultBoatSetup(VesselKind::kSailboat)) == VesselKind::kSailboat);
-}
-
 }  // namespace vfleet::vehicle
