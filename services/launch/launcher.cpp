@@ -17,6 +17,7 @@
 #include "services/launch/checks.hpp"
 #include "services/launch/process_group.hpp"
 #include "services/launch/record.hpp"
+#include "services/launch/recorder.hpp"
 #include "services/launch/report.hpp"
 
 namespace vfleet::launch {
@@ -45,63 +46,6 @@ bool MakeDirs(const std::string& path) {
   }
   return true;
 }
-
-class Recorder {
- public:
-  explicit Recorder(transport::Bus& bus)
-      : bus_(bus),
-        states_(transport::MakeReader(bus, transport::kFleetStateTopic)),
-        contacts_(transport::MakeReader(bus, transport::kContactListTopic)),
-        events_(transport::MakeReader(bus, transport::kEventTopic)),
-        status_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
-        clock_(transport::MakeReader(bus, transport::kRunStateTopic)) {}
-
-  void Take(Record& r, std::ostream* log) {
-    for (auto& fleet : states_->Take()) {
-      for (const auto& s : fleet.states) {
-        const double t = static_cast<double>(s.stamp_ns) * 1e-9;
-        r.states.push_back({t, s.step, s.vehicle_id, s.x_m, s.y_m, s.heading_rad, std::hypot(s.vx_mps, s.vy_mps)});
-        r.last_t_s = std::max(r.last_t_s, t);
-      }
-    }
-    for (auto& list : contacts_->Take()) {
-      const double t = static_cast<double>(list.stamp_ns) * 1e-9;
-      for (const auto& c : list.contacts) {
-        r.contacts.push_back({t, list.step, c.contact_id, c.source, c.x_m, c.y_m, c.course_rad, c.speed_mps, c.radius_m});
-      }
-    }
-    for (auto& e : events_->Take()) {
-      // Only this run's: a stray process on the same domain must not put events in its record.
-      if (!known_.empty() && !known_.count(e.subject)) continue;
-      if (log && (e.kind == msgs::EventKind::kCollision || e.kind == msgs::EventKind::kMissionRejected)) {
-        char t[32];
-        std::snprintf(t, sizeof t, "t=%.1f s", static_cast<double>(e.stamp_ns) * 1e-9);
-        *log << "  " << t << (e.kind == msgs::EventKind::kCollision ? " COLLISION " : " MISSION REJECTED by ") << e.subject
-             << " " << e.other << ": " << e.detail << "\n";
-      }
-      r.events.push_back(std::move(e));
-    }
-    for (auto& s : status_->Take()) {
-      const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
-      r.status[id] = std::move(s);
-    }
-    for (auto& c : clock_->Take()) r.finished = r.finished || c.finished;
-  }
-  bool Wait(std::chrono::nanoseconds t) { return bus_.Wait(t); }
-  void Know(const std::string& id) { known_.insert(id); }
-  // The boats' event and status writers it has matched (each boat has one of each).
-  int matched_boats() const { return std::min(events_->matched_writers(), status_->matched_writers()); }
-  int matched_broadcasters() const { return contacts_->matched_writers(); }
-
- private:
-  transport::Bus& bus_;
-  std::unique_ptr<transport::Reader<msgs::FleetState>> states_;
-  std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_;
-  std::unique_ptr<transport::Reader<msgs::Event>> events_;
-  std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_;
-  std::unique_ptr<transport::Reader<msgs::SimClock>> clock_;
-  std::set<std::string> known_;  // the scenario's boats and obstacles
-};
 
 }  // namespace
 

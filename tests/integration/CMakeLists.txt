@@ -1,7 +1,7 @@
 # Integration tests: real processes over DDS (this build's backend) on loopback
 # (tests/integration/fleet_test.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_only ais_feeds)
+foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_only ais_feeds in_process)
   set(name "integration: ${case}")
   add_test(NAME "${name}"
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.py ${CMAKE_BINARY_DIR}/bin

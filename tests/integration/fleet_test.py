@@ -4,7 +4,8 @@ over DDS (the build's backend) on loopback, each test on a DDS domain of its own
 
 Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST [OTHER_BIN_DIR]
 Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds,
-       mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other DDS backend)
+       in_process, mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other
+       DDS backend)
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
 """
 import json
@@ -22,7 +23,7 @@ SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
 MISSIONS = os.path.join(SRC, "tests/integration/missions")
 # A domain per test. Both builds use the same ids, one build after the other: a second suite run at
 # the same time on this host is refused by vfleet-launch (domain in use) rather than mixed in.
-DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143,
+DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143, "in_process": 144,
           "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148,
           "lan_netns": 149}[TEST]
 failures = []
@@ -195,6 +196,37 @@ def test_deterministic():
             if x != y:
                 print(f"first difference at row {i}:\n  {x}\n  {y}")
                 break
+
+
+def test_in_process():
+    """The service tests' in-process fleet (tests/support/in_process_fleet.hpp: every service's
+    logic in one process on the in-process bus) against real processes over DDS: lock-step makes
+    the runs the same, so the in-process bus keeps what the services rely on."""
+    out = os.path.join(WORK, "in-process-dds")
+    code, summary = launch("avoid.yaml", out, DOMAIN, ["--duration", "120"])
+    check(summary["simulated_s"] >= 119, f"the fleet over DDS ran its 120 s ({summary['simulated_s']})")
+    mine = os.path.join(WORK, "in-process")
+    shutil.rmtree(mine, ignore_errors=True)
+    os.makedirs(mine)
+    runner = os.path.join(os.path.dirname(BIN.rstrip("/")), "tests", "vfleet-test-in-process")
+    r = subprocess.run([runner, os.path.join(SCENARIOS, "avoid.yaml"), mine, "120"], capture_output=True, text=True,
+                       timeout=300)
+    print(r.stderr[-1000:])
+    check(r.returncode == 0, f"the in-process run ends ({r.returncode})")
+    dds_states = open(os.path.join(out, "states.csv")).read()
+    mine_states = open(os.path.join(mine, "states.csv")).read()
+    check(len(dds_states.splitlines()) > 3000 and mine_states == dds_states,
+          f"states.csv is the same, byte for byte ({len(mine_states.splitlines())} and {len(dds_states.splitlines())} rows)")
+    # The broadcaster's reports of the fleet's own boats depend on which FleetState it had heard
+    # when it published (timing, over DDS); the obstacles' rows do not.
+    def obstacle_rows(folder):
+        return [l for l in open(os.path.join(folder, "contacts.csv")) if ",fleet," not in l]
+    check(obstacle_rows(mine) == obstacle_rows(out), "the obstacles' rows of contacts.csv are the same")
+    def phase_changes(folder):
+        events = [json.loads(l) for l in open(os.path.join(folder, "events.jsonl"))]
+        return sorted((e["t_s"], e["subject"], e["other"]) for e in events if e["kind"] == "phase_change")
+    check(phase_changes(mine) == phase_changes(out) and phase_changes(out),
+          f"the same phase changes at the same times: {phase_changes(out)}")
 
 
 def test_bad_profile():

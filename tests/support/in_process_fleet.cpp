@@ -31,6 +31,7 @@ InProcessFleet::InProcessFleet(const std::string& scenario_path, Options options
   physics::PhysicsOptions po;
   po.expect_contacts = contacts;
   po.expect_readers = static_cast<int>(scenario_.boats.size()) + (contacts ? 1 : 0);
+  po.duration_s = options_.duration_s;
   physics_ = std::make_unique<Service<physics::PhysicsNode>>();
   physics_->bus = domain_.Join("physics");
   physics_->node = std::make_unique<physics::PhysicsNode>(scenario_, po, *physics_->bus, clock_);

@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ class InProcessFleet {
   struct Options {
     Clock::Duration tick = std::chrono::milliseconds(10);  // the clock's step when nothing moves
     bool push_missions = true;  // the shore pushes the scenario's missions at the start
+    std::optional<double> duration_s;  // overrides the scenario's
   };
 
   // The scenario file's fleet, every service up, missions pushed. Throws std::invalid_argument

@@ -1,25 +1,20 @@
 # Tests of the transport: conversions and profile checks (unit), and the bus over real loopback DDS
-# between processes (integration: they use a domain id of their own, see peer_process.hpp). The
+# between processes (integration: they use a domain id of their own, see tests/support/peer_process.hpp). The
 # same bus tests run on either backend; with VFLEET_INTEROP_BUILD (a build folder of the other
 # backend, see tests/CMakeLists.txt) the interop tests exchange every topic across vendors.
-
-# One distinctive value of every message, shared by the tests and the peer process.
-add_library(vfleet_transport_samples STATIC sample_messages.cpp)
-target_link_libraries(vfleet_transport_samples PUBLIC vfleet_msgs)
-vfleet_warnings(vfleet_transport_samples)
 
 # What needs no middleware (the in-process bus, domain claims): tested once, with the core.
 if(VFLEET_BUILD_CORE_TESTS)
   vfleet_catch_test(transport_core_tests SOURCES memory_bus_test.cpp domain_claim_test.cpp
-                    DEPS vfleet_transport_memory vfleet_transport_samples)
+                    DEPS vfleet_transport_memory vfleet_test_samples)
 endif()
 
 if(VFLEET_DDS STREQUAL "none")
   return()
 endif()
 
-add_library(vfleet_transport_test_support STATIC topic_exchange.cpp peer_process.cpp)
-target_link_libraries(vfleet_transport_test_support PUBLIC vfleet_transport vfleet_transport_samples)
+add_library(vfleet_transport_test_support STATIC topic_exchange.cpp)
+target_link_libraries(vfleet_transport_test_support PUBLIC vfleet_transport vfleet_test_samples vfleet_test_peer_process)
 vfleet_warnings(vfleet_transport_test_support)
 
 add_executable(transport_peer transport_peer.cpp)
@@ -37,13 +32,13 @@ if(VFLEET_DDS STREQUAL "fastdds")
   # A raw Fast DDS writer of impossible values, for this build's bus tests and the Cyclone
   # build's interop tests.
   add_executable(bad_sample_peer bad_sample_peer.cpp)
-  target_link_libraries(bad_sample_peer PRIVATE vfleet_transport_samples ${backend_deps})
+  target_link_libraries(bad_sample_peer PRIVATE vfleet_test_samples ${backend_deps})
   set_target_properties(bad_sample_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${VFLEET_TEST_BIN_DIR})
   vfleet_warnings(bad_sample_peer)
 else()
   vfleet_catch_test(transport_convert_tests
     SOURCES cyclonedds_convert_test.cpp
-    DEPS vfleet_wire_convert_cyclonedds vfleet_transport_samples)
+    DEPS vfleet_wire_convert_cyclonedds vfleet_test_samples)
   set(backend_deps vfleet_transport_test_support vfleet_wire_convert_cyclonedds vfleet_wire_cyclonedds
                    CycloneDDS::ddsc tinyxml2::tinyxml2)
   vfleet_catch_test(transport_tests

@@ -23,7 +23,7 @@
 #include "common/transport/fastdds/profile.hpp"
 #include "common/transport/fastdds/transport_check.hpp"
 #include "common/transport/fastdds/wire_types.hpp"
-#include "tests/unit/transport/sample_messages.hpp"
+#include "tests/support/sample_messages.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "common/transport/cyclonedds/endpoint_qos.hpp"
 #include "common/transport/cyclonedds/wire_arena.hpp"
 #include "tests/unit/transport/bus_test_support.hpp"
-#include "tests/unit/transport/sample_messages.hpp"
+#include "tests/support/sample_messages.hpp"
 
 namespace vfleet::transport::test {
 namespace {

@@ -19,7 +19,7 @@
 #include "common/transport/bus.hpp"
 #include "tests/unit/transport/bus_test_support.hpp"
 #include "tests/unit/transport/peer_cases.hpp"
-#include "tests/unit/transport/sample_messages.hpp"
+#include "tests/support/sample_messages.hpp"
 
 namespace vfleet::transport::test {
 namespace {

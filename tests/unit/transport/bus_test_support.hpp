@@ -9,7 +9,7 @@
 #include <string>
 
 #include "common/transport/bus.hpp"
-#include "tests/unit/transport/peer_process.hpp"
+#include "tests/support/peer_process.hpp"
 
 namespace vfleet::transport::test {
 

@@ -15,8 +15,8 @@
 
 #include "common/transport/bus.hpp"
 #include "common/transport/cyclonedds/config.hpp"
-#include "tests/unit/transport/peer_process.hpp"
-#include "tests/unit/transport/scoped_env.hpp"
+#include "tests/support/peer_process.hpp"
+#include "tests/support/scoped_env.hpp"
 
 namespace vfleet::transport::test {
 namespace {

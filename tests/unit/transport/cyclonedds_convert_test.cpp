@@ -13,7 +13,7 @@
 #include <dds/ddsi/q_protocol.h>
 
 #include "common/transport/cyclonedds/wire_types.hpp"
-#include "tests/unit/transport/convert_properties.hpp"
+#include "tests/support/convert_properties.hpp"
 
 namespace vfleet::transport::test {
 namespace {

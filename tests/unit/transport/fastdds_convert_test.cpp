@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/transport/fastdds/wire_types.hpp"
-#include "tests/unit/transport/convert_properties.hpp"
+#include "tests/support/convert_properties.hpp"
 
 namespace vfleet::transport::test {
 namespace {

@@ -7,7 +7,7 @@
 #include "common/transport/bus.hpp"
 #include "common/transport/fastdds/profile.hpp"
 #include "common/transport/fastdds/transport_check.hpp"
-#include "tests/unit/transport/scoped_env.hpp"
+#include "tests/support/scoped_env.hpp"
 
 namespace vfleet::transport::test {
 namespace {

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "common/transport/memory/memory_bus.hpp"
-#include "tests/unit/transport/convert_properties.hpp"
+#include "tests/support/convert_properties.hpp"
 
 namespace vfleet::transport::test {
 namespace {

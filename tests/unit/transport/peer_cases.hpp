@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "tests/unit/transport/bus_test_support.hpp"
-#include "tests/unit/transport/peer_process.hpp"
-#include "tests/unit/transport/sample_messages.hpp"
+#include "tests/support/peer_process.hpp"
+#include "tests/support/sample_messages.hpp"
 #include "tests/unit/transport/topic_exchange.hpp"
 
 namespace vfleet::transport::test {

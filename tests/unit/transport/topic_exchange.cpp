@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "tests/unit/transport/sample_messages.hpp"
+#include "tests/support/sample_messages.hpp"
 
 namespace vfleet::transport::test {
 namespace {

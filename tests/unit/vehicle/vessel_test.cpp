@@ -72,7 +72,7 @@ TEST_CASE("a sailboat hull is Jaulin's model, and reads only the rudder and the 
   CHECK(r.sheet_rad == Approx(setup.model.sheet_limit_rad));
 }
 
-TEST_CASE("a motorboat hull is the 3-DOF model; motor_on false cuts the thrust", "[vehicle][vessel]") {
+TEST_CASE("a motorboat hull is the 3-DOF model, and motor_on false cuts the thrust", "[vehicle][vessel]") {
   const MotorboatSetup setup;
   const Environment sea = Sea();
   auto hull = MakeHull(setup, At(0, 0, 0), sea);
@@ -97,7 +97,7 @@ TEST_CASE("a motorboat hull is the 3-DOF model; motor_on false cuts the thrust",
   CHECK(off->state().y_m == Approx(-0.5).margin(1e-9));
 }
 
-TEST_CASE("each helm is its kind's controller; Halt stops driving and holds the heading", "[vehicle][vessel]") {
+TEST_CASE("each helm is its kind's controller, and Halt stops driving and holds the heading", "[vehicle][vessel]") {
   const Wind wind{DegToRad(90), 4.0};
   const Eigen::Vector2d field(3.0, 1.0);
   SECTION("sailboat") {

@@ -1,4 +1,4 @@
-#include "tests/unit/transport/peer_process.hpp"
+#include "tests/support/peer_process.hpp"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -1,4 +1,4 @@
-#include "tests/unit/transport/sample_messages.hpp"
+#include "tests/support/sample_messages.hpp"
 
 #include <tuple>
 

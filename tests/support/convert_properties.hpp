@@ -18,7 +18,7 @@
 
 #include "common/core/result.hpp"
 #include "common/field/kinds.hpp"
-#include "tests/unit/transport/sample_messages.hpp"
+#include "tests/support/sample_messages.hpp"
 
 namespace vfleet::transport::test {
 

@@ -1,0 +1,49 @@
+#include "services/launch/recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace vfleet::launch {
+
+Recorder::Recorder(transport::Bus& bus)
+    : bus_(bus),
+      states_(transport::MakeReader(bus, transport::kFleetStateTopic)),
+      contacts_(transport::MakeReader(bus, transport::kContactListTopic)),
+      events_(transport::MakeReader(bus, transport::kEventTopic)),
+      status_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
+      clock_(transport::MakeReader(bus, transport::kRunStateTopic)) {}
+
+void Recorder::Take(Record& r, std::ostream* log) {
+  for (auto& fleet : states_->Take()) {
+    for (const auto& s : fleet.states) {
+      const double t = static_cast<double>(s.stamp_ns) * 1e-9;
+      r.states.push_back({t, s.step, s.vehicle_id, s.x_m, s.y_m, s.heading_rad, std::hypot(s.vx_mps, s.vy_mps)});
+      r.last_t_s = std::max(r.last_t_s, t);
+    }
+  }
+  for (auto& list : contacts_->Take()) {
+    const double t = static_cast<double>(list.stamp_ns) * 1e-9;
+    for (const auto& c : list.contacts) {
+      r.contacts.push_back({t, list.step, c.contact_id, c.source, c.x_m, c.y_m, c.course_rad, c.speed_mps, c.radius_m});
+    }
+  }
+  for (auto& e : events_->Take()) {
+    // Only this run's: a stray process on the same domain must not put events in its record.
+    if (!known_.empty() && !known_.count(e.subject)) continue;
+    if (log && (e.kind == msgs::EventKind::kCollision || e.kind == msgs::EventKind::kMissionRejected)) {
+      char t[32];
+      std::snprintf(t, sizeof t, "t=%.1f s", static_cast<double>(e.stamp_ns) * 1e-9);
+      *log << "  " << t << (e.kind == msgs::EventKind::kCollision ? " COLLISION " : " MISSION REJECTED by ") << e.subject
+           << " " << e.other << ": " << e.detail << "\n";
+    }
+    r.events.push_back(std::move(e));
+  }
+  for (auto& s : status_->Take()) {
+    const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
+    r.status[id] = std::move(s);
+  }
+  for (auto& c : clock_->Take()) r.finished = r.finished || c.finished;
+}
+
+}  // namespace vfleet::launch

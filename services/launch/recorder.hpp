@@ -1,0 +1,41 @@
+#pragma once
+// The launcher's recorder: a participant that reads what a run publishes (the fleet's states,
+// the contact lists, the events, the boats' statuses, the run's end) into a Record
+// (record.hpp), from which the run folder is written (report.hpp).
+
+#include <chrono>
+#include <memory>
+#include <ostream>
+#include <set>
+#include <string>
+
+#include "common/transport/bus.hpp"
+#include "services/launch/record.hpp"
+
+namespace vfleet::launch {
+
+class Recorder {
+ public:
+  explicit Recorder(transport::Bus& bus);
+
+  // Adds what arrived to `r`; collisions and refused missions are also written to `log`.
+  void Take(Record& r, std::ostream* log);
+  bool Wait(std::chrono::nanoseconds t) { return bus_.Wait(t); }
+  // Events are recorded only for known subjects (the scenario's boats and obstacles), once any is
+  // known: a stray process on the same domain must not put events in the record.
+  void Know(const std::string& id) { known_.insert(id); }
+  // The boats' event and status writers it has matched (each boat has one of each).
+  int matched_boats() const { return std::min(events_->matched_writers(), status_->matched_writers()); }
+  int matched_broadcasters() const { return contacts_->matched_writers(); }
+
+ private:
+  transport::Bus& bus_;
+  std::unique_ptr<transport::Reader<msgs::FleetState>> states_;
+  std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_;
+  std::unique_ptr<transport::Reader<msgs::Event>> events_;
+  std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_;
+  std::unique_ptr<transport::Reader<msgs::SimClock>> clock_;
+  std::set<std::string> known_;
+};
+
+}  // namespace vfleet::launch
