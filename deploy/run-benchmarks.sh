@@ -3,7 +3,9 @@
 # baselines measured in the same run:
 #   1. field evaluation: compiled trees vs a naive spec interpreter (same process);
 #   2. control-loop latency through a real vfleet-boat vs a raw Fast DDS ping-pong, same QoS;
-#   3. lock-step throughput of fleets of 1, 10 and 30 boats, CPU and memory per process.
+#   3. lock-step throughput of fleets of 1, 10 and 30 boats, CPU and memory per process;
+#   4. a busy sea in real time: 50 boats among 500 obstacles (paged contact lists) against the
+#      same fleet among 2, late steps and CPU per process.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
@@ -35,3 +37,7 @@ PY
 echo
 echo "== 3. lock-step fleet throughput =="
 python3 tests/bench/fleet_throughput.py build/bin out/bench/throughput "${VFLEET_BENCH_SIM_S:-120}" 1 10 30
+
+echo
+echo "== 4. a busy sea in real time (50 boats, 500 obstacles vs 2) =="
+python3 tests/bench/busy_sea.py build/bin out/bench/busy-sea "${VFLEET_BENCH_BUSY_S:-60}" 50 500

@@ -9,9 +9,12 @@
 
 namespace vfleet::field {
 
-// A contact as a live node sees it: where it is now, in the tree's frame.
+// A contact as a live node sees it: where it is now, in the tree's frame, and how far it may
+// be from there (a report carried on along its course for a while: the uncertainty grows with
+// its age). A live node treats it as that much closer.
 struct LiveContact {
   Vec2 position = Vec2::Zero();
+  double uncertainty_m = 0.0;
 };
 
 // Run-time data that live nodes read at evaluation: the boat's current contacts and the

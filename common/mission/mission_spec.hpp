@@ -22,6 +22,7 @@ inline constexpr std::size_t kMaxPhases = 32;
 inline constexpr std::size_t kMaxTransitions = 16;  // per phase
 inline constexpr std::size_t kMaxPolygon = 32;      // vertices
 inline constexpr std::size_t kMaxBindings = 16;     // per phase
+inline constexpr std::size_t kMaxFailsafes = 4;
 
 // Conditions of a transition. Parameters by kind:
 //  kWithinRadius     x, y, radius_m: the boat is within radius_m of (x, y)
@@ -74,9 +75,44 @@ struct PhaseSpec {
   bool stop_motor = false;  // the motor is stopped while in this phase
 };
 
+// What a boat does when an input it depends on goes silent (the boat measures the silence on its
+// own clock; docs/conventions.md, "Mission files"):
+//  kLostShore      no heartbeat from the shore station for after_s
+//  kStaleContacts  the newest contact list is after_s older than the boat's state (meanwhile
+//                  contacts are carried on along their course and speed, grown with their age)
+//  kStaleState     no state of its own for after_s (only kHalt: motor stopped, sheet eased)
+// The values are the wire's: append, never renumber.
+enum class FailsafeTrigger : std::uint8_t { kLostShore = 0, kStaleContacts = 1, kStaleState = 2 };
+inline constexpr FailsafeTrigger kLastFailsafeTrigger = FailsafeTrigger::kStaleState;
+//  kContinue  carry on with the mission (the failsafe is reported, nothing else)
+//  kHalt      stop: motor stopped, sail sheeted in (no state: motor stopped, sheet eased)
+//  kPhase     switch to the mission's phase `phase`, any field tree (station keeping, a safe point)
+enum class FailsafeAction : std::uint8_t { kContinue = 0, kHalt = 1, kPhase = 2 };
+inline constexpr FailsafeAction kLastFailsafeAction = FailsafeAction::kPhase;
+
+struct Failsafe {
+  FailsafeTrigger trigger = FailsafeTrigger::kLostShore;
+  double after_s = 0;
+  FailsafeAction action = FailsafeAction::kHalt;
+  std::string phase;   // kPhase
+  bool resume = true;  // once the input is back, return to the phase it interrupted
+};
+
 struct MissionSpec {
   std::string name;
   std::vector<PhaseSpec> phases;  // phases[0] starts
+  // The declared failsafes, at most one per trigger; the triggers not declared get the defaults
+  // of EffectiveFailsafes (validate_mission.hpp).
+  std::vector<Failsafe> failsafes;
+};
+
+// Where a boat stands in its mission: enough for a restarted boat to go on where it was.
+struct ResumePoint {
+  bool valid = false;
+  std::uint32_t phase_index = 0;
+  std::uint64_t phase_since_ns = 0;  // when the phase was entered, simulated time
+  std::vector<double> bound;         // the values its bindings computed, in binding order
+  bool motor_stopped = false;        // a transition's stop_motor action has fired in the phase
 };
 
 }  // namespace vfleet::mission

@@ -184,6 +184,39 @@ PhaseSpec ReadPhase(const YAML::Node& node, const std::string& path, Lines& line
   return phase;
 }
 
+// failsafes: {lost_shore: {after_s: 30, phase: hold}, stale_contacts: {after_s: 5, action: halt},
+//             stale_state: {after_s: 2}}
+void ReadFailsafes(const YAML::Node& node, const std::string& path, MissionSpec& mission, Lines& lines, Errors& errors) {
+  if (!node.IsDefined()) return;
+  if (!node.IsMap()) {
+    errors.push_back({path, "expected a map of lost_shore | stale_contacts | stale_state: {after_s, action, phase, "
+                            "resume}" + config::LineOf(node)});
+    return;
+  }
+  for (const auto& kv : node) {
+    const std::string name = kv.first.Scalar();
+    const std::string sub = path + "." + name;
+    lines.Note(sub, kv.first);
+    auto trigger = ParseFailsafeTrigger(name);
+    if (!trigger) {
+      errors.push_back({sub, "unknown failsafe '" + name + "' (expected lost_shore, stale_contacts or stale_state)" +
+                                 config::LineOf(kv.first)});
+      continue;
+    }
+    MapReader r(kv.second, sub, errors);
+    Failsafe f;
+    f.trigger = *trigger;
+    f.after_s = r.Number("after_s", config::Need::kRequired).value_or(0);
+    f.phase = r.String("phase", "");
+    const std::string action = r.String("action", f.phase.empty() ? "halt" : "phase");
+    if (auto a = ParseFailsafeAction(action)) f.action = *a;
+    else r.Fail("action", "expected continue, halt or phase, got '" + action + "'");
+    f.resume = r.Bool("resume", true);
+    r.Finish();
+    mission.failsafes.push_back(f);
+  }
+}
+
 }  // namespace
 
 Result<MissionSpec> ParseMission(const YAML::Node& node, const std::string& where, Checks checks) {
@@ -193,6 +226,7 @@ Result<MissionSpec> ParseMission(const YAML::Node& node, const std::string& wher
   MapReader top(node, where, errors);
   mission.name = top.String("name", "");
   const YAML::Node phases = top.Node("phases");
+  ReadFailsafes(top.Node("failsafes"), top.PathOf("failsafes"), mission, lines, errors);
   top.Finish();
   const std::string phases_path = top.PathOf("phases");
   if (top.ok() && !phases.IsDefined()) {

@@ -16,6 +16,11 @@
 //         - when: {outside_polygon_by: {polygon: [...], distance_m: 100}}
 //           stop_motor: true
 //
+//   failsafes:                                  # optional; the defaults: EffectiveFailsafes
+//     lost_shore: {after_s: 30, phase: hold}    # any phase of the mission (resume: true)
+//     stale_contacts: {after_s: 5, action: halt, resume: true}
+//     stale_state: {after_s: 2}                 # halt: motor stopped, sheet eased
+//
 // Conditions: within {x, y, radius_m} | contact_in_polygon {polygon, contact?} |
 // outside_polygon_by {polygon, distance_m} | time_in_phase_s N | operator NAME.
 // Bindings: course_of ID | bearing_to ID | x_of ID | y_of ID, each with optional offset_deg

@@ -82,6 +82,38 @@ void CheckBinding(const Binding& b, const field::FieldSpec& tree, bool tree_vali
   }
 }
 
+void CheckFailsafes(const MissionSpec& m, Errors& out) {
+  if (m.failsafes.size() > kMaxFailsafes) {
+    out.push_back({"failsafes", "more than " + std::to_string(kMaxFailsafes) + " failsafes"});
+  }
+  for (std::size_t i = 0; i < m.failsafes.size(); ++i) {
+    const Failsafe& f = m.failsafes[i];
+    if (static_cast<int>(f.trigger) > static_cast<int>(kLastFailsafeTrigger) ||
+        static_cast<int>(f.action) > static_cast<int>(kLastFailsafeAction)) {
+      out.push_back({Index("failsafes", i), "unknown trigger or action"});
+      continue;
+    }
+    const std::string path = "failsafes." + std::string(FailsafeName(f.trigger));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (m.failsafes[j].trigger == f.trigger) out.push_back({path, "declared twice"});
+    }
+    if (!(std::isfinite(f.after_s) && f.after_s > 0 && f.after_s <= 86400)) {
+      out.push_back({path + ".after_s", "must be in ]0, 86400] s"});
+    }
+    CheckName(f.phase, path + ".phase", out);
+    if (f.action == FailsafeAction::kPhase) {
+      bool found = false;
+      for (const auto& p : m.phases) found = found || p.name == f.phase;
+      if (!found) out.push_back({path + ".phase", "unknown phase '" + f.phase + "'"});
+    } else if (!f.phase.empty()) {
+      out.push_back({path + ".phase", "given, but the action is '" + std::string(FailsafeActionName(f.action)) + "'"});
+    }
+    if (f.trigger == FailsafeTrigger::kStaleState && f.action != FailsafeAction::kHalt) {
+      out.push_back({path + ".action", "must be halt: without its own state a boat can follow no field"});
+    }
+  }
+}
+
 // Every check; the compiled trees go to `compiled` when it is given.
 Errors Check(const MissionSpec& m, std::vector<field::Field>* compiled) {
   Errors out;
@@ -116,6 +148,7 @@ Errors Check(const MissionSpec& m, std::vector<field::Field>* compiled) {
     }
     for (const auto& b : phase.bindings) CheckBinding(b, phase.field, tree.ok(), path, out);
   }
+  CheckFailsafes(m, out);
   return out;
 }
 
@@ -130,6 +163,52 @@ std::string_view ConditionName(ConditionKind kind) noexcept {
     case ConditionKind::kOperatorCommand: return "operator";
   }
   return "?";
+}
+
+std::string_view FailsafeName(FailsafeTrigger trigger) noexcept {
+  switch (trigger) {
+    case FailsafeTrigger::kLostShore: return "lost_shore";
+    case FailsafeTrigger::kStaleContacts: return "stale_contacts";
+    case FailsafeTrigger::kStaleState: return "stale_state";
+  }
+  return "?";
+}
+
+std::optional<FailsafeTrigger> ParseFailsafeTrigger(std::string_view name) noexcept {
+  for (auto t : {FailsafeTrigger::kLostShore, FailsafeTrigger::kStaleContacts, FailsafeTrigger::kStaleState}) {
+    if (FailsafeName(t) == name) return t;
+  }
+  return std::nullopt;
+}
+
+std::string_view FailsafeActionName(FailsafeAction action) noexcept {
+  switch (action) {
+    case FailsafeAction::kContinue: return "continue";
+    case FailsafeAction::kHalt: return "halt";
+    case FailsafeAction::kPhase: return "phase";
+  }
+  return "?";
+}
+
+std::optional<FailsafeAction> ParseFailsafeAction(std::string_view name) noexcept {
+  for (auto a : {FailsafeAction::kContinue, FailsafeAction::kHalt, FailsafeAction::kPhase}) {
+    if (FailsafeActionName(a) == name) return a;
+  }
+  return std::nullopt;
+}
+
+std::vector<Failsafe> EffectiveFailsafes(const MissionSpec& mission) {
+  std::vector<Failsafe> out = {
+      {FailsafeTrigger::kLostShore, 30.0, FailsafeAction::kContinue, "", true},
+      {FailsafeTrigger::kStaleContacts, 5.0, FailsafeAction::kHalt, "", true},
+      {FailsafeTrigger::kStaleState, 3.0, FailsafeAction::kHalt, "", true},
+  };
+  for (auto& f : out) {
+    for (const auto& declared : mission.failsafes) {
+      if (declared.trigger == f.trigger) f = declared;
+    }
+  }
+  return out;
 }
 
 Errors ValidateMission(const MissionSpec& mission) { return Check(mission, nullptr); }

@@ -3,7 +3,12 @@
 // participant (a boat answering a step, physics simulating it) picks each source's list of that
 // very step by its number, or the latest one before it: the list that arrived last is not always
 // the right one, and picking by number is what makes lock-step runs repeat exactly.
+//
+// A source's list of a step may come in several pages (more contacts than one sample carries):
+// a step counts only once all its pages are in, and then holds them in page order. A page heard
+// twice (a transient-local replay after a restart) counts once.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
@@ -18,44 +23,122 @@ namespace vfleet::msgs {
 
 class ContactListsByStep {
  public:
-  // Keeps the newest kKeptSteps lists of each source: a step ahead and a few behind.
+  // Keeps the newest kKeptSteps steps of each source: a step ahead and a few behind.
   static constexpr std::size_t kKeptSteps = 4;
 
-  void Add(ContactList list) {
-    auto& lists = by_source_[list.source_id];
-    const std::uint64_t step = list.step;
-    lists[step] = std::move(list);
-    while (lists.size() > kKeptSteps) lists.erase(lists.begin());
-  }
-
-  // True if no source was heard of, or every one has published its list of `step`.
-  bool EveryoneHas(std::uint64_t step) const {
-    for (const auto& [source, lists] : by_source_) {
-      if (lists.count(step) == 0) return false;
+  void Add(ContactList page) {
+    auto& steps = by_source_[page.source_id];
+    Step& step = steps[page.step];
+    if (step.pages.empty()) step.expected = std::max<std::uint16_t>(page.pages, 1);
+    if (page.page < step.expected && step.pages.count(page.page) == 0) {
+      const std::uint16_t index = page.page;
+      step.pages.emplace(index, std::move(page));
+      if (step.pages.size() == step.expected) Merge(step);
     }
-    return true;
+    while (steps.size() > kKeptSteps) steps.erase(steps.begin());
   }
 
-  // True if some source was heard of and every one has published `step` or a later one.
-  bool EveryoneReached(std::uint64_t step) const {
-    for (const auto& [source, lists] : by_source_) {
-      if (lists.empty() || lists.rbegin()->first < step) return false;
-    }
-    return !by_source_.empty();
-  }
-
-  // Each source's list of `step`, or its latest before that step; sources with none are left out.
+  // Each source's whole list of `step`, or its latest before that step; sources with none are
+  // left out.
   std::vector<const ContactList*> At(std::uint64_t step) const {
     std::vector<const ContactList*> out;
-    for (const auto& [source, lists] : by_source_) {
-      const auto after = lists.upper_bound(step);
-      if (after != lists.begin()) out.push_back(&std::prev(after)->second);
+    for (const auto& [source, steps] : by_source_) {
+      if (const ContactList* l = LatestUpTo(steps, step)) out.push_back(l);
     }
     return out;
   }
 
+  // The newest whole list of each source, whatever its step (how stale each source is).
+  std::vector<const ContactList*> Newest() const { return At(UINT64_MAX); }
+
+  // What a boat (LiveSourcesHave: every source's whole list of `step` is in) and physics
+  // (LiveSourcesReached: every source has a whole list of `step` or a later one) wait for. Only
+  // the sources that keep up count: one whose newest whole list is more than a step behind
+  // `step` has fallen silent (its process died, its feed stopped) and is not waited for, so a
+  // dead broadcaster costs one wait, not one per step; it counts again once it catches up. With
+  // no source heard of at all, LiveSourcesReached is false: the first list is waited for.
+  bool LiveSourcesHave(std::uint64_t step) const {
+    for (const auto& [source, steps] : by_source_) {
+      if (Lagging(steps, step)) continue;
+      auto it = steps.find(step);
+      if (it == steps.end() || !it->second.complete()) return false;
+    }
+    return true;
+  }
+  bool LiveSourcesReached(std::uint64_t step) const {
+    for (const auto& [source, steps] : by_source_) {
+      if (Lagging(steps, step)) continue;
+      const ContactList* newest = LatestUpTo(steps, UINT64_MAX);
+      if (newest == nullptr || newest->step < step) return false;
+    }
+    return !by_source_.empty();
+  }
+
+  // The sources that keep up at `step`, each with the step of its newest whole list: what
+  // physics names in a FleetState, so that a boat waits for those sources even before it has
+  // heard of them.
+  std::vector<ContactSourceStep> LiveSources(std::uint64_t step) const {
+    std::vector<ContactSourceStep> out;
+    for (const auto& [source, steps] : by_source_) {
+      if (Lagging(steps, step)) continue;
+      if (const ContactList* newest = LatestUpTo(steps, UINT64_MAX)) out.push_back({source, newest->step});
+    }
+    return out;
+  }
+
+  // Every named source's whole list of `step` is in (of the source's named step, where that is
+  // earlier: physics had no later one). A source that skipped that step counts once a later
+  // whole list is in; one with some pages of it, once the rest are.
+  bool Have(const std::vector<ContactSourceStep>& sources, std::uint64_t step) const {
+    for (const auto& named : sources) {
+      const auto it = by_source_.find(named.source_id);
+      if (it == by_source_.end()) return false;
+      const std::uint64_t wanted = std::min(named.step, step);
+      auto at = it->second.lower_bound(wanted);
+      if (at != it->second.end() && at->first == wanted) {
+        if (!at->second.complete()) return false;
+        continue;
+      }
+      bool later = false;
+      for (; at != it->second.end() && !later; ++at) later = at->second.complete();
+      if (!later) return false;
+    }
+    return true;
+  }
+
  private:
-  std::map<std::string, std::map<std::uint64_t, ContactList>> by_source_;
+  struct Step {
+    std::uint16_t expected = 1;
+    std::map<std::uint16_t, ContactList> pages;
+    ContactList merged;  // once complete
+    bool complete() const { return pages.size() == expected; }
+  };
+
+  static void Merge(Step& step) {
+    step.merged = step.pages.begin()->second;
+    step.merged.contacts.clear();
+    for (auto& [index, page] : step.pages) {
+      step.merged.contacts.insert(step.merged.contacts.end(), page.contacts.begin(), page.contacts.end());
+      step.merged.overflow = std::max(step.merged.overflow, page.overflow);
+    }
+    step.merged.page = 0;
+    step.merged.pages = step.expected;
+  }
+
+  // Nothing heard of the source (not even a page) for a step after `step - 2`.
+  static bool Lagging(const std::map<std::uint64_t, Step>& steps, std::uint64_t step) {
+    return steps.empty() || steps.rbegin()->first + 1 < step;
+  }
+
+  static const ContactList* LatestUpTo(const std::map<std::uint64_t, Step>& steps, std::uint64_t step) {
+    for (auto it = steps.upper_bound(step); it != steps.begin();) {
+      --it;
+      if (it->second.complete()) return &it->second.merged;
+    }
+    return nullptr;
+  }
+
+  std::map<std::string, std::map<std::uint64_t, Step>> by_source_;
 };
 
 }  // namespace vfleet::msgs

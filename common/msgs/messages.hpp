@@ -24,7 +24,9 @@ inline constexpr std::size_t kMaxTransitions = mission::kMaxTransitions;  // per
 inline constexpr std::size_t kMaxPolygon = mission::kMaxPolygon;          // vertices
 inline constexpr std::size_t kMaxContacts = 256;    // per ContactList
 inline constexpr std::size_t kMaxBindings = mission::kMaxBindings;        // per phase
+inline constexpr std::size_t kMaxFailsafes = mission::kMaxFailsafes;
 inline constexpr std::size_t kMaxFleet = 64;        // boats in one FleetState
+inline constexpr std::size_t kMaxContactSources = 16;  // contact sources one FleetState names
 
 // physics -> everyone. One sample per vehicle per step; keyed by vehicle_id.
 struct VehicleState {
@@ -45,10 +47,22 @@ struct VehicleState {
 // physics -> boats: every boat's state of one step in one sample, so that a boat hears the
 // whole fleet from one delivery instead of one per boat (the per-vehicle topic stays, keyed,
 // for everyone else). Not keyed: one sample per step.
+struct ContactSourceStep {
+  std::string source_id;
+  std::uint64_t step = 0;  // the source's newest whole list
+};
+// What a boat answers the state with must be in before it answers, whatever order samples of
+// different writers arrive in: `contact_sources`, the contact sources physics had heard from,
+// each with its newest whole list (a boat waits for each of those lists or a newer one, also
+// for a source it has not discovered yet), and, `has_wind`, `wind_stamp_ns`, the stamp of the
+// newest wind measurement physics published (a boat waits for that one).
 struct FleetState {
   std::uint64_t stamp_ns = 0;
   std::uint64_t step = 0;
   std::vector<VehicleState> states;
+  std::vector<ContactSourceStep> contact_sources;
+  bool has_wind = false;
+  std::uint64_t wind_stamp_ns = 0;
 };
 
 // boat -> physics: the answer to the state of `step`. Keyed by vehicle_id.
@@ -61,6 +75,9 @@ struct ActuatorCommand {
   double thrust_n = 0;      // motorboat
   double steering_rad = 0;  // motorboat: positive turns counter-clockwise
   bool motor_on = true;     // motorboat: false = motor stopped
+  // The state of `step` it answers (VehicleState's), so that a restarted physics resumes there.
+  double answered_x_m = 0, answered_y_m = 0, answered_heading_rad = 0;
+  double answered_surge_mps = 0, answered_sway_mps = 0, answered_yaw_rate_radps = 0;
 };
 
 // physics -> boats: the measured true wind (one writer, one instance).
@@ -94,13 +111,17 @@ struct Contact {
   bool stale = false;
 };
 
-// ais -> everyone: every contact at one instant (one sample per step in lock-step), keyed by
-// the publishing source so several broadcasters may coexist.
+// ais -> everyone: every contact at one instant (one list per step in lock-step), keyed by the
+// publishing source so several broadcasters may coexist. More contacts than one sample carries
+// go out as several pages of the same step; what no page carries is counted in `overflow`.
 struct ContactList {
   std::string source_id;
   std::uint64_t stamp_ns = 0;
   std::uint64_t step = 0;
   std::vector<Contact> contacts;
+  std::uint16_t page = 0;   // 0-based
+  std::uint16_t pages = 1;  // of this source's step
+  std::uint32_t overflow = 0;
 };
 
 // shore -> boat; reliable + transient local, so a late or restarted boat gets it. Keyed by
@@ -108,7 +129,10 @@ struct ContactList {
 struct Mission {
   std::string vehicle_id;
   std::uint32_t revision = 0;
-  mission::MissionSpec spec;  // the phases of field trees, as parsed (common/mission/)
+  mission::MissionSpec spec;  // the phases of field trees and the failsafes, as parsed (common/mission/)
+  // Where the boat stood, as its status last said (the shore keeps it on the mission's transient-
+  // local sample, alive when the boat's own writer died with it): a restarted boat goes on there.
+  mission::ResumePoint resume;
 };
 
 enum class BoatMode : std::uint8_t { kIdle = 0, kAuto = 1, kStopped = 2, kHome = 3, kAborted = 4 };
@@ -127,6 +151,24 @@ struct BoatStatus {
   double nearest_contact_m = -1;     // -1: none
   std::uint32_t rejected_revision = 0;  // the last mission refused (0: none)
   std::string rejection;                // and why
+  std::uint64_t instance = 0;        // drawn at the process's start: two boats claiming one id differ
+  bool id_claimed = false;           // the process has held the id through its claim window
+  std::uint64_t mission_digest = 0;  // of the active mission's spec (mission_digest.hpp; 0: none)
+  // Where it stands in its mission (mission::ResumePoint's fields).
+  std::uint32_t phase_index = 0;
+  std::uint64_t phase_since_ns = 0;
+  std::vector<double> bound;
+  bool motor_stopped = false;
+  std::string failsafe;  // the failsafe in force, e.g. "lost_shore" ("": none)
+  std::uint64_t failsafe_since_ns = 0;
+};
+
+// "I am here", every second of wall time (the shore station's: a boat's lost-shore failsafe
+// listens for it). Keyed by the sender's role.
+struct Heartbeat {
+  std::string source;
+  std::uint64_t sequence = 0;
+  std::uint64_t wall_ns = 0;
 };
 
 // shore -> boats. target "*" addresses every boat.
@@ -138,8 +180,17 @@ struct FleetCommand {
   std::string argument;  // kOperator: the command name transitions wait for
 };
 
-// Events anyone may publish: physics (collisions), boats (phase changes, rejections).
-enum class EventKind : std::uint8_t { kCollision = 0, kPhaseChange = 1, kMissionRejected = 2, kMissionAccepted = 3, kInfo = 4 };
+// Events anyone may publish: physics (collisions, its watchdog), boats (phase changes,
+// rejections, failsafes), the launcher (a process died or was restarted).
+enum class EventKind : std::uint8_t {
+  kCollision = 0, kPhaseChange = 1, kMissionRejected = 2, kMissionAccepted = 3, kInfo = 4,
+  kProcessFault = 5,       // subject: the process; other: the cause
+  kProcessRestarted = 6,   // subject: the process
+  kFailsafeEntered = 7,    // subject: the boat; other: the failsafe (lost_shore, stale_contacts, ...)
+  kFailsafeExited = 8,
+  kWatchdog = 9,           // physics took over a silent controller's hull (motor stopped, sheet eased)
+};
+inline constexpr EventKind kLastEventKind = EventKind::kWatchdog;
 struct Event {
   std::uint64_t stamp_ns = 0;
   EventKind kind = EventKind::kInfo;

@@ -48,6 +48,11 @@ std::string_view EventName(EventKind kind) noexcept {
     case EventKind::kMissionRejected: return "mission_rejected";
     case EventKind::kMissionAccepted: return "mission_accepted";
     case EventKind::kInfo: return "info";
+    case EventKind::kProcessFault: return "process_fault";
+    case EventKind::kProcessRestarted: return "process_restarted";
+    case EventKind::kFailsafeEntered: return "failsafe_entered";
+    case EventKind::kFailsafeExited: return "failsafe_exited";
+    case EventKind::kWatchdog: return "watchdog";
   }
   return "?";
 }

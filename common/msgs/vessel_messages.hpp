@@ -41,4 +41,19 @@ inline ActuatorCommand CommandOf(const std::string& vehicle_id, std::uint64_t st
   return c;
 }
 
+// The state a command answers, echoed into it (a restarted physics resumes from it).
+inline void EchoState(const VehicleState& s, ActuatorCommand& c) {
+  c.answered_x_m = s.x_m;
+  c.answered_y_m = s.y_m;
+  c.answered_heading_rad = s.heading_rad;
+  c.answered_surge_mps = s.surge_mps;
+  c.answered_sway_mps = s.sway_mps;
+  c.answered_yaw_rate_radps = s.yaw_rate_radps;
+}
+
+inline vehicle::HullState AnsweredState(const ActuatorCommand& c) {
+  return {c.answered_x_m, c.answered_y_m, c.answered_heading_rad, c.answered_surge_mps, c.answered_sway_mps,
+          c.answered_yaw_rate_radps};
+}
+
 }  // namespace vfleet::msgs

@@ -39,10 +39,12 @@ void ReadClock(const YAML::Node& node, const std::string& path, ClockConfig& c, 
   c.duration_s = r.Number("duration_s", c.duration_s);
   c.speed = r.Number("speed", c.speed);
   c.step_timeout_s = r.Number("step_timeout_s", c.step_timeout_s);
+  c.watchdog_s = r.Number("watchdog_s", c.watchdog_s);
   if (!(c.period_s >= 0.001 && c.period_s <= 10)) r.Fail("period_s", "must be in [0.001, 10] s");
   if (!(c.duration_s > 0)) r.Fail("duration_s", "must be > 0");
   if (!(c.speed > 0)) r.Fail("speed", "must be > 0");
   if (!(c.step_timeout_s > 0)) r.Fail("step_timeout_s", "must be > 0");
+  if (!(c.watchdog_s > 0 && c.watchdog_s <= 3600)) r.Fail("watchdog_s", "must be in ]0, 3600] s");
   if (mode == "realtime") c.speed = 1;
   r.Finish();
 }
@@ -179,7 +181,63 @@ void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Err
   s.checks.push_back(std::move(c));
 }
 
+// The keys of a restart policy, over `p` (the defaults it starts from).
+void ReadRestartPolicy(MapReader& r, RestartPolicy& p) {
+  const std::string name = r.String("restart", std::string(RestartName(p.restart)));
+  if (auto parsed = ParseRestart(name)) p.restart = *parsed;
+  else r.Fail("restart", "expected never, on-failure or always, got '" + name + "'");
+  const double max = r.Number("max_restarts", static_cast<double>(p.max_restarts));
+  if (!(max >= 0 && max <= 1000 && max == std::floor(max))) r.Fail("max_restarts", "must be a whole number in [0, 1000]");
+  else p.max_restarts = static_cast<int>(max);
+  p.backoff_s = r.Number("backoff_s", p.backoff_s);
+  p.max_backoff_s = r.Number("max_backoff_s", p.max_backoff_s);
+  if (!(p.backoff_s >= 0 && p.backoff_s <= 600)) r.Fail("backoff_s", "must be in [0, 600] s");
+  if (!(p.max_backoff_s >= p.backoff_s && p.max_backoff_s <= 3600)) r.Fail("max_backoff_s", "must be in [backoff_s, 3600] s");
+}
+
+void ReadSupervision(const YAML::Node& node, Scenario& s, Errors& errors) {
+  if (!node.IsDefined()) return;
+  MapReader r(node, "supervision", errors);
+  ReadRestartPolicy(r, s.supervision.defaults);
+  if (const YAML::Node processes = r.Node("processes"); processes.IsDefined()) {
+    if (!processes.IsMap()) {
+      r.Fail("processes", "expected a map of PROCESS: {restart, max_restarts, backoff_s, max_backoff_s}");
+    } else {
+      for (const auto& kv : processes) {
+        const std::string name = kv.first.Scalar();
+        MapReader pr(kv.second, r.PathOf("processes") + "." + name, errors);
+        RestartPolicy p = s.supervision.defaults;
+        ReadRestartPolicy(pr, p);
+        pr.Finish();
+        s.supervision.processes[name] = p;
+      }
+    }
+  }
+  r.Finish();
+}
+
 }  // namespace
+
+std::string_view RestartName(Restart restart) noexcept {
+  switch (restart) {
+    case Restart::kNever: return "never";
+    case Restart::kOnFailure: return "on-failure";
+    case Restart::kAlways: return "always";
+  }
+  return "?";
+}
+
+std::optional<Restart> ParseRestart(std::string_view name) noexcept {
+  for (Restart r : {Restart::kNever, Restart::kOnFailure, Restart::kAlways}) {
+    if (RestartName(r) == name) return r;
+  }
+  return std::nullopt;
+}
+
+const RestartPolicy& SupervisionConfig::For(const std::string& process) const {
+  auto it = processes.find(process);
+  return it == processes.end() ? defaults : it->second;
+}
 
 Eigen::Vector2d ObstacleConfig::PositionAt(double t) const {
   if (waypoints.empty()) return start + t * velocity;
@@ -272,6 +330,7 @@ Result<Scenario> LoadScenario(const std::string& path) {
     if (!checks.IsSequence()) r.Fail("checks", "expected a list");
     else for (std::size_t i = 0; i < checks.size(); ++i) ReadCheck(checks[i], Index("checks", i), s, errors);
   }
+  ReadSupervision(r.Node("supervision"), s, errors);
   if (auto plot = r.Node("plot"); plot.IsDefined()) {
     MapReader pr(plot, "plot", errors);
     const YAML::Node e = pr.Node("extent");
@@ -296,6 +355,14 @@ Result<Scenario> LoadScenario(const std::string& path) {
   }
   for (const auto& c : s.checks) {
     if (!c.boat.empty() && !s.FindBoat(c.boat)) errors.push_back({"checks", "'" + c.name + "' names unknown boat '" + c.boat + "'"});
+  }
+  for (const auto& [process, policy] : s.supervision.processes) {
+    const bool known = process == "physics" || process == "ais" || process == "shore" ||
+                       (process.rfind("boat-", 0) == 0 && s.FindBoat(process.substr(5)));
+    if (!known) {
+      errors.push_back({"supervision.processes." + process,
+                        "no process of that name (physics, ais, shore, boat-ID of a boat of the scenario)"});
+    }
   }
   if (!errors.empty()) {
     for (auto& e : errors) {

@@ -7,7 +7,7 @@
 //   origin: {lat_deg: 48.38, lon_deg: -4.49}
 //   wind: {from_deg: 90, speed_mps: 5, gust_mps: 0.5, seed: 7}
 //   current: {x_mps: 0.1, y_mps: 0}
-//   clock: {mode: lockstep, period_s: 0.1, duration_s: 600, speed: 10, step_timeout_s: 2}
+//   clock: {mode: lockstep, period_s: 0.1, duration_s: 600, speed: 10, step_timeout_s: 2, watchdog_s: 3}
 //   boats:
 //     - {id: sail1, kind: sailboat, start: {x: 0, y: 0, heading_deg: 90}, mission: ../missions/x.yaml}
 //   obstacles:
@@ -20,10 +20,13 @@
 //     - {phase_reached: {boat: sail1, phase: done, before_s: 500}}
 //     - {inside_area: {boat: m1, polygon: [...], from_s: 0, to_s: 100}}
 //     - {outside_area: {boat: m1, polygon: [...], by_m: 100, at_end: true}}
+//   supervision: {restart: on-failure, max_restarts: 5, backoff_s: 0.5, processes: {physics: {restart: never}}}
 //   plot: {extent: [-300, 300, -300, 300]}
 
+#include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +45,9 @@ struct ClockConfig {
   double duration_s = 300;
   double speed = 1;             // scaled mode: simulated seconds per wall second
   double step_timeout_s = 2.0;  // lock-step: how long to wait for a boat before stepping anyway
+  // The hull's own watchdog (vfleet-physics): a controller silent this long (wall time) gets
+  // its motor stopped and its sheet eased until it answers again.
+  double watchdog_s = 3.0;
 };
 
 struct WindConfig {
@@ -100,6 +106,26 @@ struct CheckConfig {
   double radius_m = 0;
 };
 
+// How vfleet-launch keeps a process of the run going (services/launch/supervisor.hpp).
+enum class Restart { kNever, kOnFailure, kAlways };
+struct RestartPolicy {
+  Restart restart = Restart::kOnFailure;
+  int max_restarts = 5;        // per process and run
+  double backoff_s = 0.5;      // before the first restart; doubled for each next one
+  double max_backoff_s = 8.0;  // the longest wait
+};
+// "never", "on-failure", "always"
+std::string_view RestartName(Restart restart) noexcept;
+std::optional<Restart> ParseRestart(std::string_view name) noexcept;
+
+//   supervision: {restart: on-failure, max_restarts: 5, backoff_s: 0.5, max_backoff_s: 8,
+//                 processes: {physics: {restart: never}, boat-m1: {max_restarts: 2}}}
+struct SupervisionConfig {
+  RestartPolicy defaults;
+  std::map<std::string, RestartPolicy> processes;  // by process name: physics, ais, shore, boat-ID
+  const RestartPolicy& For(const std::string& process) const;
+};
+
 struct Scenario {
   std::string name;
   std::string path;  // the file, for relative paths
@@ -112,6 +138,7 @@ struct Scenario {
   std::vector<ObstacleConfig> obstacles;
   AisConfig ais;
   std::vector<CheckConfig> checks;
+  SupervisionConfig supervision;
   std::optional<std::array<double, 4>> plot_extent;
 
   const BoatConfig* FindBoat(const std::string& id) const;

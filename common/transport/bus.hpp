@@ -32,16 +32,21 @@ struct BusOptions {
   bool allow_lan = false;
 };
 
-template <typename T>
-class Writer {
+// What every writer does whatever it carries.
+class WriterBase {
  public:
-  virtual ~Writer() = default;
-  // Refuses (returns an error, sends nothing) a value that breaks a wire bound.
-  virtual Result<bool> Write(const T& value) = 0;
+  virtual ~WriterBase() = default;
   virtual int matched_readers() const = 0;
   // Blocks until every matched reliable reader has acknowledged what was written, or timeout;
   // true if all did. Call before deleting a writer whose last samples must arrive.
   virtual bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) = 0;
+};
+
+template <typename T>
+class Writer : public WriterBase {
+ public:
+  // Refuses (returns an error, sends nothing) a value that breaks a wire bound.
+  virtual Result<bool> Write(const T& value) = 0;
 };
 
 template <typename T>
@@ -53,6 +58,9 @@ class Reader {
   // counted in rejected().
   virtual std::vector<T> Take() = 0;
   virtual int matched_writers() const = 0;
+  // Writers whose liveliness holds: on a topic with a liveliness lease (topics.hpp), a writer
+  // whose process died or froze drops out within the lease; elsewhere the matched writers.
+  virtual int alive_writers() const = 0;
   virtual std::uint64_t rejected() const = 0;
 };
 
@@ -68,6 +76,7 @@ class Reader {
   X(Mission)                             \
   X(BoatStatus)                          \
   X(FleetCommand)                        \
+  X(Heartbeat)                           \
   X(Event)
 
 #define VFLEET_DECLARE_ENDPOINTS(Message)                                                         \

@@ -15,6 +15,10 @@ struct Qos {
   Reliability reliability = Reliability::kReliable;
   Durability durability = Durability::kVolatile;
   int history_depth = 1;  // KEEP_LAST depth per instance
+  // AUTOMATIC liveliness with this lease (0: the vendor's default, infinite): a reader hears that
+  // a writer's process is gone within it (Reader::alive_writers), long before the participant's
+  // own lease of 10 to 20 s (docs/dds.md §6).
+  int liveliness_lease_ms = 0;
 };
 
 template <typename T>
@@ -23,20 +27,39 @@ struct Topic {
   Qos qos;
 };
 
+// The lease of the heartbeats (the shore's and physics', once a second), whose writers' death
+// the failsafes act on. Only those: each sample a reader takes of a writer with a lease renews
+// a timer (FleetState with one cost lock-step runs a fifth of their speed), and every
+// participant with such a writer announces its liveliness to every other twice a lease (a
+// fleet of 50 boats doing so for their commands spent more on that than on the commands).
+inline constexpr int kLivelinessLeaseMs = 1000;
+
 // Lock-step needs every state, command and clock tick delivered: reliable, and deep enough per
-// instance that a burst is not overwritten before the reader takes it.
+// instance that a burst is not overwritten before the reader takes it. The fleet's states and
+// the commands are transient local: a restarted boat gets at once the state it owes an answer
+// to, a restarted physics takes the run up from the boats' last answers (they echo the state
+// they answer).
 inline constexpr Topic<msgs::VehicleState> kVehicleStateTopic{"vf_vehicle_state", {Reliability::kReliable, Durability::kVolatile, 8}};
-inline constexpr Topic<msgs::FleetState> kFleetStateTopic{"vf_fleet_state", {Reliability::kReliable, Durability::kVolatile, 8}};
-inline constexpr Topic<msgs::ActuatorCommand> kActuatorCommandTopic{"vf_actuator_command", {Reliability::kReliable, Durability::kVolatile, 8}};
+inline constexpr Topic<msgs::FleetState> kFleetStateTopic{"vf_fleet_state", {Reliability::kReliable, Durability::kTransientLocal, 8}};
+inline constexpr Topic<msgs::ActuatorCommand> kActuatorCommandTopic{"vf_actuator_command", {Reliability::kReliable, Durability::kTransientLocal, 8}};
 inline constexpr Topic<msgs::SimClock> kSimClockTopic{"vf_sim_clock", {Reliability::kReliable, Durability::kTransientLocal, 1}};
 // The run's start and end (finished = true), for processes that need no per-step clock.
 inline constexpr Topic<msgs::SimClock> kRunStateTopic{"vf_run_state", {Reliability::kReliable, Durability::kTransientLocal, 1}};
 inline constexpr Topic<msgs::Wind> kWindTopic{"vf_wind", {Reliability::kReliable, Durability::kTransientLocal, 1}};
-inline constexpr Topic<msgs::ContactList> kContactListTopic{"vf_contacts", {Reliability::kReliable, Durability::kVolatile, 8}};
+// Contacts: transient local, so that a restarted boat or physics finds the lists of the steps
+// published before it came up (the broadcaster publishes a step ahead, in pages).
+inline constexpr Topic<msgs::ContactList> kContactListTopic{"vf_contacts", {Reliability::kReliable, Durability::kTransientLocal, 16}};
 // Missions: a late or restarted boat must get its mission.
 inline constexpr Topic<msgs::Mission> kMissionTopic{"vf_mission", {Reliability::kReliable, Durability::kTransientLocal, 1}};
+// Every boat's writer, read by the shore, physics and the recorder; a boat reads it only while
+// it claims its id (boat_node.hpp): 50 boats reading each other's would be 2,500 reliable pairs.
 inline constexpr Topic<msgs::BoatStatus> kBoatStatusTopic{"vf_boat_status", {Reliability::kReliable, Durability::kTransientLocal, 1}};
 inline constexpr Topic<msgs::FleetCommand> kFleetCommandTopic{"vf_fleet_command", {Reliability::kReliable, Durability::kVolatile, 16}};
+// The shore station's and physics' heartbeats (every second, wall time), a topic each so that
+// the liveliness of each is the middleware's to tell: the boats' lost-shore and stale-state
+// failsafes.
+inline constexpr Topic<msgs::Heartbeat> kShoreHeartbeatTopic{"vf_heartbeat", {Reliability::kReliable, Durability::kVolatile, 1, kLivelinessLeaseMs}};
+inline constexpr Topic<msgs::Heartbeat> kPhysicsHeartbeatTopic{"vf_physics_heartbeat", {Reliability::kReliable, Durability::kVolatile, 1, kLivelinessLeaseMs}};
 // Events: transient local (last 64 per writer), so a recorder that matches a boat late (a boat
 // started late, a slow discovery) still hears its phase changes.
 inline constexpr Topic<msgs::Event> kEventTopic{"vf_event", {Reliability::kReliable, Durability::kTransientLocal, 64}};

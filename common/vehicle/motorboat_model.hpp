@@ -88,6 +88,8 @@ class MotorboatModel {
 
   const MotorboatState& state() const noexcept { return state_; }
   double time_s() const noexcept { return time_s_; }
+  // The model's clock starts at t_s instead of 0 (a run taken up midway).
+  void StartAt(double t_s) noexcept { time_s_ = t_s; }
   const MotorboatParams& params() const noexcept { return params_; }
   const Eigen::Vector2d& current_mps() const noexcept { return current_mps_; }
 

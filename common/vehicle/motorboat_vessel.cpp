@@ -20,6 +20,7 @@ class MotorboatHull final : public Hull {
       : model_(params, ToMotorboat(start), env.current_mps), wind_(env.wind, env.gusts) {}
 
   VesselKind kind() const noexcept override { return VesselKind::kMotorboat; }
+  void StartAt(double t_s) { model_.StartAt(t_s); }
   HullState state() const noexcept override {
     const MotorboatState& s = model_.state();
     return {s.x_m, s.y_m, s.heading_rad, s.surge_mps, s.sway_mps, s.yaw_rate_radps};
@@ -69,8 +70,11 @@ class MotorboatHelm final : public Helm {
 
 }  // namespace
 
-std::unique_ptr<Hull> MakeMotorboatHull(const MotorboatSetup& setup, const HullState& start, const Environment& env) {
-  return std::make_unique<MotorboatHull>(setup.model, start, env);
+std::unique_ptr<Hull> MakeMotorboatHull(const MotorboatSetup& setup, const HullState& start, const Environment& env,
+                                       double start_time_s) {
+  auto hull = std::make_unique<MotorboatHull>(setup.model, start, env);
+  if (start_time_s > 0) hull->StartAt(start_time_s);
+  return hull;
 }
 
 std::unique_ptr<Helm> MakeMotorboatHelm(const MotorboatSetup& setup) {

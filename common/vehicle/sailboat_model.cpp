@@ -101,6 +101,11 @@ SailboatState SailboatDerivative(const SailboatParams& p, const SailboatState& s
   return d;
 }
 
+void SailboatModel::StartAt(double t_s) {
+  wind_.AdvanceTo(t_s);
+  time_s_ = t_s;
+}
+
 SailboatModel::SailboatModel(SailboatParams params, SailboatState initial, WindModel wind,
                              Eigen::Vector2d current_mps)
     : params_(params), state_(initial), wind_(std::move(wind)), current_mps_(current_mps) {

@@ -104,6 +104,8 @@ class SailboatModel {
 
   const SailboatState& state() const noexcept { return state_; }
   double time_s() const noexcept { return time_s_; }
+  // The model's clock, and its wind's, start at t_s >= 0 instead of 0 (a run taken up midway).
+  void StartAt(double t_s);
   const SailboatParams& params() const noexcept { return params_; }
   // The true wind now (what an ideal anemometer corrected for the boat's motion reads).
   Wind wind() const noexcept { return wind_.At(time_s_); }

@@ -21,6 +21,7 @@ class SailboatHull final : public Hull {
       : model_(params, ToSailboat(start), WindModel(env.wind, env.gusts), env.current_mps) {}
 
   VesselKind kind() const noexcept override { return VesselKind::kSailboat; }
+  void StartAt(double t_s) { model_.StartAt(t_s); }
   HullState state() const noexcept override {
     const SailboatState& s = model_.state();
     return {s.x_m, s.y_m, s.heading_rad, s.speed_mps, 0.0, s.yaw_rate_radps};
@@ -68,8 +69,11 @@ class SailboatHelm final : public Helm {
 
 }  // namespace
 
-std::unique_ptr<Hull> MakeSailboatHull(const SailboatSetup& setup, const HullState& start, const Environment& env) {
-  return std::make_unique<SailboatHull>(setup.model, start, env);
+std::unique_ptr<Hull> MakeSailboatHull(const SailboatSetup& setup, const HullState& start, const Environment& env,
+                                       double start_time_s) {
+  auto hull = std::make_unique<SailboatHull>(setup.model, start, env);
+  if (start_time_s > 0) hull->StartAt(start_time_s);
+  return hull;
 }
 
 std::unique_ptr<Helm> MakeSailboatHelm(const SailboatSetup& setup) {

@@ -37,9 +37,10 @@ VesselKind KindOf(const BoatSetup& setup) noexcept {
   return std::holds_alternative<SailboatSetup>(setup) ? VesselKind::kSailboat : VesselKind::kMotorboat;
 }
 
-std::unique_ptr<Hull> MakeHull(const BoatSetup& setup, const HullState& start, const Environment& environment) {
-  if (const auto* sail = std::get_if<SailboatSetup>(&setup)) return MakeSailboatHull(*sail, start, environment);
-  return MakeMotorboatHull(std::get<MotorboatSetup>(setup), start, environment);
+std::unique_ptr<Hull> MakeHull(const BoatSetup& setup, const HullState& start, const Environment& environment,
+                               double start_time_s) {
+  if (const auto* sail = std::get_if<SailboatSetup>(&setup)) return MakeSailboatHull(*sail, start, environment, start_time_s);
+  return MakeMotorboatHull(std::get<MotorboatSetup>(setup), start, environment, start_time_s);
 }
 
 std::unique_ptr<Helm> MakeHelm(const BoatSetup& setup) {

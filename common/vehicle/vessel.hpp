@@ -90,8 +90,10 @@ class Hull {
   virtual ActuatorReadings Readings(const Actuation& actuation) const noexcept = 0;
 };
 
-// A hull at rest at `start` except for the speed given (surge; a sailboat's forward speed).
-std::unique_ptr<Hull> MakeHull(const BoatSetup& setup, const HullState& start, const Environment& environment);
+// A hull in the state `start` (a sailboat's forward speed is the surge; it has no sway), its
+// clock and wind starting at start_time_s (a run taken up midway; 0 otherwise).
+std::unique_ptr<Hull> MakeHull(const BoatSetup& setup, const HullState& start, const Environment& environment,
+                               double start_time_s = 0.0);
 
 struct HelmOutput {
   Actuation actuation;

@@ -7,9 +7,11 @@
 
 namespace vfleet::vehicle {
 
-std::unique_ptr<Hull> MakeSailboatHull(const SailboatSetup& setup, const HullState& start, const Environment& env);
+std::unique_ptr<Hull> MakeSailboatHull(const SailboatSetup& setup, const HullState& start, const Environment& env,
+                                       double start_time_s);
 std::unique_ptr<Helm> MakeSailboatHelm(const SailboatSetup& setup);
-std::unique_ptr<Hull> MakeMotorboatHull(const MotorboatSetup& setup, const HullState& start, const Environment& env);
+std::unique_ptr<Hull> MakeMotorboatHull(const MotorboatSetup& setup, const HullState& start, const Environment& env,
+                                        double start_time_s);
 std::unique_ptr<Helm> MakeMotorboatHelm(const MotorboatSetup& setup);
 
 }  // namespace vfleet::vehicle

@@ -32,5 +32,10 @@
         <Peer address="192.168.1.11"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <!-- A process ends within a second of SIGTERM: its writers' unacknowledged data (to a
+           reader whose process died) holds their deletion back this long at most, not 1 s. -->
+      <WriterLingerDuration>100 ms</WriterLingerDuration>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -15,6 +15,8 @@
     further: domains are 250 ports apart, and a larger index would reach the next domain's
     discovery ports (fleets on neighbouring domains met that way). The check refuses > 119.
   - Cyclone binds its receive sockets to 0.0.0.0 but sends only from 127.0.0.1.
+  - WriterLingerDuration 100 ms: Cyclone's default, 1 s per writer deleted with data a dead
+    reader never acknowledged, would hold a service's exit on SIGTERM for seconds.
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
@@ -31,5 +33,10 @@
         <Peer address="127.0.0.1"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <!-- A process ends within a second of SIGTERM: its writers' unacknowledged data (to a
+           reader whose process died) holds their deletion back this long at most, not 1 s. -->
+      <WriterLingerDuration>100 ms</WriterLingerDuration>
+    </Internal>
   </Domain>
 </CycloneDDS>

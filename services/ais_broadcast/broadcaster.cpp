@@ -6,10 +6,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
+#include "services/ais_broadcast/contact_priority.hpp"
 #include "services/common/service_support.hpp"
 
 namespace vfleet::ais_broadcast {
@@ -129,7 +132,7 @@ void Broadcaster::Publish(const msgs::SimClock& clock) {
     list.contacts.push_back(std::move(c));
   }
   for (const auto& a : table_.Snapshot()) {
-    if (!a.position_m || list.contacts.size() >= msgs::kMaxContacts) continue;
+    if (!a.position_m) continue;
     msgs::Contact c;
     c.contact_id = MmsiId(a.mmsi);
     c.source = msgs::ContactSource::kAis;
@@ -143,7 +146,51 @@ void Broadcaster::Publish(const msgs::SimClock& clock) {
     c.seen_ns = clock.stamp_ns;
     list.contacts.push_back(std::move(c));
   }
-  if (Result<bool> r = contacts_out_->Write(list); !r) service::Log(who_, ToString(r.errors()));
+  WritePages(std::move(list));
+}
+
+void Broadcaster::WritePages(msgs::ContactList list) {
+  // More than one list carries: the pages go out in priority order (contact_priority.hpp), and
+  // beyond max_pages_ the rest is counted and left out.
+  std::uint32_t overflow = 0;
+  if (list.contacts.size() > msgs::kMaxContacts) {
+    std::vector<Eigen::Vector2d> fleet;
+    for (const auto& [id, s] : fleet_) fleet.emplace_back(s.x_m, s.y_m);
+    const std::vector<std::size_t> order = PriorityOrder(list.contacts, fleet);
+    const std::size_t carried = std::min(order.size(), max_pages_ * msgs::kMaxContacts);
+    std::vector<msgs::Contact> kept;
+    kept.reserve(carried);
+    for (std::size_t i = 0; i < carried; ++i) kept.push_back(std::move(list.contacts[order[i]]));
+    overflow = static_cast<std::uint32_t>(list.contacts.size() - carried);
+    list.contacts = std::move(kept);
+  }
+  if (overflow != reported_overflow_) {
+    service::Log(who_, overflow ? std::to_string(overflow) + " contacts beyond the " +
+                                      std::to_string(max_pages_ * msgs::kMaxContacts) +
+                                      " the lists carry: each boat's farthest are left out (counted in each list)"
+                                : "every contact fits the lists again");
+    reported_overflow_ = overflow;
+  }
+  const std::size_t pages = std::max<std::size_t>(1, (list.contacts.size() + msgs::kMaxContacts - 1) / msgs::kMaxContacts);
+  if (pages != reported_pages_) {
+    service::Log(who_, std::to_string(list.contacts.size()) + " contacts in " + std::to_string(pages) + " page" +
+                           (pages == 1 ? "" : "s") + " per step");
+    reported_pages_ = pages;
+  }
+  for (std::size_t p = 0; p < pages; ++p) {
+    msgs::ContactList page;
+    page.source_id = list.source_id;
+    page.stamp_ns = list.stamp_ns;
+    page.step = list.step;
+    page.page = static_cast<std::uint16_t>(p);
+    page.pages = static_cast<std::uint16_t>(pages);
+    page.overflow = overflow;
+    const std::size_t from = p * msgs::kMaxContacts;
+    const std::size_t to = std::min(list.contacts.size(), from + msgs::kMaxContacts);
+    page.contacts.assign(std::make_move_iterator(list.contacts.begin() + static_cast<std::ptrdiff_t>(from)),
+                         std::make_move_iterator(list.contacts.begin() + static_cast<std::ptrdiff_t>(to)));
+    if (Result<bool> r = contacts_out_->Write(page); !r) service::Log(who_, ToString(r.errors()));
+  }
 }
 
 bool Broadcaster::Spin(std::chrono::nanoseconds max_wait) {

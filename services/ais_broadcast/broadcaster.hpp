@@ -1,9 +1,12 @@
 #pragma once
-// `vfleet-ais broadcast`: publishes one ContactList per simulation step, following the physics
+// `vfleet-ais broadcast`: publishes one contact list per simulation step (in pages of at most
+// 256 contacts, in priority order, contact_priority.hpp; beyond kMaxPages pages the rest is left
+// out and counted in every page's `overflow`), following the physics
 // clock (one step ahead: on step k's clock it publishes the lists of k and k + 1): the scenario's scripted obstacles at that step's time (constant velocity or waypoint
 // paths), the fleet's own boats from their states (as AIS class B would report them), and real
 // traffic decoded from NMEA files and a UDP port on 127.0.0.1.
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -21,6 +24,9 @@ namespace vfleet::ais_broadcast {
 
 class Broadcaster {
  public:
+  // A step's list goes out in at most this many pages.
+  static constexpr std::size_t kMaxPages = 16;
+
   // `clock` stamps the reports heard on the UDP port (a test may pass a ManualClock).
   Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::string source_id = "ais",
               Clock& clock = SystemClock());
@@ -31,11 +37,14 @@ class Broadcaster {
   // One pass: takes clock ticks and states, publishes the lists due. False once finished.
   bool Spin(std::chrono::nanoseconds max_wait);
   const std::string& who() const noexcept { return who_; }
+  // Fewer pages per step than kMaxPages (a test of the overflow, a link that carries less).
+  void LimitPages(std::size_t pages) noexcept { max_pages_ = std::max<std::size_t>(1, std::min(pages, kMaxPages)); }
   std::size_t real_contacts() const noexcept { return table_.size(); }
 
  private:
   void ReadUdp();
   void Publish(const msgs::SimClock& clock);
+  void WritePages(msgs::ContactList list);
 
   scenario::Scenario scenario_;
   transport::Bus& bus_;
@@ -47,12 +56,15 @@ class Broadcaster {
   std::unique_ptr<transport::Reader<msgs::FleetState>> fleet_in_;
   std::unique_ptr<transport::Writer<msgs::ContactList>> contacts_out_;
   std::map<std::string, msgs::VehicleState> fleet_;
+  std::size_t max_pages_ = kMaxPages;
+  std::size_t reported_pages_ = 1;  // pages per step, as last logged
   ais::Decoder decoder_;
   ais::ContactTable table_;
   int udp_fd_ = -1;
   std::size_t udp_lines_ = 0;
   std::optional<std::uint64_t> last_step_;
   bool finished_ = false;
+  std::uint32_t reported_overflow_ = 0;
 };
 
 }  // namespace vfleet::ais_broadcast

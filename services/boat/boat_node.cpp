@@ -2,15 +2,18 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "common/core/angles.hpp"
+#include "common/mission/mission_digest.hpp"
+#include "common/mission/validate_mission.hpp"
 #include "common/msgs/vessel_messages.hpp"
 #include "services/common/service_support.hpp"
 
 namespace vfleet::boat {
 namespace {
 
-// Return home: a long-range attractive point at the boat's start, enlarged k times, and the
+// Return home: a long-range attractive point at home, enlarged k times, and the
 // contacts kept away: {add: [{shift: {x, y, of: {scale: {k, of: attract_point_long}}}},
 // {repel_contacts: {k: 30, range_m: 60}}]}.
 field::Field HomeField(const Eigen::Vector2d& home, double k) {
@@ -23,6 +26,19 @@ field::Field HomeField(const Eigen::Vector2d& home, double k) {
   return field::Compile(spec).value();
 }
 
+std::uint64_t DrawInstance() {
+  std::random_device device;
+  const auto now = static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+  const std::uint64_t drawn = (static_cast<std::uint64_t>(device()) << 32) ^ device() ^ now;
+  return drawn == 0 ? 1 : drawn;
+}
+
+std::string Seconds(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", t);
+  return buf;
+}
+
 }  // namespace
 
 BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
@@ -30,36 +46,62 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
       who_("vfleet-boat " + config_.id),
       bus_(bus),
       clock_(clock),
+      started_at_(clock.Now()),
       fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
       wind_in_(transport::MakeReader(bus, transport::kWindTopic)),
       contacts_in_(transport::MakeReader(bus, transport::kContactListTopic)),
       missions_in_(transport::MakeReader(bus, transport::kMissionTopic)),
       commands_in_(transport::MakeReader(bus, transport::kFleetCommandTopic)),
       run_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
+      heartbeat_in_(transport::MakeReader(bus, transport::kShoreHeartbeatTopic)),
+      physics_heartbeat_in_(transport::MakeReader(bus, transport::kPhysicsHeartbeatTopic)),
+      status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
       command_out_(transport::MakeWriter(bus, transport::kActuatorCommandTopic)),
       status_out_(transport::MakeWriter(bus, transport::kBoatStatusTopic)),
       events_out_(transport::MakeWriter(bus, transport::kEventTopic)),
       helm_(vehicle::MakeHelm(vehicle::DefaultBoatSetup(config_.kind))) {
+  if (config_.instance == 0) config_.instance = DrawInstance();
+  (void)monitor_.Configure(mission::EffectiveFailsafes(mission::MissionSpec{}));
   status_.vehicle_id = config_.id;
+  status_.instance = config_.instance;
   PublishStatus(0);  // "here, no mission yet": the shore and physics see the boat is up
 }
 
 bool BoatNode::Spin(std::chrono::nanoseconds max_wait) {
   Receive();
+  if (!refusal_.empty()) return false;
+  if (!status_.id_claimed && clock_.Now() - started_at_ >= config_.claim_window) {
+    status_.id_claimed = true;  // nobody else held the id meanwhile: it is this process's
+    status_dirty_ = true;
+    status_in_.reset();  // the claim is settled: newcomers refuse on seeing this one's status
+    service::Log(who_, "holds boat id '" + config_.id + "' (no other process claimed it within " +
+                           std::to_string(config_.claim_window.count()) + " ms)");
+  }
   if (pending_ && StepReady()) Answer();
+  CheckFailsafes(LastStamp());
   if (status_dirty_) PublishStatus(pending_ ? pending_->stamp_ns : last_status_ns_);
   if (finished_) return false;
   // With a state pending, wake up soon to re-check the wait deadline.
   bus_.Wait(pending_ ? std::min<std::chrono::nanoseconds>(max_wait, std::chrono::milliseconds(5)) : max_wait);
   Receive();
+  if (!refusal_.empty()) return false;
   if (pending_ && StepReady()) Answer();
   return !finished_;
 }
 
 void BoatNode::Receive() {
-  for (auto& c : run_in_->Take()) finished_ = finished_ || c.finished;
+  const Clock::TimePoint now = clock_.Now();
+  for (auto& c : run_in_->Take()) {
+    finished_ = finished_ || c.finished;
+    lock_step_ = c.mode == msgs::ClockMode::kLockStep;
+  }
+  if (status_in_) {
+    for (auto& s : status_in_->Take()) OnStatus(s);
+  }
   for (auto& w : wind_in_->Take()) wind_ = w;
   for (auto& list : contacts_in_->Take()) contact_lists_.Add(std::move(list));
+  if (!heartbeat_in_->Take().empty()) heartbeat_heard_ = now;
+  (void)physics_heartbeat_in_->Take();  // its writer's liveliness is what counts
   for (auto& m : missions_in_->Take()) {
     if (m.vehicle_id == config_.id) OnMission(m);
   }
@@ -69,22 +111,54 @@ void BoatNode::Receive() {
   for (auto& fleet : fleet_in_->Take()) {
     for (const auto& s : fleet.states) {
       if (s.vehicle_id != config_.id) continue;
+      state_heard_ = now;
       if (!home_) {
-        home_ = Eigen::Vector2d(s.x_m, s.y_m);
+        home_ = config_.home.value_or(Eigen::Vector2d(s.x_m, s.y_m));
         home_field_ = HomeField(*home_, config_.home_attraction_k);
       }
+      // A step answered already (a restarted physics asks again): the same answer, not a
+      // second thought, so that the run goes on as it would have.
+      if (last_answer_ && s.step <= last_answer_->step) {
+        if (s.step == last_answer_->step) (void)command_out_->Write(*last_answer_);
+        continue;
+      }
       if (!pending_ || s.step > pending_->step) {
+        // A newer state replaces one not yet answered (real time moves on), but the wait for
+        // its inputs started with the older one.
+        if (!pending_) pending_since_ = now;
         pending_ = s;
         pending_fleet_ = fleet;
-        pending_since_ = clock_.Now();
       }
     }
   }
 }
 
+void BoatNode::OnStatus(const msgs::BoatStatus& s) {
+  if (s.vehicle_id != config_.id || s.instance == config_.instance || !refusal_.empty()) return;
+  // Another process runs under this id (statuses are read only during the claim window). The
+  // newcomer gives way: it refuses if the rival has held the id through its window (or, both
+  // new, if the rival has the lower instance). The other goes on, and reports the rival.
+  if (!status_.id_claimed && (s.id_claimed || s.instance < config_.instance)) {
+    refusal_ = "boat id '" + config_.id + "' is taken: another vfleet-boat (instance " + std::to_string(s.instance) +
+               ") already runs it on this domain";
+    service::Log(who_, "REFUSING to run: " + refusal_);
+    PublishEvent(msgs::EventKind::kInfo, s.stamp_ns, "id-taken", refusal_, 0, 0);
+    return;
+  }
+  if (!rivals_reported_[s.instance]) {
+    rivals_reported_[s.instance] = true;
+    const std::string what = "a second process (instance " + std::to_string(s.instance) + ") claims boat id '" +
+                             config_.id + "'; it should refuse, this one goes on";
+    service::Log(who_, what);
+    PublishEvent(msgs::EventKind::kInfo, last_status_ns_, "id-claimed", what, 0, 0);
+  }
+}
+
 void BoatNode::OnMission(const msgs::Mission& m) {
   if (m.revision <= active_revision() || m.revision == status_.rejected_revision) return;
-  Result<mission::MissionController> controller = mission::MissionController::Create(m.spec);
+  // Only a process that runs no mission yet takes up where the boat stood: a restarted one.
+  const mission::ResumePoint resume = mission_ ? mission::ResumePoint{} : m.resume;
+  Result<mission::MissionController> controller = mission::MissionController::Create(m.spec, resume);
   const std::uint64_t now = pending_ ? pending_->stamp_ns : last_status_ns_;
   if (!controller) {
     status_.rejected_revision = m.revision;
@@ -97,9 +171,17 @@ void BoatNode::OnMission(const msgs::Mission& m) {
     mission_ = std::move(controller).value();
     active_revision_ = m.revision;
     mode_ = msgs::BoatMode::kAuto;
+    failsafe_phase_ = false;
     status_.mission_name = m.spec.name;
+    status_.mission_digest = mission::MissionDigest(m.spec);
+    for (const auto& change : monitor_.Configure(mission::EffectiveFailsafes(m.spec))) {
+      PublishEvent(msgs::EventKind::kFailsafeExited, now, std::string(mission::FailsafeName(change.failsafe.trigger)),
+                   change.why, 0, 0);
+    }
+    status_.failsafe.clear();
     service::Log(who_, "mission '" + m.spec.name + "' revision " + std::to_string(m.revision) + " accepted (" +
-                           std::to_string(m.spec.phases.size()) + " phases)");
+                           std::to_string(m.spec.phases.size()) + " phases)" +
+                           (mission_->resumed() ? ", resuming phase '" + mission_->phase() + "'" : ""));
     PublishEvent(msgs::EventKind::kMissionAccepted, now, m.spec.name, "revision " + std::to_string(m.revision), 0, 0);
   }
   reported_mode_ = mode_;
@@ -133,8 +215,75 @@ void BoatNode::OnCommand(const msgs::FleetCommand& c) {
 
 bool BoatNode::StepReady() const {
   if (clock_.Now() - pending_since_ >= config_.wait_for_step) return true;
-  // Every contact source heard of must have published this step's list.
-  return contact_lists_.EveryoneHas(pending_->step);
+  // A process that comes up in a run under way (restarted, or started late) waits for its
+  // mission (transient local, from another writer than the state's) before its first answer,
+  // rather than answering as an idle boat.
+  if (!mission_ && pending_->step > 0 && !last_answer_) return false;
+  // The wind measurement physics published with (or before) this state: samples of two
+  // writers may arrive in either order.
+  if (pending_fleet_.has_wind && (!wind_ || wind_->stamp_ns < pending_fleet_.wind_stamp_ns)) return false;
+  // Every contact source that keeps up must have published this step's list, and so must every
+  // source physics had heard from (which a process new to the run may not have discovered yet).
+  return contact_lists_.LiveSourcesHave(pending_->step) &&
+         contact_lists_.Have(pending_fleet_.contact_sources, pending_->step);
+}
+
+std::uint64_t BoatNode::LastStamp() const noexcept {
+  if (pending_) return pending_->stamp_ns;
+  return last_answer_ ? last_answer_->stamp_ns : 0;
+}
+
+void BoatNode::CheckFailsafes(std::uint64_t stamp_ns) {
+  LinkReadings r;
+  r.now = clock_.Now();
+  r.shore_heard = heartbeat_heard_;
+  r.shore_alive = heartbeat_in_->alive_writers() > 0;
+  r.state_heard = state_heard_;
+  r.state_alive = physics_heartbeat_in_->alive_writers() > 0;
+  r.lock_step = lock_step_;
+  for (const msgs::ContactList* list : contact_lists_.Newest()) {
+    const double age = list->stamp_ns < stamp_ns ? static_cast<double>(stamp_ns - list->stamp_ns) * 1e-9 : 0.0;
+    r.contacts_age_s = std::max(r.contacts_age_s.value_or(0.0), age);
+  }
+  for (const auto& change : monitor_.Update(r)) {
+    const std::string name(mission::FailsafeName(change.failsafe.trigger));
+    const std::string action(mission::FailsafeActionName(change.failsafe.action));
+    const std::string what = change.entered ? change.why + ": " + action +
+                                                  (change.failsafe.phase.empty() ? "" : " '" + change.failsafe.phase + "'")
+                                            : change.why;
+    service::Log(who_, "failsafe " + name + (change.entered ? " ENTERED: " : " ended: ") + what);
+    PublishEvent(change.entered ? msgs::EventKind::kFailsafeEntered : msgs::EventKind::kFailsafeExited, stamp_ns, name,
+                 what, last_answer_ ? last_answer_->answered_x_m : 0, last_answer_ ? last_answer_->answered_y_m : 0);
+    status_.failsafe = monitor_.ActiveNames();
+    status_.failsafe_since_ns = stamp_ns;
+    status_dirty_ = true;
+    // Without a state there is nothing to answer: outside lock-step (where the hull moves on in
+    // real time) the helm is let go at once, motor stopped and sheet eased.
+    if (change.entered && change.failsafe.trigger == mission::FailsafeTrigger::kStaleState && !lock_step_ &&
+        last_answer_) {
+      msgs::ActuatorCommand release = msgs::CommandOf(config_.id, last_answer_->stamp_ns, last_answer_->step,
+                                                      vehicle::UnattendedActuation());
+      (void)command_out_->Write(release);
+    }
+  }
+}
+
+void BoatNode::ApplyFailsafes(const mission::Situation& situation, mission::Decision& d, bool& halted) {
+  // Contacts before the shore: the more urgent of two.
+  const mission::Failsafe* f = nullptr;
+  for (auto trigger : {mission::FailsafeTrigger::kStaleContacts, mission::FailsafeTrigger::kLostShore}) {
+    const mission::Failsafe* a = monitor_.Active(trigger);
+    if (!f && a && a->action != mission::FailsafeAction::kContinue) f = a;
+  }
+  if (f && f->action == mission::FailsafeAction::kHalt) halted = true;
+  const bool want_phase = f && f->action == mission::FailsafeAction::kPhase;
+  if (want_phase && !failsafe_phase_) {
+    failsafe_phase_ = mission_->EnterFailsafePhase(f->phase, situation, d);
+    failsafe_resume_ = f->resume;
+  } else if (!want_phase && failsafe_phase_) {
+    failsafe_phase_ = false;
+    mission_->LeaveFailsafePhase(failsafe_resume_, d);
+  }
 }
 
 void BoatNode::Answer() {
@@ -143,57 +292,59 @@ void BoatNode::Answer() {
   const double t_s = static_cast<double>(s.stamp_ns) * 1e-9;
   const Eigen::Vector2d position(s.x_m, s.y_m);
 
-  // Contacts: stale reports and the boat itself are left out.
   mission::Situation situation;
   situation.t_s = t_s;
   situation.position = position;
   situation.operator_commands = std::move(operator_commands_);
   operator_commands_.clear();
-  // The fleet first, from the same step's FleetState, so that a boat's exact position wins over
-  // its AIS report; then every broadcaster's list of this step.
-  for (const auto& other : pending_fleet_.states) {
-    if (other.vehicle_id == config_.id) continue;
-    situation.contacts.push_back({other.vehicle_id, {other.x_m, other.y_m}, std::atan2(other.vy_mps, other.vx_mps),
-                                  std::hypot(other.vx_mps, other.vy_mps)});
-  }
-  for (const msgs::ContactList* list : contact_lists_.At(s.step)) {
-    for (const auto& c : list->contacts) {
-      if (c.contact_id == config_.id || c.stale) continue;
-      bool duplicate = false;
-      for (const auto& known : situation.contacts) duplicate = duplicate || known.id == c.contact_id;
-      if (!duplicate) situation.contacts.push_back({c.contact_id, {c.x_m, c.y_m}, c.course_rad, c.speed_mps});
-    }
+  ContactPicture picture =
+      PictureContacts(config_.id, pending_fleet_, contact_lists_.At(s.step), s.stamp_ns, config_.contacts);
+  situation.contacts = std::move(picture.views);
+  const std::vector<field::LiveContact>& live = picture.live;
+  if (picture.too_old != reported_too_old_) {
+    service::Log(who_, "t=" + Seconds(t_s) + " s: " + std::to_string(picture.too_old) +
+                           " contact report(s) older than " + Seconds(config_.contacts.max_age_s) + " s left out");
+    reported_too_old_ = picture.too_old;
   }
   if (!warned_late_ && clock_.Now() - pending_since_ >= config_.wait_for_step) {
     service::Log(who_, "step " + std::to_string(s.step) + ": answered without every contact list of the step "
                        "after waiting " + std::to_string(config_.wait_for_step.count()) + " ms (reported once)");
     warned_late_ = true;
   }
+  CheckFailsafes(s.stamp_ns);
 
   // Step 2: high-level control.
   const field::Field* field = nullptr;
   bool stop_motor = false;
+  bool failsafe_halt = false;
   if (mode_ == msgs::BoatMode::kAuto && mission_) {
     mission::Decision d = mission_->Step(situation);
+    ApplyFailsafes(situation, d, failsafe_halt);
     field = d.field;
     stop_motor = d.stop_motor;
     if (d.phase_changed) {
-      service::Log(who_, "t=" + std::to_string(t_s).substr(0, std::to_string(t_s).find('.') + 2) + " s: phase '" + d.phase + "'");
+      service::Log(who_, "t=" + Seconds(t_s) + " s: phase '" + d.phase + "'");
       PublishEvent(msgs::EventKind::kPhaseChange, s.stamp_ns, d.phase, mission_->mission().name, s.x_m, s.y_m);
       status_dirty_ = true;
     }
     for (const auto& note : d.notes) service::Log(who_, note);
     if (status_.phase != d.phase) status_dirty_ = true;
     status_.phase = d.phase;
+    const mission::ResumePoint here = mission_->resume_point();
+    if (here.phase_index != status_.phase_index || here.bound != status_.bound ||
+        here.motor_stopped != status_.motor_stopped) {
+      status_dirty_ = true;
+    }
+    status_.phase_index = here.phase_index;
+    status_.phase_since_ns = here.phase_since_ns;
+    status_.bound = here.bound;
+    status_.motor_stopped = here.motor_stopped;
   } else if (mode_ == msgs::BoatMode::kHome && home_field_) {
     field = &*home_field_;
   }
   const bool idle = field == nullptr;
 
   // Step 3: the field at the boat, live nodes reading the contacts and the wind.
-  std::vector<field::LiveContact> live;
-  live.reserve(situation.contacts.size());
-  for (const auto& c : situation.contacts) live.push_back({c.position});
   field::EvalContext ctx;
   ctx.contacts = live.data();
   ctx.contact_count = live.size();
@@ -205,12 +356,15 @@ void BoatNode::Answer() {
 
   // Step 4: low-level control.
   const vehicle::HullState hull = msgs::HullStateOf(s);
-  const bool halted = idle || stop_motor || mode_ == msgs::BoatMode::kStopped || mode_ == msgs::BoatMode::kAborted;
+  const bool halted = idle || stop_motor || failsafe_halt || mode_ == msgs::BoatMode::kStopped ||
+                      mode_ == msgs::BoatMode::kAborted;
   const vehicle::Wind wind{wind_ ? wind_->from_rad : 0.0, wind_ ? wind_->speed_mps : 0.0};
   const vehicle::HelmOutput out = halted ? helm_->Halt(hull) : helm_->Steer(v, hull, wind, t_s);
   const double desired = out.desired_heading_rad;
-  const msgs::ActuatorCommand cmd = msgs::CommandOf(config_.id, s.stamp_ns, s.step, out.actuation);
+  msgs::ActuatorCommand cmd = msgs::CommandOf(config_.id, s.stamp_ns, s.step, out.actuation);
+  msgs::EchoState(s, cmd);
   if (Result<bool> sent = command_out_->Write(cmd); !sent) service::Log(who_, "command not sent: " + ToString(sent.errors()));
+  last_answer_ = cmd;
 
   // Status: on change, and every status_period_s.
   status_.desired_heading_rad = desired;
@@ -227,7 +381,8 @@ void BoatNode::Answer() {
   }
   status_.nearest_contact = nearest_id;
   status_.nearest_contact_m = nearest_id.empty() ? -1.0 : nearest;
-  const msgs::BoatMode reported = stop_motor && mode_ == msgs::BoatMode::kAuto ? msgs::BoatMode::kStopped : mode_;
+  const msgs::BoatMode reported =
+      (stop_motor || failsafe_halt) && mode_ == msgs::BoatMode::kAuto ? msgs::BoatMode::kStopped : mode_;
   if (reported != reported_mode_) status_dirty_ = true;
   reported_mode_ = reported;
   if (status_dirty_ || s.stamp_ns >= last_status_ns_ + static_cast<std::uint64_t>(config_.status_period_s * 1e9)) {

@@ -1,7 +1,9 @@
 // vfleet-boat: one boat's controller (high- and low-level), a process of its own on the bus.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
+#include <vector>
 
 #include "services/boat/boat_node.hpp"
 #include "services/common/service_support.hpp"
@@ -20,6 +22,11 @@ int main(int argc, char** argv) {
       });
   app.add_option("--step-wait-ms", wait_ms, "Longest wait for a step's contacts and fleet states (default 2000)")
       ->check(CLI::Range(0, 60000));
+  std::vector<double> home;
+  app.add_option("--home", home, "Home, X,Y in metres in the local frame, where 'return home' leads "
+                                 "(default: the first position heard)")
+      ->expected(2)
+      ->delimiter(',');
   vfleet::service::AddDdsOptions(app, dds);
   try {
     app.parse(argc, argv);
@@ -31,6 +38,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   config.kind = *vfleet::vehicle::ParseVesselKind(kind);
+  if (!home.empty()) {
+    if (!std::isfinite(home[0]) || !std::isfinite(home[1])) {
+      std::cerr << "vfleet-boat: --home must be two finite numbers X,Y\n";
+      return 2;
+    }
+    config.home = Eigen::Vector2d(home[0], home[1]);
+  }
   config.wait_for_step = std::chrono::milliseconds(wait_ms);
   vfleet::service::InstallStopHandlers();
   try {
@@ -40,6 +54,10 @@ int main(int argc, char** argv) {
     vfleet::service::Log(node.who(), kind + " up on domain " + std::to_string(dds.domain_id) + " (" +
                                          bus->transport_description() + ")");
     while (!vfleet::service::StopRequested() && node.Spin(std::chrono::milliseconds(100))) {
+    }
+    if (!node.refusal().empty()) {
+      std::cerr << "vfleet-boat: refusing to run: " << node.refusal() << '\n';
+      return 2;
     }
     vfleet::service::Log(node.who(), vfleet::service::StopRequested() ? "stopped by signal" : "run finished");
     return 0;

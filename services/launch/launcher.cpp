@@ -16,12 +16,21 @@
 #include "common/transport/domain_claim.hpp"
 #include "services/launch/checks.hpp"
 #include "services/launch/process_group.hpp"
+#include "services/launch/supervisor.hpp"
 #include "services/launch/record.hpp"
 #include "services/launch/recorder.hpp"
 #include "services/launch/report.hpp"
 
 namespace vfleet::launch {
 namespace {
+
+// A restarted boat's home is still its start: --home=X,Y, exact (%.17g), one argument so that a
+// negative X is not taken for an option.
+std::string HomeArgument(const Eigen::Vector2d& start) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "--home=%.17g,%.17g", start.x(), start.y());
+  return buf;
+}
 
 // The domains a run takes when neither --domain nor the scenario names one (each run its own:
 // transport::DomainClaim). The tests' fixed and claimed domains are 100 and above.
@@ -96,6 +105,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   auto bus = service::MakeBus(o.dds, "launch", "vfleet-launch");
   if (!bus) return 2;
   Recorder recorder(*bus);
+  auto events_out = transport::MakeWriter(*bus, transport::kEventTopic);
   for (const auto& b : s.boats) recorder.Know(b.id);
   for (const auto& ob : s.obstacles) recorder.Know(ob.id);
   Record record;
@@ -123,7 +133,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   for (const auto& b : s.boats) {
     ProcessSpec p{"boat-" + b.id,
                   with_common("boat-" + b.id, {bin("boat-" + b.id, "vfleet-boat"), "--id", b.id, "--kind",
-                               std::string(vehicle::KindName(b.kind))}),
+                                               std::string(vehicle::KindName(b.kind)), HomeArgument(b.start)}),
                   logs + "/boat-" + b.id + ".log"};
     if (b.start_delay_s > 0) later.emplace_back(b.start_delay_s, p); else now.push_back(p);
   }
@@ -139,10 +149,11 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   out << "vfleet-launch: scenario '" << s.name << "' (" << s.boats.size() << " boats, " << s.obstacles.size()
       << " obstacles), DDS domain " << o.dds.domain_id << ", " << bus->transport_description() << "\n"
       << "  run folder " << o.out_dir << "\n";
-  ProcessGroup group;
+  Supervisor supervisor;
+  auto policy = [&](const std::string& process) { return o.supervision.For(process); };
   auto start = [&](const ProcessSpec& p) {
     std::string error;
-    if (!group.Start(p, error)) {
+    if (!supervisor.Start(p, policy(p.name), error)) {
       out << "vfleet-launch: " << error << "\n";
       return false;
     }
@@ -167,6 +178,23 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   if (!start(now.back())) return 1;
   out.flush();
 
+  // A death or a restart: on the progress output, in the record, and on the bus for whoever
+  // watches the fleet.
+  auto report = [&](msgs::EventKind kind, const Fault& f, const std::string& what) {
+    char t[32];
+    std::snprintf(t, sizeof t, "t=%.1f s", record.last_t_s);
+    out << "vfleet-launch: " << t << " " << f.process << " " << what << "\n";
+    msgs::Event e;
+    e.stamp_ns = static_cast<std::uint64_t>(std::llround(record.last_t_s * 1e9));
+    e.kind = kind;
+    e.source = "launch";
+    e.subject = f.process.substr(0, msgs::kMaxNameLength);
+    e.other = f.Cause().substr(0, msgs::kMaxNameLength);
+    e.detail = what.substr(0, msgs::kMaxTextLength);
+    record.events.push_back(e);
+    (void)events_out->Write(e);
+  };
+
   auto last_progress = std::chrono::steady_clock::now();
   bool interrupted = false;
   while (!record.finished) {
@@ -179,22 +207,40 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
         continue;
       }
       std::string error;
-      if (!group.Start(it->second, error)) info.problems.push_back(error);
+      if (!supervisor.Start(it->second, policy(it->second.name), error)) info.problems.push_back(error);
       else if (!o.quiet) out << "  started " << it->second.name << " late, at " << it->first << " s (wall)\n";
       it = later.erase(it);
     }
-    for (const auto& ended : group.Poll()) {
-      // Services exit 0 only once the clock says the run is over (or on a signal).
-      if (ended.code == 0) continue;
-      info.problems.push_back(ended.Describe() + " before the run ended; see " + logs + "/" + ended.name + ".log");
-      out << "vfleet-launch: " << info.problems.back() << "\n";
+    // Services exit 0 only once the clock says the run is over (or on SIGTERM); anything else is
+    // a fault, restarted as its policy says while the run goes on.
+    const Supervisor::Changes changes = supervisor.Poll(record.last_t_s);
+    for (std::size_t i : changes.died) {
+      const Fault& f = supervisor.faults()[i];
+      const scenario::RestartPolicy& p = policy(f.process);
+      const std::string where = "; see " + logs + "/" + f.process + ".log";
+      if (!f.gave_up) {
+        report(msgs::EventKind::kProcessFault, f, "died (" + f.Cause() + "), restarting" + where);
+      } else if (p.restart == scenario::Restart::kNever) {
+        report(msgs::EventKind::kProcessFault, f, "died (" + f.Cause() + "), not restarted (restart: never)" + where);
+      } else if (f.exit_code == kRefusedInputExit) {
+        report(msgs::EventKind::kProcessFault, f, "died (" + f.Cause() + "), not restarted: it would refuse again" + where);
+      } else {
+        report(msgs::EventKind::kProcessFault, f, "died (" + f.Cause() + "), not restarted: " +
+                                                      std::to_string(p.max_restarts) + " restarts used" + where);
+      }
     }
-    if (!info.problems.empty()) break;
-    if (!group.Running("physics") && !record.finished) {
+    for (std::size_t i : changes.restarted) report(msgs::EventKind::kProcessRestarted, supervisor.faults()[i], "restarted");
+    for (const auto& error : changes.errors) {
+      info.problems.push_back(error);
+      out << "vfleet-launch: " << error << "\n";
+    }
+    // Without physics nothing moves: the run cannot end once it is gone for good.
+    if (supervisor.GaveUp("physics") || (!supervisor.Running("physics") && !supervisor.Restarting("physics"))) {
       recorder.Wait(std::chrono::milliseconds(200));
       recorder.Take(record, &out);
       if (!record.finished) {
-        info.problems.push_back("vfleet-physics ended without finishing the run; see " + logs + "/physics.log");
+        info.problems.push_back("vfleet-physics ended without finishing the run and is not restarted; see " + logs +
+                                "/physics.log");
         break;
       }
     }
@@ -211,22 +257,26 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
                     100 * record.last_t_s / duration, wall > 0 ? record.last_t_s / wall : 0.0);
       out << head;
       for (const auto& [id, st] : record.status) out << " " << id << ":" << (st.phase.empty() ? std::string(msgs::ModeName(st.mode)) : st.phase);
+      for (const auto& f : supervisor.faults()) {
+        if (!f.restarted_at_t_s && !f.gave_up) out << " [" << f.process << " restarting]";
+      }
       out << std::endl;
     }
   }
   // Let the last samples arrive, then stop everyone (physics has already ended on success).
-  if (!interrupted) group.WaitFor("physics", std::chrono::milliseconds(5000));
+  if (!interrupted) supervisor.WaitFor("physics", std::chrono::milliseconds(5000));
   for (int i = 0; i < 3; ++i) {
     recorder.Wait(std::chrono::milliseconds(100));
     recorder.Take(record, nullptr);
   }
-  for (const auto& ended : group.StopAll(std::chrono::milliseconds(5000))) {
+  for (const auto& ended : supervisor.StopAll(std::chrono::milliseconds(5000))) {
     if (ended.code != 0 && ended.code != -15 && ended.name != "physics") {
       info.problems.push_back(ended.Describe() + " at shutdown; see its log");
     }
   }
+  info.faults = supervisor.faults();
   info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  for (const auto& p : group.reaped()) info.processes.push_back({p.name, p.code, p.cpu_s, p.max_rss_kb});
+  for (const auto& p : supervisor.reaped()) info.processes.push_back({p.name, p.code, p.cpu_s, p.max_rss_kb});
 
   const std::vector<CheckResult> checks = EvaluateChecks(s, record);
   WriteCsvAndEvents(record, o.out_dir);

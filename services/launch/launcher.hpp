@@ -3,6 +3,7 @@
 // domain; progress while it runs; the run folder and the checks' verdict at the end.
 
 #include <map>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -20,10 +21,14 @@ struct LaunchOptions {
   bool quiet = false;                        // no progress lines
   double progress_every_s = 2.0;             // wall seconds between progress lines
   std::optional<double> duration_s;
+  // Restart policies: the scenario's, with the command line's overrides (main.cpp).
+  scenario::SupervisionConfig supervision;
 };
 
-// Runs the scenario; returns the exit code: 0 all checks passed, 1 a check failed or a process
-// died, 2 invalid scenario or options.
+// Runs the scenario; returns the exit code: 0 all checks passed, 1 a check failed or the run could
+// not be completed (physics gone for good, Ctrl-C), 2 invalid scenario or options. A process
+// that dies is restarted by its policy and listed in summary.json's faults: a fault alone does
+// not fail the run, the checks judge the mission.
 int Launch(const scenario::Scenario& scenario, LaunchOptions options, std::ostream& out);
 
 }  // namespace vfleet::launch

@@ -8,8 +8,10 @@
 int main(int argc, char** argv) {
   CLI::App app{"vfleet-launch: runs a scenario (deploy/scenarios/*.yaml): starts vfleet-physics, vfleet-ais, "
                "vfleet-shore and one vfleet-boat per boat as separate processes on a loopback DDS domain, shows "
-               "progress, and writes the run folder (logs, states.csv, contacts.csv, events.jsonl, summary.json, "
-               "tracks.png). Exit 0 when every check passes, 1 when one fails, 2 on invalid input."};
+               "progress, restarts a process that dies (its restart policy: --restart, the scenario's supervision), "
+               "and writes the run folder (logs, states.csv, contacts.csv, events.jsonl, summary.json with the "
+               "faults, tracks.png). Exit 0 when every check passes, 1 when one fails or the run cannot be "
+               "completed, 2 on invalid input."};
   std::string path;
   vfleet::launch::LaunchOptions options;
   std::vector<std::string> bins;
@@ -21,6 +23,15 @@ int main(int argc, char** argv) {
                                 "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, boat-ID)");
   app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
   app.add_flag("--quiet", options.quiet, "No progress lines");
+  std::string restart;
+  std::vector<std::string> restart_of;
+  int max_restarts = -1;
+  app.add_option("--restart", restart,
+                 "Restart policy of every process: never, on-failure or always (default: the scenario's "
+                 "supervision.restart, else on-failure)");
+  app.add_option("--restart-of", restart_of, "PROCESS=POLICY: one process's restart policy, e.g. physics=never");
+  app.add_option("--max-restarts", max_restarts, "Restarts allowed per process (default: the scenario's, else 5)")
+      ->check(CLI::Range(0, 1000));
   vfleet::service::AddDdsOptions(app, options.dds,
                                  "DDS domain id (default: the scenario's, else a free one of 20..99; "
                                  "refused if another vfleet-launch of this host runs on it)");
@@ -43,6 +54,42 @@ int main(int argc, char** argv) {
   if (!scenario) {
     std::cerr << vfleet::ToString(scenario.errors()) << '\n';
     return 2;
+  }
+  // The command line over the scenario's supervision: a policy for all, then per process.
+  options.supervision = scenario->supervision;
+  auto& sup = options.supervision;
+  const auto parse_policy = [](const std::string& text, vfleet::scenario::Restart& out) {
+    if (auto p = vfleet::scenario::ParseRestart(text)) {
+      out = *p;
+      return true;
+    }
+    std::cerr << "vfleet-launch: restart policy must be never, on-failure or always, got '" << text << "'\n";
+    return false;
+  };
+  if (!restart.empty()) {
+    if (!parse_policy(restart, sup.defaults.restart)) return 2;
+    for (auto& [process, p] : sup.processes) p.restart = sup.defaults.restart;
+  }
+  if (max_restarts >= 0) {
+    sup.defaults.max_restarts = max_restarts;
+    for (auto& [process, p] : sup.processes) p.max_restarts = max_restarts;
+  }
+  for (const auto& r : restart_of) {
+    const auto eq = r.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "vfleet-launch: --restart-of expects PROCESS=POLICY, got '" << r << "'\n";
+      return 2;
+    }
+    const std::string process = r.substr(0, eq);
+    const bool known = process == "physics" || process == "ais" || process == "shore" ||
+                       (process.rfind("boat-", 0) == 0 && scenario->FindBoat(process.substr(5)));
+    if (!known) {
+      std::cerr << "vfleet-launch: --restart-of " << r << ": scenario '" << scenario->name
+                << "' has no process of that name (physics, ais, shore, boat-ID)\n";
+      return 2;
+    }
+    auto it = sup.processes.emplace(process, sup.defaults).first;
+    if (!parse_policy(r.substr(eq + 1), it->second.restart)) return 2;
   }
   vfleet::service::InstallStopHandlers();
   try {

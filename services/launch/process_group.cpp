@@ -46,7 +46,8 @@ bool ProcessGroup::Start(const ProcessSpec& spec, std::string& error) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, spec.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, spec.log_path.c_str(),
+                                   O_WRONLY | O_CREAT | (spec.append_log ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   // Nothing else of the launcher's: Cyclone DDS opens its sockets without close-on-exec, and a
   // child holding the recorder's ports would keep them bound after the launcher is gone.
@@ -102,6 +103,13 @@ bool ProcessGroup::Running(const std::string& name) const {
     if (c.name == name && c.alive) return true;
   }
   return false;
+}
+
+std::optional<int> ProcessGroup::Pid(const std::string& name) const {
+  for (const auto& c : children_) {
+    if (c.name == name && c.alive) return static_cast<int>(c.pid);
+  }
+  return std::nullopt;
 }
 
 std::size_t ProcessGroup::running() const {

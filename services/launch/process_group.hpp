@@ -15,6 +15,7 @@ struct ProcessSpec {
   std::string name;               // e.g. "boat-sail1"
   std::vector<std::string> argv;  // argv[0] is the executable's path
   std::string log_path;
+  bool append_log = false;  // add to the log (a restart) instead of starting it afresh
 };
 
 struct ExitInfo {
@@ -38,6 +39,8 @@ class ProcessGroup {
   std::vector<ExitInfo> StopAll(std::chrono::milliseconds grace);
   // Waits for one named process to end by itself, up to timeout.
   std::optional<ExitInfo> WaitFor(const std::string& name, std::chrono::milliseconds timeout);
+  // The pid of the running process of that name.
+  std::optional<int> Pid(const std::string& name) const;
 
  private:
   struct Child {

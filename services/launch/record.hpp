@@ -1,7 +1,8 @@
 #pragma once
-// What a run leaves behind: every state, contact and event the launcher heard on the bus.
+// What a run leaves behind: every state, contact, status and event the launcher heard on the bus.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,12 +25,26 @@ struct ContactRow {
   double x_m, y_m, course_rad, speed_mps, radius_m;
 };
 
+// A boat's status as it published it (on a change, and every second of its time).
+struct StatusRow {
+  double t_s;
+  std::string vehicle;
+  msgs::BoatMode mode;
+  std::string phase;
+  std::uint32_t revision;
+  std::string failsafe;
+  std::string nearest_contact;
+  double nearest_contact_m;
+};
+
 struct Record {
   std::vector<StateRow> states;
   std::vector<ContactRow> contacts;
+  std::vector<StatusRow> statuses;
   std::vector<msgs::Event> events;
   std::map<std::string, msgs::BoatStatus> status;  // the latest per boat
   double last_t_s = 0;
+  std::optional<std::uint64_t> last_state_step;
   bool finished = false;  // the physics clock said the run is over
 };
 

@@ -16,6 +16,9 @@ Recorder::Recorder(transport::Bus& bus)
 
 void Recorder::Take(Record& r, std::ostream* log) {
   for (auto& fleet : states_->Take()) {
+    // A restarted physics publishes again the step it takes the run up at: recorded once.
+    if (r.last_state_step && fleet.step <= *r.last_state_step) continue;
+    r.last_state_step = fleet.step;
     for (const auto& s : fleet.states) {
       const double t = static_cast<double>(s.stamp_ns) * 1e-9;
       r.states.push_back({t, s.step, s.vehicle_id, s.x_m, s.y_m, s.heading_rad, std::hypot(s.vx_mps, s.vy_mps)});
@@ -30,7 +33,8 @@ void Recorder::Take(Record& r, std::ostream* log) {
   }
   for (auto& e : events_->Take()) {
     // Only this run's: a stray process on the same domain must not put events in its record.
-    if (!known_.empty() && !known_.count(e.subject)) continue;
+    // The launcher's own (faults, restarts) are recorded where they happen.
+    if (e.source == "launch" || (!known_.empty() && !known_.count(e.subject))) continue;
     if (log && (e.kind == msgs::EventKind::kCollision || e.kind == msgs::EventKind::kMissionRejected)) {
       char t[32];
       std::snprintf(t, sizeof t, "t=%.1f s", static_cast<double>(e.stamp_ns) * 1e-9);
@@ -40,6 +44,8 @@ void Recorder::Take(Record& r, std::ostream* log) {
     r.events.push_back(std::move(e));
   }
   for (auto& s : status_->Take()) {
+    r.statuses.push_back({static_cast<double>(s.stamp_ns) * 1e-9, s.vehicle_id, s.mode, s.phase, s.mission_revision,
+                          s.failsafe, s.nearest_contact, s.nearest_contact_m});
     const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
     r.status[id] = std::move(s);
   }

@@ -34,6 +34,15 @@ void WriteCsvAndEvents(const Record& r, const std::string& dir) {
                  c.y_m, CompassFree(c.course_rad), c.speed_mps, c.radius_m, static_cast<unsigned long long>(c.step));
   }
   std::fclose(contacts);
+  std::FILE* statuses = std::fopen((dir + "/statuses.csv").c_str(), "w");
+  std::fprintf(statuses, "t_s,vehicle,mode,phase,revision,failsafe,nearest_contact,nearest_m\n");
+  for (const auto& s : r.statuses) {
+    // failsafe may name two ("stale_contacts,lost_shore"): quoted.
+    std::fprintf(statuses, "%.3f,%s,%s,%s,%u,\"%s\",%s,%.4f\n", s.t_s, s.vehicle.c_str(),
+                 std::string(msgs::ModeName(s.mode)).c_str(), s.phase.c_str(), s.revision, s.failsafe.c_str(),
+                 s.nearest_contact.c_str(), s.nearest_contact_m);
+  }
+  std::fclose(statuses);
   std::ofstream events(dir + "/events.jsonl");
   for (const auto& e : r.events) {
     nlohmann::json j = {{"t_s", static_cast<double>(e.stamp_ns) * 1e-9}, {"kind", std::string(msgs::EventName(e.kind))}, {"source", e.source},
@@ -58,11 +67,24 @@ void WriteSummary(const scenario::Scenario& s, const Record& r, const std::vecto
   j["simulated_s"] = r.last_t_s;
   j["wall_s"] = info.wall_s;
   j["problems"] = info.problems;
+  // Each process once: a restarted one's CPU is summed over its runs, its memory the highest.
   nlohmann::json processes = nlohmann::json::object();
   for (const auto& p : info.processes) {
-    processes[p.name] = {{"exit_code", p.exit_code}, {"cpu_s", p.cpu_s}, {"max_rss_kb", p.max_rss_kb}};
+    nlohmann::json& jp = processes[p.name];
+    if (jp.is_null()) jp = {{"exit_code", p.exit_code}, {"cpu_s", 0.0}, {"max_rss_kb", 0}, {"runs", 0}};
+    jp["exit_code"] = p.exit_code;  // of the last run
+    jp["cpu_s"] = jp["cpu_s"].get<double>() + p.cpu_s;
+    jp["max_rss_kb"] = std::max(jp["max_rss_kb"].get<long>(), p.max_rss_kb);
+    jp["runs"] = jp["runs"].get<int>() + 1;
   }
   j["processes"] = processes;
+  j["faults"] = nlohmann::json::array();
+  for (const auto& f : info.faults) {
+    nlohmann::json jf = {{"process", f.process}, {"t_s", f.t_s}, {"cause", f.Cause()}};
+    if (f.exit_code < 0) jf["signal"] = -f.exit_code; else jf["exit_code"] = f.exit_code;
+    jf["restarted_at_t_s"] = f.restarted_at_t_s ? nlohmann::json(*f.restarted_at_t_s) : nlohmann::json(nullptr);
+    j["faults"].push_back(jf);
+  }
   nlohmann::json boats = nlohmann::json::object();
   std::map<std::string, double> travelled;
   std::map<std::string, const StateRow*> last;

@@ -7,6 +7,7 @@
 #include "common/scenario/scenario.hpp"
 #include "services/launch/checks.hpp"
 #include "services/launch/record.hpp"
+#include "services/launch/supervisor.hpp"
 
 namespace vfleet::launch {
 
@@ -20,7 +21,8 @@ struct RunInfo {
     double cpu_s;
     long max_rss_kb;
   };
-  std::vector<Process> processes;
+  std::vector<Process> processes;  // every run of each process (a restarted one appears again)
+  std::vector<Fault> faults;        // every death, restarted or not
 };
 
 void WriteCsvAndEvents(const Record& record, const std::string& dir);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <algorithm>
 #include <limits>
+#include <unordered_map>
 
 #include "common/core/angles.hpp"
 #include "common/msgs/vessel_messages.hpp"
@@ -43,6 +44,7 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
       wind_out_(transport::MakeWriter(bus, transport::kWindTopic)),
       state_out_(transport::MakeWriter(bus, transport::kVehicleStateTopic)),
       event_out_(transport::MakeWriter(bus, transport::kEventTopic)),
+      heartbeat_(bus, transport::kPhysicsHeartbeatTopic, "physics", clock),
       commands_in_(transport::MakeReader(bus, transport::kActuatorCommandTopic)),
       contacts_in_(transport::MakeReader(bus, transport::kContactListTopic)),
       status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
@@ -60,13 +62,17 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
     Boat boat{b, vehicle::MakeHull(vehicle::DefaultBoatSetup(b.kind), start, sea), {}, false, b.start};
     // No step answered yet: a placeholder numbered 0 would pass for the answer to step 0.
     boat.command = msgs::CommandOf(b.id, 0, std::numeric_limits<std::uint64_t>::max(), vehicle::UnattendedActuation());
+    boat.heard = clock_.Now();
     boats_.push_back(std::move(boat));
   }
   deadline_ = clock_.Now() + Span(options_.start_timeout_s);
 }
 
 void PhysicsNode::TakeStatuses() {
-  for (const auto& s : status_in_->Take()) acked_revision_[s.vehicle_id] = s.mission_revision;
+  for (const auto& s : status_in_->Take()) {
+    acked_revision_[s.vehicle_id] = s.mission_revision;
+    status_stamp_[s.vehicle_id] = s.stamp_ns;
+  }
 }
 
 bool PhysicsNode::FleetReady() {
@@ -78,6 +84,14 @@ bool PhysicsNode::FleetReady() {
     if (b.config.mission && it->second == 0) return false;
   }
   if (options_.expect_contacts && contacts_in_->matched_writers() == 0) return false;
+  // A run under way (some boat's answers are in): every boat that has answered steps must have
+  // its answers in too (each boat's come from its own writer, discovered on its own), so that
+  // the run is taken up with all of them.
+  if (!early_commands_.empty()) {
+    for (const auto& [id, stamp] : status_stamp_) {
+      if (stamp > 0 && early_commands_.count(id) == 0) return false;
+    }
+  }
   return fleet_out_->matched_readers() >= options_.expect_readers;
 }
 
@@ -140,6 +154,8 @@ void PhysicsNode::PublishStates() {
     w.from_rad = now.from_rad;
     w.speed_mps = now.speed_mps;
     (void)wind_out_->Write(w);
+    wind_stamp_ns_ = w.stamp_ns;
+    has_wind_ = true;
   }
   // The whole fleet in one sample for the boats (one delivery each, not one per boat), then
   // each state on the keyed per-vehicle topic for every other reader.
@@ -147,7 +163,25 @@ void PhysicsNode::PublishStates() {
   fleet.stamp_ns = step_ * period_ns_;
   fleet.step = step_;
   for (const auto& b : boats_) fleet.states.push_back(StateOf(b));
+  fleet.contact_sources = contacts_.LiveSources(step_);
+  fleet.has_wind = has_wind_;
+  fleet.wind_stamp_ns = wind_stamp_ns_;
+  if (fleet.contact_sources.size() > msgs::kMaxContactSources) {
+    if (!warned_sources_) {
+      service::Log(who_, std::to_string(fleet.contact_sources.size()) + " contact sources: a fleet state names the first " +
+                             std::to_string(msgs::kMaxContactSources) + " (boats may answer before the others' lists)");
+    }
+    warned_sources_ = true;
+    fleet.contact_sources.resize(msgs::kMaxContactSources);
+  }
   if (Result<bool> r = fleet_out_->Write(fleet); !r) service::Log(who_, ToString(r.errors()));
+  // A boat that answered the step before owes an answer from now on: the watchdog counts its
+  // silence from here (a silent one's keeps counting from its last answer).
+  const Clock::TimePoint now = clock_.Now();
+  for (auto& b : boats_) {
+    const bool none_yet = b.command.step == std::numeric_limits<std::uint64_t>::max();
+    if (none_yet || b.command.step + 1 >= step_) b.heard = now;
+  }
   for (const auto& s : fleet.states) {
     if (Result<bool> r = state_out_->Write(s); !r) service::Log(who_, ToString(r.errors()));
   }
@@ -165,11 +199,22 @@ void PhysicsNode::DetectCollisions() {
     bodies.push_back({b.config.id, {h.x_m, h.y_m}, b.config.length_m / 2});
   }
   const std::size_t boat_count = bodies.size();
+  // Each contact once, from its freshest report (two sources may report one vessel); the boats
+  // are where physics has them, whatever a list says.
+  std::unordered_map<std::string, std::size_t> index;
+  std::vector<std::uint64_t> seen(boat_count, 0);
+  for (std::size_t i = 0; i < boat_count; ++i) index.emplace(bodies[i].id, i);
   for (const msgs::ContactList* list : contacts_.At(step_)) {
     for (const auto& c : list->contacts) {
-      bool is_boat = false;
-      for (const auto& b : boats_) is_boat = is_boat || b.config.id == c.contact_id;
-      if (!is_boat && !c.stale) bodies.push_back({c.contact_id, {c.x_m, c.y_m}, c.radius_m});
+      if (c.stale) continue;
+      auto [it, added] = index.emplace(c.contact_id, bodies.size());
+      if (added) {
+        bodies.push_back({c.contact_id, {c.x_m, c.y_m}, c.radius_m});
+        seen.push_back(c.seen_ns);
+      } else if (it->second >= boat_count && c.seen_ns > seen[it->second]) {
+        bodies[it->second] = {c.contact_id, {c.x_m, c.y_m}, c.radius_m};
+        seen[it->second] = c.seen_ns;
+      }
     }
   }
   std::set<std::pair<std::string, std::string>> touching;
@@ -214,13 +259,46 @@ void PhysicsNode::TakeContacts() {
 }
 
 void PhysicsNode::TakeCommands() {
+  const Clock::TimePoint now = clock_.Now();
   for (auto& c : commands_in_->Take()) {
     for (auto& b : boats_) {
       if (b.config.id != c.vehicle_id || c.step > step_) continue;
       b.up = true;
+      b.heard = now;
+      if (b.unattended) {
+        b.unattended = false;
+        ReportWatchdog(b.config.id, "back", "the controller answers again: its commands drive the hull");
+      }
       if (c.step == step_ || !lock_step()) b.command = c;
     }
   }
+  Watchdog();
+}
+
+void PhysicsNode::Watchdog() {
+  const Clock::TimePoint now = clock_.Now();
+  for (auto& b : boats_) {
+    if (!b.up || b.unattended || now - b.heard < Span(scenario_.clock.watchdog_s)) continue;
+    // An ESC or an autopilot whose controller goes silent: motor off, sheet out.
+    b.unattended = true;
+    const std::uint64_t answered = b.command.step;
+    b.command = msgs::CommandOf(b.config.id, b.command.stamp_ns, answered, vehicle::UnattendedActuation());
+    ReportWatchdog(b.config.id, "unattended",
+                   "controller silent for " + Seconds(scenario_.clock.watchdog_s) + " s: motor stopped, sheet eased");
+  }
+}
+
+void PhysicsNode::ReportWatchdog(const std::string& boat, const std::string& what, const std::string& detail) {
+  msgs::Event e;
+  e.stamp_ns = step_ * period_ns_;
+  e.kind = msgs::EventKind::kWatchdog;
+  e.source = "physics";
+  e.subject = boat;
+  e.other = what;
+  e.detail = detail;
+  (void)event_out_->Write(e);
+  service::Log(who_, "t=" + Seconds(static_cast<double>(e.stamp_ns) * 1e-9) + " s: WATCHDOG " + boat + " " + what + ": " +
+                         detail);
 }
 
 void PhysicsNode::BeginStep() {
@@ -241,17 +319,64 @@ Clock::TimePoint PhysicsNode::DueTime() const {
 
 bool PhysicsNode::PollFleet() {
   TakeStatuses();
+  // Commands before the first step come from a run under way (transient local): keep them.
+  for (auto& c : commands_in_->Take()) {
+    auto& kept = early_commands_[c.vehicle_id];
+    const std::uint64_t step = c.step;
+    kept[step] = std::move(c);
+    while (kept.size() > 16) kept.erase(kept.begin());
+  }
   if (!FleetReady() && clock_.Now() < deadline_) return false;
   ReportStart();
   run_start_ = clock_.Now();
+  if (TakeUp() && step_ > last_step_) {
+    Finish();
+    return true;
+  }
   BeginStep();
+  return true;
+}
+
+bool PhysicsNode::TakeUp() {
+  // The newest step that every boat that has answered at all has answered.
+  std::optional<std::uint64_t> common;
+  for (const auto& [id, kept] : early_commands_) {
+    if (kept.empty()) continue;
+    common = std::min(common.value_or(UINT64_MAX), kept.rbegin()->first);
+  }
+  if (!common || *common > last_step_) return false;
+  const std::uint64_t s = *common;
+  const double t = static_cast<double>(s) * scenario_.clock.period_s;
+  const vehicle::Environment sea{vehicle::Wind{scenario_.wind.from_rad, scenario_.wind.speed_mps},
+                                 GustsOf(scenario_.wind), scenario_.current_mps};
+  std::string who;
+  for (auto& b : boats_) {
+    auto it = early_commands_.find(b.config.id);
+    if (it == early_commands_.end()) continue;
+    // Its answer to step s (or the newest before it), and the state that answer echoes.
+    auto at = it->second.upper_bound(s);
+    if (at == it->second.begin()) continue;
+    const msgs::ActuatorCommand& c = std::prev(at)->second;
+    b.hull = vehicle::MakeHull(vehicle::DefaultBoatSetup(b.config.kind), msgs::AnsweredState(c), sea, t);
+    b.command = c;
+    b.up = true;
+    b.heard = clock_.Now();
+    who += " " + b.config.id;
+  }
+  early_commands_.clear();
+  step_ = s;
+  Integrate();
+  ++step_;
+  stats_.taken_up_at = s;
+  service::Log(who_, "a run was under way: taken up after step " + std::to_string(s) + " (t=" + Seconds(t) +
+                         " s) from the states the boats answered:" + who);
   return true;
 }
 
 bool PhysicsNode::PollContacts() {
   TakeContacts();
   // Lock-step waits for every broadcaster's list of this step; other modes take what is there.
-  if (lock_step() && options_.expect_contacts && !contacts_.EveryoneReached(step_) && !TimedOut("contacts")) {
+  if (lock_step() && options_.expect_contacts && !contacts_.LiveSourcesReached(step_) && !TimedOut("contacts")) {
     return false;
   }
   PublishStates();
@@ -271,6 +396,14 @@ bool PhysicsNode::PollCommands() {
     if (!answered && !TimedOut("boat commands")) return false;
   } else if (clock_.Now() < DueTime()) {
     return false;
+  } else if (const Clock::Duration behind = clock_.Now() - DueTime(); behind > Span(scenario_.clock.period_s)) {
+    ++stats_.late_steps;  // the machine fell more than a period behind the wall clock
+    if (stats_.late_steps <= 5 || stats_.late_steps % 100 == 0) {
+      service::Log(who_, "step " + std::to_string(step_) + " late: " +
+                             std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(behind).count()) +
+                             " ms behind the wall clock (late step " + std::to_string(stats_.late_steps) +
+                             (stats_.late_steps == 5 ? "; from now on every 100th is reported)" : ")"));
+    }
   }
   TakeStatuses();
   Integrate();
@@ -285,6 +418,7 @@ bool PhysicsNode::PollCommands() {
 }
 
 bool PhysicsNode::Poll() {
+  heartbeat_.Beat();  // alive, also while it waits for a peer
   bool moved = false;
   for (;;) {
     bool now = false;
@@ -312,7 +446,7 @@ bool PhysicsNode::Spin(std::chrono::nanoseconds max_wait) {
 
 RunStats PhysicsNode::stats() const { return stats_; }
 
-void PhysicsNode::Finish() {
+void PhysicsNode::Finish(bool hurry) {
   if (stage_ == Stage::kFinished) return;
   const bool started = stage_ != Stage::kWaitingForFleet;
   stage_ = Stage::kFinished;
@@ -324,12 +458,18 @@ void PhysicsNode::Finish() {
   clock.finished = true;
   (void)clock_out_->Write(clock);
   (void)run_out_->Write(clock);
-  // The end of the run must reach everyone before this process (and its writers) go away.
-  if (!run_out_->WaitForAcknowledgments(std::chrono::seconds(5)) ||
-      !state_out_->WaitForAcknowledgments(std::chrono::seconds(5)) ||
-      !fleet_out_->WaitForAcknowledgments(std::chrono::seconds(5))) {
-    service::Log(who_, "not every reader acknowledged the end of the run within 5 s");
+  // The end of the run must reach everyone before this process (and its writers) go away. A
+  // reader whose process died is matched until its participant's lease runs out (10 to 20 s)
+  // and never answers, so the wait is bounded: a second in all, a fraction of it for a process
+  // told to stop (gone within a second).
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(hurry ? 300 : 1000);
+  bool all = true;
+  for (auto* writer : {static_cast<transport::WriterBase*>(run_out_.get()), static_cast<transport::WriterBase*>(state_out_.get()),
+                       static_cast<transport::WriterBase*>(fleet_out_.get())}) {
+    const auto left = std::max(std::chrono::steady_clock::duration::zero(), until - std::chrono::steady_clock::now());
+    all = writer->WaitForAcknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(left)) && all;
   }
+  if (!all) service::Log(who_, "not every reader acknowledged the end of the run (a reader's process may be gone)");
   service::Log(who_, "finished at t=" + Seconds(static_cast<double>(clock.stamp_ns) * 1e-9) + " s, " +
                          std::to_string(stats_.collisions) + " collisions, " + std::to_string(stats_.late_steps) +
                          " late steps");

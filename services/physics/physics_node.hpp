@@ -10,6 +10,12 @@
 // A wait that runs past step_timeout_s is reported and the step goes on with what is known, so
 // a dead process slows a run down but never hangs it. Real-time and scaled modes pace the
 // same steps by the wall clock and never wait for answers.
+//
+// Faults: a boat's controller silent for the scenario's watchdog_s (wall time) leaves its hull
+// unattended (motor stopped, sheet eased) until it answers again, and says so in an event. A
+// physics started while a run is under way (the boats' commands, transient local, tell it: each
+// echoes the state it answers) takes the run up at the newest step every boat has answered,
+// from those states, instead of starting it again.
 
 #include <chrono>
 #include <map>
@@ -26,6 +32,7 @@
 #include "common/transport/bus.hpp"
 #include "common/vehicle/vessel.hpp"
 #include "common/vehicle/wind.hpp"
+#include "services/common/heartbeat.hpp"
 
 namespace vfleet::physics {
 
@@ -38,7 +45,10 @@ struct PhysicsOptions {
 
 struct RunStats {
   std::uint64_t steps = 0;
-  std::uint64_t late_steps = 0;  // steps that waited past the timeout
+  // Lock-step: steps that waited past the timeout. Real time: steps integrated more than a
+  // period after they were due (the machine fell behind).
+  std::uint64_t late_steps = 0;
+  std::optional<std::uint64_t> taken_up_at;  // the step a restarted physics went on from
   double wall_s = 0;
   std::uint64_t collisions = 0;
 };
@@ -55,15 +65,15 @@ class PhysicsNode {
   // timeout, a real-time step's due time), then Poll again. False once the run is finished.
   bool Spin(std::chrono::nanoseconds max_wait);
   // Ends the run now if it has not ended: the clock says finished, the last samples are
-  // acknowledged. Idempotent.
-  void Finish();
+  // acknowledged (up to 5 s each, or briefly when `hurry`: a stop on a signal). Idempotent.
+  void Finish(bool hurry = false);
 
   // Runs the whole scenario, or until stop() turns true. Returns the statistics.
   template <typename StopFn>
   RunStats Run(StopFn stop) {
     while (!stop() && Spin(std::chrono::milliseconds(50))) {
     }
-    Finish();
+    Finish(stop());
     return stats();
   }
 
@@ -82,9 +92,16 @@ class PhysicsNode {
     msgs::ActuatorCommand command;  // the last one received
     bool up = false;                // has answered at least once: waited for in lock-step
     Eigen::Vector2d last_position = Eigen::Vector2d::Zero();
+    Clock::TimePoint heard{};       // its last command, or the state it owes an answer to
+    bool unattended = false;        // the watchdog took over
   };
 
   bool PollFleet();
+  // A run under way (commands that answer steps): go on from the newest step all boats have
+  // answered. False if there is none.
+  bool TakeUp();
+  void Watchdog();
+  void ReportWatchdog(const std::string& boat, const std::string& what, const std::string& detail);
   bool PollContacts();
   bool PollCommands();
   void BeginStep();
@@ -113,6 +130,7 @@ class PhysicsNode {
   std::unique_ptr<transport::Writer<msgs::Wind>> wind_out_;
   std::unique_ptr<transport::Writer<msgs::VehicleState>> state_out_;
   std::unique_ptr<transport::Writer<msgs::Event>> event_out_;
+  service::HeartbeatSender heartbeat_;
   std::unique_ptr<transport::Reader<msgs::ActuatorCommand>> commands_in_;
   std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_in_;
   std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_in_;
@@ -121,7 +139,12 @@ class PhysicsNode {
   vehicle::WindModel wind_;
   msgs::ContactListsByStep contacts_;
   std::map<std::string, std::uint32_t> acked_revision_;
+  std::map<std::string, std::uint64_t> status_stamp_;  // a boat that has answered a step says so
+  std::map<std::string, std::map<std::uint64_t, msgs::ActuatorCommand>> early_commands_;  // before the start
   std::set<std::pair<std::string, std::string>> touching_;  // pairs in contact now
+  bool warned_sources_ = false;  // more contact sources than a fleet state names
+  bool has_wind_ = false;
+  std::uint64_t wind_stamp_ns_ = 0;  // of the newest wind measurement published
   Stage stage_ = Stage::kWaitingForFleet;
   Clock::TimePoint deadline_;   // of the current stage
   Clock::TimePoint run_start_;  // the first step's start

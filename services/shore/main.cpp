@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
         return 2;
       }
       for (const auto& b : scenario->boats) {
-        if (b.mission) missions.push_back(vfleet::msgs::Mission{b.id, 0, *b.mission});
+        if (b.mission) missions.push_back(vfleet::msgs::Mission{b.id, 0, *b.mission, {}});
       }
     } else if (*push) {
       auto m = vfleet::mission::ParseMissionFile(
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
         std::cerr << vfleet::ToString(m.errors()) << '\n';
         return 2;
       }
-      missions.push_back(vfleet::msgs::Mission{id, 0, *m});
+      missions.push_back(vfleet::msgs::Mission{id, 0, *m, {}});
     } else if (*command && verb == "operator" && argument.empty()) {
       std::cerr << "vfleet-shore command operator: give the command NAME\n";
       return 2;
@@ -122,8 +122,15 @@ int main(int argc, char** argv) {
     for (const auto& m : missions) ids.push_back(m.vehicle_id);
     // What the boats already run (their statuses are transient local), so that each new
     // revision is above anything a boat has accepted or refused.
-    shore.LearnFleet(ids, std::chrono::milliseconds(*push ? 5000 : 300));
-    const auto sent = shore.Push(missions);
+    // (A run's boats are up before its shore station; one started later gets its mission anyway.)
+    shore.LearnFleet(ids, std::chrono::milliseconds(*push ? 5000 : 1500), std::chrono::milliseconds(6000));
+    std::vector<std::string> adopted;
+    // A station (re)started for a run takes back what the boats already run: a restarted shore
+    // must not send them back to their first phase.
+    const auto sent = *run ? shore.Adopt(missions, &adopted) : shore.Push(missions);
+    for (const auto& boat : adopted) {
+      vfleet::service::Log("vfleet-shore", boat + " already runs its mission: taken back as it is, where it stands");
+    }
     vfleet::service::Log("vfleet-shore", "pushed " + std::to_string(sent.size()) + " mission(s); waiting for acknowledgements");
     const auto missing = shore.AwaitAcks(sent, ack_ms, std::cout);
     if (*push) {
@@ -132,7 +139,18 @@ int main(int argc, char** argv) {
       const bool rejected = it != fleet.end() && sent.count(id) && it->second.status.rejected_revision >= sent.at(id);
       return rejected ? 3 : Report(missing);
     }
+    if (!missing.empty() && shore.finished()) {
+      // A station restarted late in a run: the boats run their missions, the run is over.
+      vfleet::service::Log("vfleet-shore", "the run ended before every boat answered: nothing left to follow");
+      return 0;
+    }
     while (!vfleet::service::StopRequested() && shore.Spin(std::chrono::milliseconds(200), &std::cout)) {
+    }
+    if (vfleet::service::StopRequested()) {
+      // Told to stop (the run's end, an operator): the answers were reported above; stopping
+      // is not a failure of the station.
+      vfleet::service::Log("vfleet-shore", "stopped by signal");
+      return 0;
     }
     return Report(missing);
   } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "common/mission/mission_digest.hpp"
 #include "common/msgs/names.hpp"
 #include "services/common/service_support.hpp"
 
@@ -15,10 +16,27 @@ ShoreStation::ShoreStation(transport::Bus& bus, Clock& clock)
       clock_(clock),
       missions_out_(transport::MakeWriter(bus, transport::kMissionTopic)),
       commands_out_(transport::MakeWriter(bus, transport::kFleetCommandTopic)),
+      heartbeat_(bus, transport::kShoreHeartbeatTopic, "shore", clock),
       status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
       clock_in_(transport::MakeReader(bus, transport::kRunStateTopic)) {}
 
+void ShoreStation::KeepResume(const msgs::BoatStatus& s) {
+  auto it = missions_.find(s.vehicle_id);
+  if (it == missions_.end() || s.mission_revision != it->second.revision) return;
+  mission::ResumePoint& r = it->second.resume;
+  if (r.valid && r.phase_index == s.phase_index && r.phase_since_ns == s.phase_since_ns && r.bound == s.bound &&
+      r.motor_stopped == s.motor_stopped) {
+    return;
+  }
+  r = {true, s.phase_index, s.phase_since_ns, s.bound, s.motor_stopped};
+  // The same revision: a running boat ignores it; a restarted one (no mission yet) takes it up.
+  if (Result<bool> w = missions_out_->Write(it->second); !w) {
+    service::Log("vfleet-shore", "mission for " + s.vehicle_id + " not kept: " + ToString(w.errors()));
+  }
+}
+
 void ShoreStation::Update(std::ostream* out) {
+  heartbeat_.Beat();
   for (auto& c : clock_in_->Take()) finished_ = finished_ || c.finished;
   for (auto& s : status_in_->Take()) {
     auto it = fleet_.find(s.vehicle_id);
@@ -38,6 +56,7 @@ void ShoreStation::Update(std::ostream* out) {
       if (known && old->mode != s.mode) *out << t << " " << s.vehicle_id << " mode " << ModeName(s.mode) << "\n";
       out->flush();
     }
+    KeepResume(s);
     const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
     fleet_[id] = {std::move(s), clock_.Now()};
   }
@@ -49,15 +68,23 @@ bool ShoreStation::Spin(std::chrono::milliseconds max_wait, std::ostream* out) {
   return !finished_;
 }
 
-void ShoreStation::LearnFleet(const std::vector<std::string>& ids, std::chrono::milliseconds window) {
+void ShoreStation::LearnFleet(const std::vector<std::string>& ids, std::chrono::milliseconds window,
+                              std::chrono::milliseconds under_way) {
   const auto all_heard = [&] {
     for (const auto& id : ids) {
       if (!fleet_.count(id)) return false;
     }
     return true;
   };
-  const auto until = clock_.Now() + window;
-  while (clock_.Now() < until && !all_heard() && !service::StopRequested()) Spin(std::chrono::milliseconds(20), nullptr);
+  const auto run_under_way = [&] {
+    for (const auto& [id, seen] : fleet_) {
+      if (seen.status.stamp_ns > 0) return true;
+    }
+    return false;
+  };
+  const auto start = clock_.Now();
+  const auto until = [&] { return start + (run_under_way() ? std::max(window, under_way) : window); };
+  while (clock_.Now() < until() && !all_heard() && !service::StopRequested()) Spin(std::chrono::milliseconds(20), nullptr);
   const auto settle = clock_.Now() + std::chrono::milliseconds(200);
   while (clock_.Now() < settle && !service::StopRequested()) Spin(std::chrono::milliseconds(20), nullptr);
 }
@@ -71,13 +98,34 @@ Sent ShoreStation::Push(std::vector<msgs::Mission> missions) {
       base = std::max(it->second.status.mission_revision, it->second.status.rejected_revision);
     }
     m.revision = std::max(base, m.revision) + 1;
+    m.resume = {};
     if (Result<bool> r = missions_out_->Write(m); !r) {
       service::Log("vfleet-shore", "mission for " + m.vehicle_id + " not sent: " + ToString(r.errors()));
       continue;
     }
     sent[m.vehicle_id] = m.revision;
+    missions_[m.vehicle_id] = m;
   }
   return sent;
+}
+
+Sent ShoreStation::Adopt(std::vector<msgs::Mission> missions, std::vector<std::string>* adopted) {
+  Update(nullptr);
+  std::vector<msgs::Mission> to_push;
+  for (auto& m : missions) {
+    auto it = fleet_.find(m.vehicle_id);
+    const bool runs_it = it != fleet_.end() && it->second.status.mission_revision > 0 &&
+                         it->second.status.mission_digest == mission::MissionDigest(m.spec);
+    if (!runs_it) {
+      to_push.push_back(std::move(m));
+      continue;
+    }
+    m.revision = it->second.status.mission_revision;
+    missions_[m.vehicle_id] = m;
+    KeepResume(it->second.status);  // the sample exists again, where the boat stands
+    if (adopted) adopted->push_back(m.vehicle_id);
+  }
+  return Push(std::move(to_push));
 }
 
 std::vector<std::string> ShoreStation::Unanswered(const Sent& sent) const {
@@ -103,12 +151,14 @@ void ShoreStation::ReportAnswers(const Sent& sent, std::ostream& out) const {
       out << id << ": no acknowledgement of revision " << revision << "\n";
     }
   }
+  out.flush();  // a log file read while the run goes on
 }
 
 std::vector<std::string> ShoreStation::AwaitAcks(const Sent& sent, std::chrono::milliseconds timeout, std::ostream& out) {
   const auto deadline = clock_.Now() + timeout;
   Update(nullptr);
-  while (!Unanswered(sent).empty() && clock_.Now() < deadline && !service::StopRequested()) {
+  // A run that ends meanwhile ends the wait: its boats will not answer any more.
+  while (!Unanswered(sent).empty() && clock_.Now() < deadline && !finished_ && !service::StopRequested()) {
     Spin(std::chrono::milliseconds(50), nullptr);
   }
   ReportAnswers(sent, out);

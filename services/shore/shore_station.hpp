@@ -1,7 +1,10 @@
 #pragma once
 // vfleet-shore's logic: the shore-station commander. Pushes missions (numbering revisions above
 // whatever the boat already has) and follows their acknowledgements, sends fleet commands, and
-// keeps a picture of the fleet from the boats' statuses.
+// keeps a picture of the fleet from the boats' statuses. It sends a heartbeat every second
+// (the boats' lost-shore failsafe), and keeps on each mission's transient-local sample where
+// its boat stands (the boat's status says), so that a restarted boat resumes there. Restarted
+// itself, it takes back the missions the boats still run (Adopt) instead of pushing them anew.
 //
 // The primitives (Update, Push, Unanswered, Command) never wait; the helpers built on them
 // (LearnFleet, AwaitAcks) wait on the bus up to a deadline of the station's clock.
@@ -9,6 +12,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -16,6 +20,7 @@
 #include "common/core/clock.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/transport/bus.hpp"
+#include "services/common/heartbeat.hpp"
 
 namespace vfleet::shore {
 
@@ -39,6 +44,10 @@ class ShoreStation {
   // Publishes each mission with a revision above anything its boat has accepted or refused (as
   // far as the statuses heard so far tell); returns the revisions sent.
   Sent Push(std::vector<msgs::Mission> missions);
+  // Each mission its boat already runs (its status shows a revision and this mission's digest) is
+  // taken back as it is: at that revision, where the boat stands; the others are pushed. Returns
+  // the pushed ones; `adopted` gets the others' ids.
+  Sent Adopt(std::vector<msgs::Mission> missions, std::vector<std::string>* adopted);
   // The boats that have neither acknowledged nor refused what was sent them.
   std::vector<std::string> Unanswered(const Sent& sent) const;
   // What each boat answered: "m1: acknowledged mission 'x' revision 3", "... REJECTED ...", or
@@ -48,9 +57,13 @@ class ShoreStation {
 
   // Listens until every boat of `ids` has reported (statuses are transient local: a boat's
   // arrives shortly after discovery), for at most `window`, then a little longer for stragglers.
-  void LearnFleet(const std::vector<std::string>& ids, std::chrono::milliseconds window);
-  // Waits until every boat answered its revision, or timeout; prints the answers; returns the
-  // boats that did not answer.
+  // Once a boat heard says a run is under way (a station restarted in it), up to `under_way`:
+  // discovery of the others may take seconds, and a boat not heard would be pushed its mission
+  // afresh.
+  void LearnFleet(const std::vector<std::string>& ids, std::chrono::milliseconds window,
+                  std::chrono::milliseconds under_way = std::chrono::milliseconds(0));
+  // Waits until every boat answered its revision, the run ended, or timeout; prints the
+  // answers; returns the boats that did not answer.
   std::vector<std::string> AwaitAcks(const Sent& sent, std::chrono::milliseconds timeout, std::ostream& out);
 
   void PrintTable(std::ostream& out) const;
@@ -66,9 +79,14 @@ class ShoreStation {
   Clock& clock_;
   std::unique_ptr<transport::Writer<msgs::Mission>> missions_out_;
   std::unique_ptr<transport::Writer<msgs::FleetCommand>> commands_out_;
+  service::HeartbeatSender heartbeat_;
   std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_in_;
   std::unique_ptr<transport::Reader<msgs::SimClock>> clock_in_;
+  // A boat's status moved on in its mission: the kept mission sample says where it now stands.
+  void KeepResume(const msgs::BoatStatus& status);
+
   std::map<std::string, Seen> fleet_;
+  std::map<std::string, msgs::Mission> missions_;  // the last one sent to each boat
   std::uint32_t command_sequence_ = 0;
   bool finished_ = false;
 };

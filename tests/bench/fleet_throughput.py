@@ -10,11 +10,12 @@ With VFLEET_MIX_BIN=DIR (a build on the other DDS backend), every other boat and
 from DIR: a mixed-vendor fleet.
 """
 import json
-import math
 import os
 import re
 import subprocess
 import sys
+
+from ring_fleet import ring_fleet, ring_radius
 
 BIN, WORK = sys.argv[1], sys.argv[2]
 SIM_S = float(sys.argv[3]) if len(sys.argv) > 3 else 120
@@ -23,18 +24,8 @@ MIX_BIN = os.environ.get("VFLEET_MIX_BIN")
 
 
 def scenario(n):
-    radius = max(60.0, 12.0 * n)
-    lines = [f"name: throughput-{n}", "wind: {from_deg: 90, speed_mps: 3}",
-             f"clock: {{mode: lockstep, period_s: 0.1, duration_s: {SIM_S}, step_timeout_s: 5}}", "boats:"]
-    for i in range(n):
-        a = 2 * math.pi * i / n + 0.1
-        x, y = radius * math.cos(a), radius * math.sin(a)
-        toward = math.degrees(a + math.pi)
-        kind = "motorboat" if i % 2 == 0 else "sailboat"
-        tree = (f"{{project_wind: {{of: {{add: [{{shift: {{x: {x:.3f}, y: {y:.3f}, of: {{rotate: {{deg: {toward:.3f}, "
-                f"of: {{add: [attract_line, go_x]}}}}}}}}}}, {{repel_contacts: {{k: 50, range_m: 50}}}}]}}}}}}")
-        lines.append(f"  - {{id: b{i}, kind: {kind}, start: {{x: {x:.3f}, y: {y:.3f}, heading_deg: {toward:.3f}}}, "
-                     f"mission: {{name: cross, phases: [{{name: cross, field: {tree}}}]}}}}")
+    radius = ring_radius(n)
+    lines = ring_fleet(f"throughput-{n}", n, "lockstep", SIM_S)
     lines += ["obstacles:",
               f"  - {{id: zodiac, radius_m: 2.5, start: [{-radius}, 10], velocity: {{x_mps: 2, y_mps: 0}}}}",
               f"  - {{id: tender, radius_m: 4, start: [10, {-radius}], velocity: {{x_mps: 0, y_mps: 1.5}}}}"]

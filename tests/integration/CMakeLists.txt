@@ -10,6 +10,16 @@ foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_
   set_tests_properties("${name}" PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 endforeach()
 
+# Faults: processes killed for real (tests/integration/fault_test.py).
+foreach(case "kill physics" "kill ais" "kill shore" "kill boat" lost_shore stale_contacts many_contacts sigterm)
+  string(REPLACE " " ";" args "${case}")
+  set(name "integration: faults ${case}")
+  add_test(NAME "${name}"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fault_test.py ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs ${args})
+  set_tests_properties("${name}" PROPERTIES LABELS "integration;faults" TIMEOUT 600 RUN_SERIAL TRUE)
+endforeach()
+
 # A fleet whose processes come from both backends' builds (VFLEET_INTEROP_BUILD, tests/CMakeLists.txt).
 # lan_netns: the same across two network namespaces joined by a veth pair, on the LAN profiles.
 if(VFLEET_INTEROP_BUILD)
@@ -30,3 +40,9 @@ foreach(case circle obstacle sailboats)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs ${case})
   set_tests_properties("${name}" PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 endforeach()
+
+# The systemd units as installed (tests/integration/systemd_units_test.py).
+add_test(NAME "integration: systemd units"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.py ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs)
+set_tests_properties("integration: systemd units" PROPERTIES LABELS integration TIMEOUT 300 RUN_SERIAL TRUE)

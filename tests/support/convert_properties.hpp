@@ -50,6 +50,7 @@ void EveryMessageSurvives() {
   SECTION("Mission") { CheckRoundTrip<Adapter>(SampleMission()); }
   SECTION("BoatStatus") { CheckRoundTrip<Adapter>(SampleBoatStatus()); }
   SECTION("FleetCommand") { CheckRoundTrip<Adapter>(SampleFleetCommand()); }
+  SECTION("Heartbeat") { CheckRoundTrip<Adapter>(SampleHeartbeat()); }
   SECTION("Event") { CheckRoundTrip<Adapter>(SampleEvent()); }
   SECTION("default-constructed values") {
     CheckRoundTrip<Adapter>(msgs::VehicleState{});
@@ -78,6 +79,8 @@ void ValuesAtABoundAreSent() {
   CheckRoundTrip<Adapter>(status);
 
   msgs::Mission mission = SampleMission();
+  mission.spec.failsafes.push_back(mission.spec.failsafes.front());  // 4: the bound
+  mission.resume.bound.assign(msgs::kMaxBindings, 0.25);
   mission.spec.phases[1].field.nodes[2].children.assign(msgs::kMaxNodeChildren, 7);
   mission.spec.phases[2].transitions[0].polygon.resize(msgs::kMaxPolygon, {1.5, -2.5});
   mission.spec.phases[3].field.nodes[5].children.push_back(msgs::kMaxFieldNodes - 1);  // the last index there is
@@ -129,6 +132,12 @@ void LongSequencesAreRefused() {
     CHECK_THAT(Problems(Adapter::SendErrors(SampleFleetState(msgs::kMaxFleet + 1))),
                Equals("FleetState.states: 65 states exceed the wire bound of 64"));
   }
+  SECTION("contact sources of a fleet state") {
+    msgs::FleetState fleet = SampleFleetState(2);
+    fleet.contact_sources.resize(msgs::kMaxContactSources + 1, {"ais", 1});
+    CHECK_THAT(Problems(Adapter::SendErrors(fleet)),
+               Equals("FleetState.contact_sources: 17 contact_sources exceed the wire bound of 16"));
+  }
   SECTION("phases") {
     msgs::Mission mission = SampleMission();
     mission.spec.phases.resize(msgs::kMaxPhases + 1);
@@ -161,6 +170,15 @@ void LongSequencesAreRefused() {
     CHECK_THAT(all, Contains("Mission.phases[1].transitions: 17 transitions exceed the wire bound of 16"));
     CHECK_THAT(all, Contains("Mission.phases[2].transitions[0].polygon: 33 vertices exceed the wire bound of 32"));
     CHECK_THAT(all, Contains("Mission.phases[3].bindings: 17 bindings exceed the wire bound of 16"));
+  }
+  SECTION("failsafes and a status's bound values") {
+    msgs::Mission mission = SampleMission();
+    mission.spec.failsafes.resize(msgs::kMaxFailsafes + 1);
+    CHECK_THAT(Problems(Adapter::SendErrors(mission)),
+               Equals("Mission.failsafes: 5 failsafes exceed the wire bound of 4"));
+    msgs::BoatStatus status = SampleBoatStatus();
+    status.bound.resize(msgs::kMaxBindings + 1);
+    CHECK_THAT(Problems(Adapter::SendErrors(status)), Equals("BoatStatus.bound: 17 values exceed the wire bound of 16"));
   }
   SECTION("a name inside a transition") {
     msgs::Mission mission = SampleMission();

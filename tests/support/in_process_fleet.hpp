@@ -30,12 +30,15 @@ class InProcessFleet {
     Clock::Duration tick = std::chrono::milliseconds(10);  // the clock's step when nothing moves
     bool push_missions = true;  // the shore pushes the scenario's missions at the start
     std::optional<double> duration_s;  // overrides the scenario's
+    std::size_t contact_pages = ais_broadcast::Broadcaster::kMaxPages;  // the broadcaster's limit
   };
 
   // The scenario file's fleet, every service up, missions pushed. Throws std::invalid_argument
   // if the scenario does not load.
   explicit InProcessFleet(const std::string& scenario_path, Options options);
   explicit InProcessFleet(const std::string& scenario_path) : InProcessFleet(scenario_path, Options{}) {}
+  // A scenario built by the test.
+  InProcessFleet(scenario::Scenario scenario, Options options);
   ~InProcessFleet();
 
   // Spins every service once, without waiting; true if a sample was delivered meanwhile.
@@ -48,16 +51,19 @@ class InProcessFleet {
 
   // A participant of the test's own (a probe: readers of what the services publish).
   transport::Bus& Join(const std::string& name);
-  // The process of a boat dies: its node (and participant) go away. Start it again with Restart.
-  void Kill(const std::string& boat_id);
-  void Restart(const std::string& boat_id);
+  // A process dies (kill -9): its node and its participant go away, and with them its writers'
+  // transient-local history. `process` is physics, ais, shore or boat-ID. Start it again, as
+  // the launcher would, with Restart: a new node from nothing.
+  void Kill(const std::string& process);
+  void Restart(const std::string& process);
+  bool Running(const std::string& process) const;
 
   ManualClock& clock() noexcept { return clock_; }
   const scenario::Scenario& scenario() const noexcept { return scenario_; }
-  physics::PhysicsNode& physics() { return *physics_->node; }
+  physics::PhysicsNode& physics();
   boat::BoatNode& boat(const std::string& id);
-  shore::ShoreStation& shore() { return *shore_->node; }
-  bool has_broadcaster() const noexcept { return broadcaster_ != nullptr; }
+  shore::ShoreStation& shore();
+  bool has_broadcaster() const noexcept { return contacts_; }
 
  private:
   // A node with the participant it runs on (declared first: the bus outlives the node).
@@ -67,13 +73,17 @@ class InProcessFleet {
     std::unique_ptr<Node> node;
   };
 
+  void MakeBroadcaster();
   std::unique_ptr<Service<boat::BoatNode>> MakeBoat(const scenario::BoatConfig& config);
+  void MakeShore();
+  void MakePhysics();
 
   scenario::Scenario scenario_;
   Options options_;
   ManualClock clock_;
   transport::memory::MemoryDomain domain_;
   std::vector<std::unique_ptr<transport::Bus>> probes_;
+  bool contacts_ = false;  // the scenario has a broadcaster
   std::unique_ptr<Service<ais_broadcast::Broadcaster>> broadcaster_;
   std::map<std::string, std::unique_ptr<Service<boat::BoatNode>>> boats_;
   std::unique_ptr<Service<shore::ShoreStation>> shore_;

@@ -20,6 +20,7 @@ auto Tie(const mission::Transition& t) {
   return std::tie(t.condition, t.x, t.y, t.radius_m, t.distance_m, t.seconds, t.contact_id, t.command,
                   t.target_phase, t.stop_motor);
 }
+auto Tie(const mission::Failsafe& f) { return std::tie(f.trigger, f.after_s, f.action, f.phase, f.resume); }
 auto Tie(const mission::Binding& b) {
   return std::tie(b.name, b.kind, b.contact_id, b.offset_deg, b.node, b.param);
 }
@@ -29,6 +30,7 @@ bool Same(const field::SpecNode& a, const field::SpecNode& b);
 bool Same(const mission::Point2& a, const mission::Point2& b);
 bool Same(const mission::Transition& a, const mission::Transition& b);
 bool Same(const mission::Binding& a, const mission::Binding& b);
+bool Same(const mission::Failsafe& a, const mission::Failsafe& b);
 bool Same(const mission::PhaseSpec& a, const mission::PhaseSpec& b);
 
 template <typename T>
@@ -47,6 +49,7 @@ bool Same(const mission::Transition& a, const mission::Transition& b) {
   return Tie(a) == Tie(b) && SameElements(a.polygon, b.polygon);
 }
 bool Same(const mission::Binding& a, const mission::Binding& b) { return Tie(a) == Tie(b); }
+bool Same(const mission::Failsafe& a, const mission::Failsafe& b) { return Tie(a) == Tie(b); }
 bool Same(const mission::PhaseSpec& a, const mission::PhaseSpec& b) {
   return a.name == b.name && a.stop_motor == b.stop_motor && SameElements(a.field.nodes, b.field.nodes) &&
          SameElements(a.transitions, b.transitions) && SameElements(a.bindings, b.bindings);
@@ -83,6 +86,12 @@ msgs::ActuatorCommand SampleActuatorCommand() {
   c.thrust_n = 120.5;
   c.steering_rad = 0.2;
   c.motor_on = false;
+  c.answered_x_m = -12.5;
+  c.answered_y_m = 1e6 + 0.125;
+  c.answered_heading_rad = 2.9;
+  c.answered_surge_mps = 1.75;
+  c.answered_sway_mps = -0.03;
+  c.answered_yaw_rate_radps = 0.01;
   return c;
 }
 
@@ -118,6 +127,9 @@ msgs::ContactList SampleContactList() {
     c.stale = i % 2 == 1;
     l.contacts.push_back(c);
   }
+  l.page = 1;
+  l.pages = 3;
+  l.overflow = 17;
   return l;
 }
 
@@ -163,6 +175,10 @@ msgs::Mission SampleMission() {
     phase.bindings.push_back({"buoy_y", mission::BindingKind::kContactY, "buoy-2", -2.5, 599, 1});
     m.spec.phases.push_back(phase);
   }
+  m.spec.failsafes.push_back({mission::FailsafeTrigger::kLostShore, 30, mission::FailsafeAction::kPhase, "phase-2", true});
+  m.spec.failsafes.push_back({mission::FailsafeTrigger::kStaleContacts, 7.5, mission::FailsafeAction::kHalt, "", false});
+  m.spec.failsafes.push_back({mission::FailsafeTrigger::kStaleState, 2, mission::FailsafeAction::kHalt, "", true});
+  m.resume = {true, 2, 123'000'000'000ULL, {90.5, -15.25}, true};
   return m;
 }
 
@@ -181,6 +197,15 @@ msgs::BoatStatus SampleBoatStatus() {
   s.nearest_contact_m = 42.5;
   s.rejected_revision = 2;
   s.rejection = std::string(200, 'r') + ": add[1].rotate.of: unknown field 'repel_pont'";
+  s.instance = 0x0123456789abcdefULL;
+  s.id_claimed = true;
+  s.mission_digest = 0xfedcba9876543210ULL;
+  s.phase_index = 1;
+  s.phase_since_ns = 29;
+  s.bound = {1.5, -2.5, 1e300};
+  s.motor_stopped = true;
+  s.failsafe = "stale_contacts";
+  s.failsafe_since_ns = 30;
   return s;
 }
 
@@ -191,6 +216,14 @@ msgs::FleetCommand SampleFleetCommand() {
   c.kind = msgs::FleetCommandKind::kOperator;
   c.argument = "resume";
   return c;
+}
+
+msgs::Heartbeat SampleHeartbeat() {
+  msgs::Heartbeat h;
+  h.source = "shore";
+  h.sequence = 4'000'000'001ULL;
+  h.wall_ns = 1'765'000'000'123'456'789ULL;
+  return h;
 }
 
 msgs::Event SampleEvent() {
@@ -215,8 +248,11 @@ bool Same(const msgs::VehicleState& a, const msgs::VehicleState& b) {
 
 bool Same(const msgs::ActuatorCommand& a, const msgs::ActuatorCommand& b) {
   return std::tie(a.vehicle_id, a.stamp_ns, a.step, a.rudder_rad, a.sheet_rad, a.thrust_n, a.steering_rad,
-                  a.motor_on) == std::tie(b.vehicle_id, b.stamp_ns, b.step, b.rudder_rad, b.sheet_rad,
-                                          b.thrust_n, b.steering_rad, b.motor_on);
+                  a.motor_on, a.answered_x_m, a.answered_y_m, a.answered_heading_rad, a.answered_surge_mps,
+                  a.answered_sway_mps, a.answered_yaw_rate_radps) ==
+         std::tie(b.vehicle_id, b.stamp_ns, b.step, b.rudder_rad, b.sheet_rad, b.thrust_n, b.steering_rad,
+                  b.motor_on, b.answered_x_m, b.answered_y_m, b.answered_heading_rad, b.answered_surge_mps,
+                  b.answered_sway_mps, b.answered_yaw_rate_radps);
 }
 
 bool Same(const msgs::Wind& a, const msgs::Wind& b) {
@@ -229,13 +265,16 @@ bool Same(const msgs::SimClock& a, const msgs::SimClock& b) {
 }
 
 bool Same(const msgs::ContactList& a, const msgs::ContactList& b) {
-  return std::tie(a.source_id, a.stamp_ns, a.step) == std::tie(b.source_id, b.stamp_ns, b.step) &&
+  return std::tie(a.source_id, a.stamp_ns, a.step, a.page, a.pages, a.overflow) ==
+             std::tie(b.source_id, b.stamp_ns, b.step, b.page, b.pages, b.overflow) &&
          SameElements(a.contacts, b.contacts);
 }
 
 bool Same(const msgs::Mission& a, const msgs::Mission& b) {
   return std::tie(a.vehicle_id, a.revision, a.spec.name) == std::tie(b.vehicle_id, b.revision, b.spec.name) &&
-         SameElements(a.spec.phases, b.spec.phases);
+         SameElements(a.spec.phases, b.spec.phases) && SameElements(a.spec.failsafes, b.spec.failsafes) &&
+         std::tie(a.resume.valid, a.resume.phase_index, a.resume.phase_since_ns, a.resume.bound, a.resume.motor_stopped) ==
+             std::tie(b.resume.valid, b.resume.phase_index, b.resume.phase_since_ns, b.resume.bound, b.resume.motor_stopped);
 }
 
 msgs::FleetState SampleFleetState(std::size_t boats) {
@@ -249,13 +288,26 @@ msgs::FleetState SampleFleetState(std::size_t boats) {
     state.x_m = 10.0 * static_cast<double>(i);
     fleet.states.push_back(state);
   }
+  fleet.contact_sources = {{"ais", 4243}, {"obstacles", 4242}};
+  fleet.has_wind = true;
+  fleet.wind_stamp_ns = 123'000'000'000ULL;
   return fleet;
 }
 
 bool Same(const msgs::FleetState& a, const msgs::FleetState& b) {
-  if (a.stamp_ns != b.stamp_ns || a.step != b.step || a.states.size() != b.states.size()) return false;
+  if (a.stamp_ns != b.stamp_ns || a.step != b.step || a.has_wind != b.has_wind || a.wind_stamp_ns != b.wind_stamp_ns ||
+      a.states.size() != b.states.size() ||
+      a.contact_sources.size() != b.contact_sources.size()) {
+    return false;
+  }
   for (std::size_t i = 0; i < a.states.size(); ++i) {
     if (!Same(a.states[i], b.states[i])) return false;
+  }
+  for (std::size_t i = 0; i < a.contact_sources.size(); ++i) {
+    if (a.contact_sources[i].source_id != b.contact_sources[i].source_id ||
+        a.contact_sources[i].step != b.contact_sources[i].step) {
+      return false;
+    }
   }
   return true;
 }
@@ -263,15 +315,21 @@ bool Same(const msgs::FleetState& a, const msgs::FleetState& b) {
 bool Same(const msgs::BoatStatus& a, const msgs::BoatStatus& b) {
   return std::tie(a.vehicle_id, a.stamp_ns, a.mission_revision, a.mission_name, a.phase, a.mode,
                   a.desired_heading_rad, a.field_x, a.field_y, a.nearest_contact, a.nearest_contact_m,
-                  a.rejected_revision, a.rejection) ==
+                  a.rejected_revision, a.rejection, a.instance, a.id_claimed, a.mission_digest, a.phase_index, a.phase_since_ns,
+                  a.bound, a.motor_stopped, a.failsafe, a.failsafe_since_ns) ==
          std::tie(b.vehicle_id, b.stamp_ns, b.mission_revision, b.mission_name, b.phase, b.mode,
                   b.desired_heading_rad, b.field_x, b.field_y, b.nearest_contact, b.nearest_contact_m,
-                  b.rejected_revision, b.rejection);
+                  b.rejected_revision, b.rejection, b.instance, b.id_claimed, b.mission_digest, b.phase_index, b.phase_since_ns,
+                  b.bound, b.motor_stopped, b.failsafe, b.failsafe_since_ns);
 }
 
 bool Same(const msgs::FleetCommand& a, const msgs::FleetCommand& b) {
   return std::tie(a.target, a.sequence, a.kind, a.argument) ==
          std::tie(b.target, b.sequence, b.kind, b.argument);
+}
+
+bool Same(const msgs::Heartbeat& a, const msgs::Heartbeat& b) {
+  return std::tie(a.source, a.sequence, a.wall_ns) == std::tie(b.source, b.sequence, b.wall_ns);
 }
 
 bool Same(const msgs::Event& a, const msgs::Event& b) {

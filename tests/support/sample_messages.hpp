@@ -21,6 +21,7 @@ msgs::ContactList SampleContactList();
 msgs::Mission SampleMission();
 msgs::BoatStatus SampleBoatStatus();
 msgs::FleetCommand SampleFleetCommand();
+msgs::Heartbeat SampleHeartbeat();
 msgs::Event SampleEvent();
 
 bool Same(const msgs::VehicleState& a, const msgs::VehicleState& b);
@@ -32,6 +33,7 @@ bool Same(const msgs::ContactList& a, const msgs::ContactList& b);
 bool Same(const msgs::Mission& a, const msgs::Mission& b);
 bool Same(const msgs::BoatStatus& a, const msgs::BoatStatus& b);
 bool Same(const msgs::FleetCommand& a, const msgs::FleetCommand& b);
+bool Same(const msgs::Heartbeat& a, const msgs::Heartbeat& b);
 bool Same(const msgs::Event& a, const msgs::Event& b);
 
 }  // namespace vfleet::transport::test

@@ -1,6 +1,8 @@
 #pragma once
 // Live nodes: fields made from run-time data (the EvalContext), not from the tree alone.
 
+#include <algorithm>
+
 #include "common/field/atoms/repel_point.hpp"
 #include "common/field/node.hpp"
 #include "common/field/ops/project.hpp"
@@ -9,13 +11,20 @@ namespace vfleet::field {
 
 // Each contact within range_m repels like `scale: {k, of: repel_point}` shifted onto it:
 // magnitude k/d. Beyond range_m a contact is ignored (so a far-off ship does not bend the
-// track); without contacts the field is zero.
+// track); without contacts the field is zero. A contact of uncertainty u counts as u closer
+// (its distance floored at a centimetre): magnitude k/(d - u), in range once d - u <= range_m.
 inline Vec2 RepelFromContacts(double k, double range_m, const Vec2& p, const EvalContext& ctx) noexcept {
   Vec2 sum = Vec2::Zero();
   const double range2 = range_m * range_m;
   for (std::size_t i = 0; i < ctx.contact_count; ++i) {
-    const Vec2 d = p - ctx.contacts[i].position;
-    if (d.squaredNorm() > range2) continue;
+    Vec2 d = p - ctx.contacts[i].position;
+    if (const double u = ctx.contacts[i].uncertainty_m; u > 0.0) {
+      const double dist = d.norm();
+      if (dist - u > range_m) continue;
+      if (dist > 0.0) d *= std::max(dist - u, 0.01) / dist;
+    } else if (d.squaredNorm() > range2) {
+      continue;
+    }
     sum += EvaluateAtom(RepelPoint{}, d / k);
   }
   return sum;

@@ -9,7 +9,7 @@ namespace {
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
 VFLEET_ASSERT_MEMBERS(msgs::Contact, 10);
-VFLEET_ASSERT_MEMBERS(msgs::ContactList, 4);
+VFLEET_ASSERT_MEMBERS(msgs::ContactList, 7);
 VFLEET_ASSERT_WIRE_STRING(ContactList, source_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, contact_id, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, name, msgs::kMaxNameLength);
@@ -51,6 +51,9 @@ void PutList(const msgs::ContactList& in, vfleet_wire_ContactList& out, WireAren
   out.step = in.step;
   PutSequence(in.contacts, msgs::kMaxContacts, "contacts", out.contacts, arena, path.Field("contacts"), errors,
               PutContact);
+  out.page = in.page;
+  out.pages = in.pages;
+  out.overflow = in.overflow;
 }
 
 void GetList(const vfleet_wire_ContactList& in, msgs::ContactList& out, const FieldPath& path, Errors& errors) {
@@ -58,6 +61,9 @@ void GetList(const vfleet_wire_ContactList& in, msgs::ContactList& out, const Fi
   out.stamp_ns = in.stamp_ns;
   out.step = in.step;
   GetSequence(in.contacts, msgs::kMaxContacts, "contacts", out.contacts, path.Field("contacts"), errors, GetContact);
+  out.page = in.page;
+  out.pages = in.pages;
+  out.overflow = in.overflow;
 }
 
 }  // namespace

@@ -8,7 +8,10 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 13);
+VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 22);
+VFLEET_ASSERT_MEMBERS(msgs::Heartbeat, 3);
+VFLEET_ASSERT_WIRE_STRING(BoatStatus, failsafe_name, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(Heartbeat, source, msgs::kMaxIdLength);
 VFLEET_ASSERT_MEMBERS(msgs::FleetCommand, 4);
 VFLEET_ASSERT_MEMBERS(msgs::Event, 8);
 VFLEET_ASSERT_WIRE_STRING(BoatStatus, vehicle_id, msgs::kMaxIdLength);
@@ -24,10 +27,13 @@ VFLEET_ASSERT_WIRE_STRING(Event, other, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Event, detail, msgs::kMaxTextLength);
 static_assert(static_cast<std::uint32_t>(msgs::BoatMode::kAborted) == vfleet_wire_BOAT_ABORTED);
 static_assert(static_cast<std::uint32_t>(msgs::FleetCommandKind::kOperator) == vfleet_wire_FLEET_OPERATOR);
-static_assert(static_cast<std::uint32_t>(msgs::EventKind::kInfo) == vfleet_wire_EVENT_INFO);
+static_assert(static_cast<std::uint32_t>(msgs::kLastEventKind) == vfleet_wire_EVENT_WATCHDOG);
 static_assert(msgs::kMaxTextLength == vfleet_wire_MAX_TEXT);
 
-void PutStatus(const msgs::BoatStatus& in, vfleet_wire_BoatStatus& out, WireArena& /*arena*/, const FieldPath& path,
+void PutNumber(double in, double& out, WireArena& /*arena*/, const FieldPath& /*path*/, Errors& /*errors*/) { out = in; }
+void GetNumber(double in, double& out, const FieldPath& /*path*/, Errors& /*errors*/) { out = in; }
+
+void PutStatus(const msgs::BoatStatus& in, vfleet_wire_BoatStatus& out, WireArena& arena, const FieldPath& path,
                Errors& errors) {
   PutString(in.vehicle_id, out.vehicle_id, path.Field("vehicle_id"), errors);
   out.stamp_ns = in.stamp_ns;
@@ -42,6 +48,15 @@ void PutStatus(const msgs::BoatStatus& in, vfleet_wire_BoatStatus& out, WireAren
   out.nearest_contact_m = in.nearest_contact_m;
   out.rejected_revision = in.rejected_revision;
   PutString(in.rejection, out.rejection, path.Field("rejection"), errors);
+  out.instance = in.instance;
+  out.id_claimed = in.id_claimed;
+  out.mission_digest = in.mission_digest;
+  out.phase_index = in.phase_index;
+  out.phase_since_ns = in.phase_since_ns;
+  PutSequence(in.bound, msgs::kMaxBindings, "values", out.bound, arena, path.Field("bound"), errors, PutNumber);
+  out.motor_stopped = in.motor_stopped;
+  PutString(in.failsafe, out.failsafe_name, path.Field("failsafe"), errors);
+  out.failsafe_since_ns = in.failsafe_since_ns;
 }
 
 void GetStatus(const vfleet_wire_BoatStatus& in, msgs::BoatStatus& out, const FieldPath& path, Errors& errors) {
@@ -58,6 +73,28 @@ void GetStatus(const vfleet_wire_BoatStatus& in, msgs::BoatStatus& out, const Fi
   out.nearest_contact_m = in.nearest_contact_m;
   out.rejected_revision = in.rejected_revision;
   out.rejection = GetString(in.rejection);
+  out.instance = in.instance;
+  out.id_claimed = in.id_claimed;
+  out.mission_digest = in.mission_digest;
+  out.phase_index = in.phase_index;
+  out.phase_since_ns = in.phase_since_ns;
+  GetSequence(in.bound, msgs::kMaxBindings, "values", out.bound, path.Field("bound"), errors, GetNumber);
+  out.motor_stopped = in.motor_stopped;
+  out.failsafe = GetString(in.failsafe_name);
+  out.failsafe_since_ns = in.failsafe_since_ns;
+}
+
+void PutHeartbeat(const msgs::Heartbeat& in, vfleet_wire_Heartbeat& out, WireArena& /*arena*/, const FieldPath& path,
+                  Errors& errors) {
+  PutString(in.source, out.source, path.Field("source"), errors);
+  out.sequence_number = in.sequence;
+  out.wall_ns = in.wall_ns;
+}
+
+void GetHeartbeat(const vfleet_wire_Heartbeat& in, msgs::Heartbeat& out, const FieldPath& /*path*/, Errors& /*errors*/) {
+  out.source = GetString(in.source);
+  out.sequence = in.sequence_number;
+  out.wall_ns = in.wall_ns;
 }
 
 void PutCommand(const msgs::FleetCommand& in, vfleet_wire_FleetCommand& out, WireArena& /*arena*/,
@@ -78,7 +115,7 @@ void GetCommand(const vfleet_wire_FleetCommand& in, msgs::FleetCommand& out, con
 void PutEvent(const msgs::Event& in, vfleet_wire_Event& out, WireArena& /*arena*/, const FieldPath& path,
               Errors& errors) {
   out.stamp_ns = in.stamp_ns;
-  ConvertEnum(in.kind, msgs::EventKind::kInfo, out.kind, path.Field("kind"), errors);
+  ConvertEnum(in.kind, msgs::kLastEventKind, out.kind, path.Field("kind"), errors);
   PutString(in.source, out.source, path.Field("source"), errors);
   PutString(in.subject, out.subject, path.Field("subject"), errors);
   PutString(in.other, out.other, path.Field("other"), errors);
@@ -89,7 +126,7 @@ void PutEvent(const msgs::Event& in, vfleet_wire_Event& out, WireArena& /*arena*
 
 void GetEvent(const vfleet_wire_Event& in, msgs::Event& out, const FieldPath& path, Errors& errors) {
   out.stamp_ns = in.stamp_ns;
-  ConvertEnum(in.kind, vfleet_wire_EVENT_INFO, out.kind, path.Field("kind"), errors);
+  ConvertEnum(in.kind, vfleet_wire_EVENT_WATCHDOG, out.kind, path.Field("kind"), errors);
   out.source = GetString(in.source);
   out.subject = GetString(in.subject);
   out.other = GetString(in.other);
@@ -116,5 +153,12 @@ Errors ToWire(const msgs::Event& in, vfleet_wire_Event& out, WireArena& arena) {
   return PutMessage(in, "Event", out, arena, PutEvent);
 }
 Result<msgs::Event> FromWire(const vfleet_wire_Event& in) { return ConvertMessage<msgs::Event>(in, "Event", GetEvent); }
+
+Errors ToWire(const msgs::Heartbeat& in, vfleet_wire_Heartbeat& out, WireArena& arena) {
+  return PutMessage(in, "Heartbeat", out, arena, PutHeartbeat);
+}
+Result<msgs::Heartbeat> FromWire(const vfleet_wire_Heartbeat& in) {
+  return ConvertMessage<msgs::Heartbeat>(in, "Heartbeat", GetHeartbeat);
+}
 
 }  // namespace vfleet::transport::cyclonedds

@@ -1,5 +1,5 @@
 #pragma once
-// BoatStatus, FleetCommand and Event: the fleet's reporting and command traffic.
+// BoatStatus, FleetCommand, Heartbeat and Event: the fleet's reporting and command traffic.
 
 #include "common/core/error.hpp"
 #include "common/core/result.hpp"
@@ -15,6 +15,9 @@ Result<msgs::BoatStatus> FromWire(const vfleet_wire_BoatStatus& in);
 
 Errors ToWire(const msgs::FleetCommand& in, vfleet_wire_FleetCommand& out, WireArena& arena);
 Result<msgs::FleetCommand> FromWire(const vfleet_wire_FleetCommand& in);
+
+Errors ToWire(const msgs::Heartbeat& in, vfleet_wire_Heartbeat& out, WireArena& arena);
+Result<msgs::Heartbeat> FromWire(const vfleet_wire_Heartbeat& in);
 
 Errors ToWire(const msgs::Event& in, vfleet_wire_Event& out, WireArena& arena);
 Result<msgs::Event> FromWire(const vfleet_wire_Event& in);

@@ -9,9 +9,12 @@ namespace {
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
 VFLEET_ASSERT_MEMBERS(msgs::VehicleState, 14);
-VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 8);
-VFLEET_ASSERT_MEMBERS(msgs::FleetState, 3);
+VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 14);
+VFLEET_ASSERT_MEMBERS(msgs::FleetState, 6);
+VFLEET_ASSERT_MEMBERS(msgs::ContactSourceStep, 2);
 static_assert(msgs::kMaxFleet == vfleet_wire_MAX_FLEET);
+static_assert(msgs::kMaxContactSources == vfleet_wire_MAX_CONTACT_SOURCES);
+VFLEET_ASSERT_WIRE_STRING(ContactSourceStep, source_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(VehicleState, vehicle_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(ActuatorCommand, vehicle_id, msgs::kMaxIdLength);
 static_assert(static_cast<std::uint32_t>(vehicle::kLastVesselKind) == vfleet_wire_VEHICLE_MOTORBOAT);
@@ -47,17 +50,37 @@ void GetState(const vfleet_wire_VehicleState& in, msgs::VehicleState& out, const
   CopyPlainState(in, out);
 }
 
+void PutSource(const msgs::ContactSourceStep& in, vfleet_wire_ContactSourceStep& out, WireArena& /*arena*/,
+               const FieldPath& path, Errors& errors) {
+  PutString(in.source_id, out.source_id, path.Field("source_id"), errors);
+  out.step = in.step;
+}
+
+void GetSource(const vfleet_wire_ContactSourceStep& in, msgs::ContactSourceStep& out, const FieldPath& /*path*/,
+               Errors& /*errors*/) {
+  out.source_id = GetString(in.source_id);
+  out.step = in.step;
+}
+
 void PutFleet(const msgs::FleetState& in, vfleet_wire_FleetState& out, WireArena& arena, const FieldPath& path,
               Errors& errors) {
   out.stamp_ns = in.stamp_ns;
   out.step = in.step;
+  out.has_wind = in.has_wind;
+  out.wind_stamp_ns = in.wind_stamp_ns;
   PutSequence(in.states, msgs::kMaxFleet, "states", out.states, arena, path.Field("states"), errors, PutState);
+  PutSequence(in.contact_sources, msgs::kMaxContactSources, "contact_sources", out.contact_sources, arena,
+              path.Field("contact_sources"), errors, PutSource);
 }
 
 void GetFleet(const vfleet_wire_FleetState& in, msgs::FleetState& out, const FieldPath& path, Errors& errors) {
   out.stamp_ns = in.stamp_ns;
   out.step = in.step;
+  out.has_wind = in.has_wind;
+  out.wind_stamp_ns = in.wind_stamp_ns;
   GetSequence(in.states, msgs::kMaxFleet, "states", out.states, path.Field("states"), errors, GetState);
+  GetSequence(in.contact_sources, msgs::kMaxContactSources, "contact_sources", out.contact_sources,
+              path.Field("contact_sources"), errors, GetSource);
 }
 
 template <typename From, typename To>
@@ -69,6 +92,12 @@ void CopyPlainCommand(const From& in, To& out) {
   out.thrust_n = in.thrust_n;
   out.steering_rad = in.steering_rad;
   out.motor_on = in.motor_on;
+  out.answered_x_m = in.answered_x_m;
+  out.answered_y_m = in.answered_y_m;
+  out.answered_heading_rad = in.answered_heading_rad;
+  out.answered_surge_mps = in.answered_surge_mps;
+  out.answered_sway_mps = in.answered_sway_mps;
+  out.answered_yaw_rate_radps = in.answered_yaw_rate_radps;
 }
 
 void PutCommand(const msgs::ActuatorCommand& in, vfleet_wire_ActuatorCommand& out, WireArena& /*arena*/,

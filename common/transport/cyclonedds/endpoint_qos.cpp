@@ -22,6 +22,9 @@ QosPtr Common(const Qos& qos) {
                                                                               : DDS_DURABILITY_VOLATILE);
   dds_qset_history(out.get(), DDS_HISTORY_KEEP_LAST, qos.history_depth);
   dds_qset_resource_limits(out.get(), kMaxInstances * qos.history_depth, kMaxInstances, qos.history_depth);
+  if (qos.liveliness_lease_ms > 0) {
+    dds_qset_liveliness(out.get(), DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(qos.liveliness_lease_ms));
+  }
   return out;
 }
 

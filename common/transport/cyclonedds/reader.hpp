@@ -35,7 +35,7 @@ class CycloneReader final : public Reader<T> {
 
  public:
   CycloneReader(std::shared_ptr<Participant> participant, const Topic<T>& topic)
-      : participant_(std::move(participant)), topic_name_(topic.name) {
+      : participant_(std::move(participant)), topic_name_(topic.name), has_lease_(topic.qos.liveliness_lease_ms > 0) {
     const dds_entity_t dds_topic = participant_->TopicFor(topic.name, WireOf<T>::Descriptor());
     const QosPtr qos = MakeReaderQos(topic.qos);
     dds_listener_t* listener = dds_create_listener(this);
@@ -80,6 +80,13 @@ class CycloneReader final : public Reader<T> {
     dds_subscription_matched_status_t status{};
     if (dds_get_subscription_matched_status(reader_, &status) < 0) return 0;
     return static_cast<int>(status.current_count);
+  }
+
+  int alive_writers() const override {
+    if (!has_lease_) return matched_writers();
+    dds_liveliness_changed_status_t status{};
+    if (dds_get_liveliness_changed_status(reader_, &status) < 0) return 0;
+    return static_cast<int>(status.alive_count);
   }
 
   std::uint64_t rejected() const override { return rejected_.load(); }
@@ -138,6 +145,7 @@ class CycloneReader final : public Reader<T> {
 
   std::shared_ptr<Participant> participant_;
   std::string topic_name_;
+  bool has_lease_;
   std::mutex mutex_;
   std::vector<Result<T>> unread_;
   std::atomic<std::uint64_t> rejected_{0};

@@ -9,7 +9,7 @@ namespace {
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
 VFLEET_ASSERT_MEMBERS(msgs::Contact, 10);
-VFLEET_ASSERT_MEMBERS(msgs::ContactList, 4);
+VFLEET_ASSERT_MEMBERS(msgs::ContactList, 7);
 VFLEET_ASSERT_WIRE_STRING(ContactList, source_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, contact_id, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, name, msgs::kMaxNameLength);
@@ -49,6 +49,9 @@ void PutList(const msgs::ContactList& in, wire::ContactList& out, const FieldPat
   out.step(in.step);
   ConvertSequence(in.contacts, msgs::kMaxContacts, "contacts", out.contacts(), path.Field("contacts"), errors,
                   PutContact);
+  out.page(in.page);
+  out.pages(in.pages);
+  out.overflow(in.overflow);
 }
 
 void GetList(const wire::ContactList& in, msgs::ContactList& out, const FieldPath& path, Errors& errors) {
@@ -57,6 +60,9 @@ void GetList(const wire::ContactList& in, msgs::ContactList& out, const FieldPat
   out.step = in.step();
   ConvertSequence(in.contacts(), msgs::kMaxContacts, "contacts", out.contacts, path.Field("contacts"), errors,
                   GetContact);
+  out.page = in.page();
+  out.pages = in.pages();
+  out.overflow = in.overflow();
 }
 
 }  // namespace

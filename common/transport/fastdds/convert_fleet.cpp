@@ -8,7 +8,10 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 13);
+VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 22);
+VFLEET_ASSERT_MEMBERS(msgs::Heartbeat, 3);
+VFLEET_ASSERT_WIRE_STRING(BoatStatus, failsafe_name, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(Heartbeat, source, msgs::kMaxIdLength);
 VFLEET_ASSERT_MEMBERS(msgs::FleetCommand, 4);
 VFLEET_ASSERT_MEMBERS(msgs::Event, 8);
 VFLEET_ASSERT_WIRE_STRING(BoatStatus, vehicle_id, msgs::kMaxIdLength);
@@ -24,8 +27,10 @@ VFLEET_ASSERT_WIRE_STRING(Event, other, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Event, detail, msgs::kMaxTextLength);
 static_assert(static_cast<std::uint32_t>(msgs::BoatMode::kAborted) == wire::BOAT_ABORTED);
 static_assert(static_cast<std::uint32_t>(msgs::FleetCommandKind::kOperator) == wire::FLEET_OPERATOR);
-static_assert(static_cast<std::uint32_t>(msgs::EventKind::kInfo) == wire::EVENT_INFO);
+static_assert(static_cast<std::uint32_t>(msgs::kLastEventKind) == wire::EVENT_WATCHDOG);
 static_assert(msgs::kMaxTextLength == wire::MAX_TEXT);
+
+void CopyNumber(double in, double& out, const FieldPath& /*path*/, Errors& /*errors*/) { out = in; }
 
 void PutStatus(const msgs::BoatStatus& in, wire::BoatStatus& out, const FieldPath& path, Errors& errors) {
   PutString(in.vehicle_id, out.vehicle_id(), path.Field("vehicle_id"), errors);
@@ -41,6 +46,15 @@ void PutStatus(const msgs::BoatStatus& in, wire::BoatStatus& out, const FieldPat
   out.nearest_contact_m(in.nearest_contact_m);
   out.rejected_revision(in.rejected_revision);
   PutString(in.rejection, out.rejection(), path.Field("rejection"), errors);
+  out.instance(in.instance);
+  out.id_claimed(in.id_claimed);
+  out.mission_digest(in.mission_digest);
+  out.phase_index(in.phase_index);
+  out.phase_since_ns(in.phase_since_ns);
+  ConvertSequence(in.bound, msgs::kMaxBindings, "values", out.bound(), path.Field("bound"), errors, CopyNumber);
+  out.motor_stopped(in.motor_stopped);
+  PutString(in.failsafe, out.failsafe_name(), path.Field("failsafe"), errors);
+  out.failsafe_since_ns(in.failsafe_since_ns);
 }
 
 void GetStatus(const wire::BoatStatus& in, msgs::BoatStatus& out, const FieldPath& path, Errors& errors) {
@@ -57,6 +71,27 @@ void GetStatus(const wire::BoatStatus& in, msgs::BoatStatus& out, const FieldPat
   out.nearest_contact_m = in.nearest_contact_m();
   out.rejected_revision = in.rejected_revision();
   out.rejection = GetString(in.rejection());
+  out.instance = in.instance();
+  out.id_claimed = in.id_claimed();
+  out.mission_digest = in.mission_digest();
+  out.phase_index = in.phase_index();
+  out.phase_since_ns = in.phase_since_ns();
+  ConvertSequence(in.bound(), msgs::kMaxBindings, "values", out.bound, path.Field("bound"), errors, CopyNumber);
+  out.motor_stopped = in.motor_stopped();
+  out.failsafe = GetString(in.failsafe_name());
+  out.failsafe_since_ns = in.failsafe_since_ns();
+}
+
+void PutHeartbeat(const msgs::Heartbeat& in, wire::Heartbeat& out, const FieldPath& path, Errors& errors) {
+  PutString(in.source, out.source(), path.Field("source"), errors);
+  out.sequence_number(in.sequence);
+  out.wall_ns(in.wall_ns);
+}
+
+void GetHeartbeat(const wire::Heartbeat& in, msgs::Heartbeat& out, const FieldPath& /*path*/, Errors& /*errors*/) {
+  out.source = GetString(in.source());
+  out.sequence = in.sequence_number();
+  out.wall_ns = in.wall_ns();
 }
 
 void PutCommand(const msgs::FleetCommand& in, wire::FleetCommand& out, const FieldPath& path,
@@ -77,7 +112,7 @@ void GetCommand(const wire::FleetCommand& in, msgs::FleetCommand& out, const Fie
 
 void PutEvent(const msgs::Event& in, wire::Event& out, const FieldPath& path, Errors& errors) {
   out.stamp_ns(in.stamp_ns);
-  ConvertEnum(in.kind, msgs::EventKind::kInfo, out.kind(), path.Field("kind"), errors);
+  ConvertEnum(in.kind, msgs::kLastEventKind, out.kind(), path.Field("kind"), errors);
   PutString(in.source, out.source(), path.Field("source"), errors);
   PutString(in.subject, out.subject(), path.Field("subject"), errors);
   PutString(in.other, out.other(), path.Field("other"), errors);
@@ -88,7 +123,7 @@ void PutEvent(const msgs::Event& in, wire::Event& out, const FieldPath& path, Er
 
 void GetEvent(const wire::Event& in, msgs::Event& out, const FieldPath& path, Errors& errors) {
   out.stamp_ns = in.stamp_ns();
-  ConvertEnum(in.kind(), wire::EVENT_INFO, out.kind, path.Field("kind"), errors);
+  ConvertEnum(in.kind(), wire::EVENT_WATCHDOG, out.kind, path.Field("kind"), errors);
   out.source = GetString(in.source());
   out.subject = GetString(in.subject());
   out.other = GetString(in.other());
@@ -116,6 +151,13 @@ Result<wire::Event> ToWire(const msgs::Event& in) {
 }
 Result<msgs::Event> FromWire(const wire::Event& in) {
   return ConvertMessage<msgs::Event>(in, "Event", GetEvent);
+}
+
+Result<wire::Heartbeat> ToWire(const msgs::Heartbeat& in) {
+  return ConvertMessage<wire::Heartbeat>(in, "Heartbeat", PutHeartbeat);
+}
+Result<msgs::Heartbeat> FromWire(const wire::Heartbeat& in) {
+  return ConvertMessage<msgs::Heartbeat>(in, "Heartbeat", GetHeartbeat);
 }
 
 }  // namespace vfleet::transport::fastdds

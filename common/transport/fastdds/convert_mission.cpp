@@ -15,8 +15,14 @@ VFLEET_ASSERT_MEMBERS(mission::Point2, 2);
 VFLEET_ASSERT_MEMBERS(mission::Transition, 11);
 VFLEET_ASSERT_MEMBERS(mission::Binding, 6);
 VFLEET_ASSERT_MEMBERS(mission::PhaseSpec, 5);
-VFLEET_ASSERT_MEMBERS(mission::MissionSpec, 2);
-VFLEET_ASSERT_MEMBERS(msgs::Mission, 3);
+VFLEET_ASSERT_MEMBERS(mission::MissionSpec, 3);
+VFLEET_ASSERT_MEMBERS(mission::Failsafe, 5);
+VFLEET_ASSERT_MEMBERS(mission::ResumePoint, 5);
+VFLEET_ASSERT_MEMBERS(msgs::Mission, 4);
+VFLEET_ASSERT_WIRE_STRING(Failsafe, phase_name, msgs::kMaxNameLength);
+static_assert(msgs::kMaxFailsafes == wire::MAX_FAILSAFES);
+static_assert(static_cast<std::uint32_t>(mission::kLastFailsafeTrigger) == wire::FAILSAFE_STALE_STATE);
+static_assert(static_cast<std::uint32_t>(mission::kLastFailsafeAction) == wire::FAILSAFE_PHASE);
 VFLEET_ASSERT_WIRE_STRING(Mission, vehicle_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(Mission, name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Phase, name, msgs::kMaxNameLength);
@@ -142,12 +148,49 @@ void GetPhase(const wire::Phase& in, mission::PhaseSpec& out, const FieldPath& p
   out.stop_motor = in.stop_motor();
 }
 
+void PutFailsafe(const mission::Failsafe& in, wire::Failsafe& out, const FieldPath& path, Errors& errors) {
+  ConvertEnum(in.trigger, mission::kLastFailsafeTrigger, out.trigger(), path.Field("trigger"), errors);
+  out.after_s(in.after_s);
+  ConvertEnum(in.action, mission::kLastFailsafeAction, out.action(), path.Field("action"), errors);
+  PutString(in.phase, out.phase_name(), path.Field("phase"), errors);
+  out.resume(in.resume);
+}
+
+void GetFailsafe(const wire::Failsafe& in, mission::Failsafe& out, const FieldPath& path, Errors& errors) {
+  ConvertEnum(in.trigger(), wire::FAILSAFE_STALE_STATE, out.trigger, path.Field("trigger"), errors);
+  out.after_s = in.after_s();
+  ConvertEnum(in.action(), wire::FAILSAFE_PHASE, out.action, path.Field("action"), errors);
+  out.phase = GetString(in.phase_name());
+  out.resume = in.resume();
+}
+
+void CopyNumber(double in, double& out, const FieldPath& /*path*/, Errors& /*errors*/) { out = in; }
+
+void PutResume(const mission::ResumePoint& in, wire::ResumePoint& out, const FieldPath& path, Errors& errors) {
+  out.valid(in.valid);
+  out.phase_index(in.phase_index);
+  out.phase_since_ns(in.phase_since_ns);
+  ConvertSequence(in.bound, msgs::kMaxBindings, "values", out.bound(), path.Field("bound"), errors, CopyNumber);
+  out.motor_stopped(in.motor_stopped);
+}
+
+void GetResume(const wire::ResumePoint& in, mission::ResumePoint& out, const FieldPath& path, Errors& errors) {
+  out.valid = in.valid();
+  out.phase_index = in.phase_index();
+  out.phase_since_ns = in.phase_since_ns();
+  ConvertSequence(in.bound(), msgs::kMaxBindings, "values", out.bound, path.Field("bound"), errors, CopyNumber);
+  out.motor_stopped = in.motor_stopped();
+}
+
 void PutMission(const msgs::Mission& in, wire::Mission& out, const FieldPath& path, Errors& errors) {
   PutString(in.vehicle_id, out.vehicle_id(), path.Field("vehicle_id"), errors);
   out.revision(in.revision);
   PutString(in.spec.name, out.name(), path.Field("name"), errors);
   ConvertSequence(in.spec.phases, msgs::kMaxPhases, "phases", out.phases(), path.Field("phases"), errors,
                   PutPhase);
+  ConvertSequence(in.spec.failsafes, msgs::kMaxFailsafes, "failsafes", out.failsafes(), path.Field("failsafes"),
+                  errors, PutFailsafe);
+  PutResume(in.resume, out.resume_at(), path.Field("resume"), errors);
 }
 
 void GetMission(const wire::Mission& in, msgs::Mission& out, const FieldPath& path, Errors& errors) {
@@ -156,6 +199,9 @@ void GetMission(const wire::Mission& in, msgs::Mission& out, const FieldPath& pa
   out.spec.name = GetString(in.name());
   ConvertSequence(in.phases(), msgs::kMaxPhases, "phases", out.spec.phases, path.Field("phases"), errors,
                   GetPhase);
+  ConvertSequence(in.failsafes(), msgs::kMaxFailsafes, "failsafes", out.spec.failsafes, path.Field("failsafes"),
+                  errors, GetFailsafe);
+  GetResume(in.resume_at(), out.resume, path.Field("resume"), errors);
 }
 
 }  // namespace

@@ -9,9 +9,12 @@ namespace {
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
 VFLEET_ASSERT_MEMBERS(msgs::VehicleState, 14);
-VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 8);
-VFLEET_ASSERT_MEMBERS(msgs::FleetState, 3);
+VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 14);
+VFLEET_ASSERT_MEMBERS(msgs::FleetState, 6);
+VFLEET_ASSERT_MEMBERS(msgs::ContactSourceStep, 2);
 static_assert(msgs::kMaxFleet == wire::MAX_FLEET);
+static_assert(msgs::kMaxContactSources == wire::MAX_CONTACT_SOURCES);
+VFLEET_ASSERT_WIRE_STRING(ContactSourceStep, source_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(VehicleState, vehicle_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(ActuatorCommand, vehicle_id, msgs::kMaxIdLength);
 static_assert(static_cast<std::uint32_t>(vehicle::kLastVesselKind) == wire::VEHICLE_MOTORBOAT);
@@ -51,16 +54,35 @@ void GetState(const wire::VehicleState& in, msgs::VehicleState& out, const Field
   out.length_m = in.length_m();
 }
 
+void PutSource(const msgs::ContactSourceStep& in, wire::ContactSourceStep& out, const FieldPath& path, Errors& errors) {
+  PutString(in.source_id, out.source_id(), path.Field("source_id"), errors);
+  out.step(in.step);
+}
+
+void GetSource(const wire::ContactSourceStep& in, msgs::ContactSourceStep& out, const FieldPath& /*path*/,
+               Errors& /*errors*/) {
+  out.source_id = GetString(in.source_id());
+  out.step = in.step();
+}
+
 void PutFleet(const msgs::FleetState& in, wire::FleetState& out, const FieldPath& path, Errors& errors) {
   out.stamp_ns(in.stamp_ns);
   out.step(in.step);
+  out.has_wind(in.has_wind);
+  out.wind_stamp_ns(in.wind_stamp_ns);
   ConvertSequence(in.states, msgs::kMaxFleet, "states", out.states(), path.Field("states"), errors, PutState);
+  ConvertSequence(in.contact_sources, msgs::kMaxContactSources, "contact_sources", out.contact_sources(),
+                  path.Field("contact_sources"), errors, PutSource);
 }
 
 void GetFleet(const wire::FleetState& in, msgs::FleetState& out, const FieldPath& path, Errors& errors) {
   out.stamp_ns = in.stamp_ns();
   out.step = in.step();
+  out.has_wind = in.has_wind();
+  out.wind_stamp_ns = in.wind_stamp_ns();
   ConvertSequence(in.states(), msgs::kMaxFleet, "states", out.states, path.Field("states"), errors, GetState);
+  ConvertSequence(in.contact_sources(), msgs::kMaxContactSources, "contact_sources", out.contact_sources,
+                  path.Field("contact_sources"), errors, GetSource);
 }
 
 void PutCommand(const msgs::ActuatorCommand& in, wire::ActuatorCommand& out, const FieldPath& path,
@@ -73,6 +95,12 @@ void PutCommand(const msgs::ActuatorCommand& in, wire::ActuatorCommand& out, con
   out.thrust_n(in.thrust_n);
   out.steering_rad(in.steering_rad);
   out.motor_on(in.motor_on);
+  out.answered_x_m(in.answered_x_m);
+  out.answered_y_m(in.answered_y_m);
+  out.answered_heading_rad(in.answered_heading_rad);
+  out.answered_surge_mps(in.answered_surge_mps);
+  out.answered_sway_mps(in.answered_sway_mps);
+  out.answered_yaw_rate_radps(in.answered_yaw_rate_radps);
 }
 
 void GetCommand(const wire::ActuatorCommand& in, msgs::ActuatorCommand& out, const FieldPath& /*path*/,
@@ -85,6 +113,12 @@ void GetCommand(const wire::ActuatorCommand& in, msgs::ActuatorCommand& out, con
   out.thrust_n = in.thrust_n();
   out.steering_rad = in.steering_rad();
   out.motor_on = in.motor_on();
+  out.answered_x_m = in.answered_x_m();
+  out.answered_y_m = in.answered_y_m();
+  out.answered_heading_rad = in.answered_heading_rad();
+  out.answered_surge_mps = in.answered_surge_mps();
+  out.answered_sway_mps = in.answered_sway_mps();
+  out.answered_yaw_rate_radps = in.answered_yaw_rate_radps();
 }
 
 }  // namespace

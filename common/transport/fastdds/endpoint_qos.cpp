@@ -18,6 +18,8 @@ rtps::MemoryManagementPolicy_t MemoryPolicy(std::uint32_t max_serialized_size) {
                                                  : rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
 }
 
+eprosima::fastrtps::Duration_t Millis(int ms);
+
 // The policies writers and readers share: reliability, durability, history and its limits.
 template <typename EndpointQos>
 void Common(const Qos& qos, std::uint32_t max_serialized_size, EndpointQos& out) {
@@ -38,9 +40,19 @@ void Common(const Qos& qos, std::uint32_t max_serialized_size, EndpointQos& out)
     out.resource_limits().allocated_samples = out.resource_limits().max_samples;
   }
   out.endpoint().history_memory_policy = MemoryPolicy(max_serialized_size);
+  // A Fast DDS reader times liveliness by its own requested lease, so both ends set it
+  // (docs/dds.md §6.8).
+  if (qos.liveliness_lease_ms > 0) {
+    out.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+    out.liveliness().lease_duration = Millis(qos.liveliness_lease_ms);
+  }
   // The transport is what the profile verification approved; data sharing would add a second,
   // unverified path through /dev/shm for the plain types (Wind, SimClock).
   out.data_sharing().off();
+}
+
+eprosima::fastrtps::Duration_t Millis(int ms) {
+  return eprosima::fastrtps::Duration_t(ms / 1000, static_cast<std::uint32_t>(ms % 1000) * 1'000'000U);
 }
 
 }  // namespace
@@ -54,6 +66,8 @@ dds::DataWriterQos MakeWriterQos(const Qos& qos, std::uint32_t max_serialized_si
   // Fast DDS's default is 3 s: a late joiner (or a lost sample's repair) would wait that long for
   // the next heartbeat (docs/dds.md §2).
   out.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  // An idle writer asserts its liveliness twice per lease (a writer needs it below the lease).
+  if (qos.liveliness_lease_ms > 0) out.liveliness().announcement_period = Millis(qos.liveliness_lease_ms / 2);
   return out;
 }
 

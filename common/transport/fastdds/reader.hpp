@@ -35,7 +35,10 @@ class FastReader final : public Reader<T> {
 
  public:
   FastReader(std::shared_ptr<Participant> participant, const Topic<T>& topic)
-      : participant_(std::move(participant)), topic_name_(topic.name), listener_(*this) {
+      : participant_(std::move(participant)),
+        topic_name_(topic.name),
+        has_lease_(topic.qos.liveliness_lease_ms > 0),
+        listener_(*this) {
     dds::Topic* dds_topic = participant_->TopicFor<PubSubType>(topic.name);
     const auto max_size = participant_->TypeSize(dds_topic);
     reader_ = participant_->CreateReader(dds_topic, MakeReaderQos(topic.qos, max_size), &listener_);
@@ -72,6 +75,16 @@ class FastReader final : public Reader<T> {
       return 0;
     }
     return status.current_count;
+  }
+
+  // Without a finite lease a Fast DDS reader reports no liveliness at all (docs/dds.md §6.8).
+  int alive_writers() const override {
+    if (!has_lease_) return matched_writers();
+    dds::LivelinessChangedStatus status;
+    if (reader_->get_liveliness_changed_status(status) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      return 0;
+    }
+    return status.alive_count;
   }
 
   std::uint64_t rejected() const override { return rejected_.load(); }
@@ -119,6 +132,7 @@ class FastReader final : public Reader<T> {
 
   std::shared_ptr<Participant> participant_;
   std::string topic_name_;
+  bool has_lease_;
   Listener listener_;
   dds::DataReader* reader_ = nullptr;
   std::mutex mutex_;

@@ -14,6 +14,7 @@ inline const std::string& InstanceKey(const msgs::ContactList& m) { return m.sou
 inline const std::string& InstanceKey(const msgs::Mission& m) { return m.vehicle_id; }
 inline const std::string& InstanceKey(const msgs::BoatStatus& m) { return m.vehicle_id; }
 inline const std::string& InstanceKey(const msgs::FleetCommand& m) { return m.target; }
+inline const std::string& InstanceKey(const msgs::Heartbeat& m) { return m.source; }
 template <typename T>
 const std::string& InstanceKey(const T&) {
   static const std::string kSingleInstance;

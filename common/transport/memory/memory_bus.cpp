@@ -86,6 +86,8 @@ class MemoryReader final : public Reader<T> {
     std::lock_guard<std::mutex> lock(domain_->mutex);
     return static_cast<int>(topic_->writers.size());
   }
+  // A writer of this process is alive for as long as it exists: a killed service's go with it.
+  int alive_writers() const override { return matched_writers(); }
   std::uint64_t rejected() const override {
     std::lock_guard<std::mutex> lock(domain_->mutex);
     return rejected_;

@@ -72,6 +72,12 @@ void Phase(const mission::PhaseSpec& p, const FieldPath& path, Errors& errors) {
   Sequence(p.bindings, msgs::kMaxBindings, "bindings", path.Field("bindings"), errors, Binding);
 }
 
+void Failsafe(const mission::Failsafe& f, const FieldPath& path, Errors& errors) {
+  Enum(f.trigger, mission::kLastFailsafeTrigger, path.Field("trigger"), errors);
+  Enum(f.action, mission::kLastFailsafeAction, path.Field("action"), errors);
+  String(f.phase, msgs::kMaxNameLength, path.Field("phase"), errors);
+}
+
 template <typename T, typename Check>
 Errors Run(const T& value, const char* type_name, Check check) {
   Errors errors;
@@ -86,6 +92,10 @@ Errors WireBoundErrors(const msgs::VehicleState& value) { return Run(value, "Veh
 Errors WireBoundErrors(const msgs::FleetState& value) {
   return Run(value, "FleetState", [](const msgs::FleetState& f, const FieldPath& path, Errors& errors) {
     Sequence(f.states, msgs::kMaxFleet, "states", path.Field("states"), errors, State);
+    Sequence(f.contact_sources, msgs::kMaxContactSources, "contact_sources", path.Field("contact_sources"), errors,
+             [](const msgs::ContactSourceStep& c, const FieldPath& p, Errors& e) {
+               String(c.source_id, msgs::kMaxIdLength, p.Field("source_id"), e);
+             });
   });
 }
 
@@ -115,6 +125,8 @@ Errors WireBoundErrors(const msgs::Mission& value) {
     String(m.vehicle_id, msgs::kMaxIdLength, path.Field("vehicle_id"), errors);
     String(m.spec.name, msgs::kMaxNameLength, path.Field("name"), errors);
     Sequence(m.spec.phases, msgs::kMaxPhases, "phases", path.Field("phases"), errors, Phase);
+    Sequence(m.spec.failsafes, msgs::kMaxFailsafes, "failsafes", path.Field("failsafes"), errors, Failsafe);
+    CheckCount(m.resume.bound.size(), msgs::kMaxBindings, "values", path.Field("resume").Field("bound"), errors);
   });
 }
 
@@ -126,6 +138,8 @@ Errors WireBoundErrors(const msgs::BoatStatus& value) {
     Enum(s.mode, msgs::BoatMode::kAborted, path.Field("mode"), errors);
     String(s.nearest_contact, msgs::kMaxNameLength, path.Field("nearest_contact"), errors);
     String(s.rejection, msgs::kMaxTextLength, path.Field("rejection"), errors);
+    CheckCount(s.bound.size(), msgs::kMaxBindings, "values", path.Field("bound"), errors);
+    String(s.failsafe, msgs::kMaxNameLength, path.Field("failsafe"), errors);
   });
 }
 
@@ -137,9 +151,15 @@ Errors WireBoundErrors(const msgs::FleetCommand& value) {
   });
 }
 
+Errors WireBoundErrors(const msgs::Heartbeat& value) {
+  return Run(value, "Heartbeat", [](const msgs::Heartbeat& h, const FieldPath& path, Errors& errors) {
+    String(h.source, msgs::kMaxIdLength, path.Field("source"), errors);
+  });
+}
+
 Errors WireBoundErrors(const msgs::Event& value) {
   return Run(value, "Event", [](const msgs::Event& e, const FieldPath& path, Errors& errors) {
-    Enum(e.kind, msgs::EventKind::kInfo, path.Field("kind"), errors);
+    Enum(e.kind, msgs::kLastEventKind, path.Field("kind"), errors);
     String(e.source, msgs::kMaxNameLength, path.Field("source"), errors);
     String(e.subject, msgs::kMaxNameLength, path.Field("subject"), errors);
     String(e.other, msgs::kMaxNameLength, path.Field("other"), errors);

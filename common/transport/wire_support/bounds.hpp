@@ -20,6 +20,7 @@ Errors WireBoundErrors(const msgs::ContactList& value);
 Errors WireBoundErrors(const msgs::Mission& value);
 Errors WireBoundErrors(const msgs::BoatStatus& value);
 Errors WireBoundErrors(const msgs::FleetCommand& value);
+Errors WireBoundErrors(const msgs::Heartbeat& value);
 Errors WireBoundErrors(const msgs::Event& value);
 
 }  // namespace vfleet::transport

@@ -7,6 +7,7 @@
 
 #include "common/core/angles.hpp"
 #include "common/mission/mission_yaml.hpp"
+#include "common/transport/memory/memory_bus.hpp"
 #include "tests/support/in_process_fleet.hpp"
 #include "tests/support/probe.hpp"
 
@@ -17,7 +18,7 @@ msgs::Mission MissionFromText(const std::string& id, const std::string& text,
                               mission::Checks checks = mission::Checks::kChecked) {
   Result<mission::MissionSpec> spec = mission::ParseMission(YAML::Load(text), "", checks);
   if (!spec) FAIL(ToString(spec.errors()));
-  return msgs::Mission{id, 0, *spec};
+  return msgs::Mission{id, 0, *spec, {}};
 }
 
 TEST_CASE("a pushed mission is acknowledged on the boat's status and as an event", "[services][boat]") {
@@ -65,7 +66,7 @@ TEST_CASE("a tree no file would produce is refused on receipt, naming the node",
   spec.name = "bad-tree";
   // scale with k = -1: the YAML reader refuses it, a writer on the wire need not.
   spec.phases.push_back({"p", field::FieldSpec{{{field::Scale{-1}, {1}}, {field::GoX{}, {}}}}, {}, {}, false});
-  const shore::Sent sent = fleet.shore().Push({msgs::Mission{"m1", 0, spec}});
+  const shore::Sent sent = fleet.shore().Push({msgs::Mission{"m1", 0, spec, {}}});
   REQUIRE(fleet.RunUntil([&] { return fleet.shore().Unanswered(sent).empty(); }));
   const msgs::BoatStatus& s = fleet.boat("m1").status();
   CHECK(s.rejected_revision == sent.at("m1"));
@@ -133,6 +134,73 @@ TEST_CASE("a phase with stop_motor stops the motor and reports the boat stopped"
   CHECK_FALSE(probe.last_command("m1").motor_on);
   CHECK(fleet.boat("m1").status().mode == msgs::BoatMode::kStopped);
   CHECK(fleet.boat("m1").status().phase == "stop");
+}
+
+// Samples of different writers come in any order: a state that physics published after a wind
+// measurement and a contact list is answered with those, even if they arrive after it.
+TEST_CASE("a boat answers a state only with the wind and the contact lists physics had when it published it",
+          "[services][boat]") {
+  transport::memory::MemoryDomain domain;
+  ManualClock clock;
+  std::unique_ptr<transport::Bus> boat_bus = domain.Join("boat-m1");
+  std::unique_ptr<transport::Bus> physics_bus = domain.Join("physics");
+  boat::BoatConfig config;
+  config.id = "m1";
+  boat::BoatNode boat(config, *boat_bus, clock);
+  auto fleet_out = transport::MakeWriter(*physics_bus, transport::kFleetStateTopic);
+  auto wind_out = transport::MakeWriter(*physics_bus, transport::kWindTopic);
+  auto contacts_out = transport::MakeWriter(*physics_bus, transport::kContactListTopic);
+  auto commands_in = transport::MakeReader(*physics_bus, transport::kActuatorCommandTopic);
+  const auto answered = [&] {
+    for (int i = 0; i < 5; ++i) boat.Spin(std::chrono::nanoseconds(0));
+    return !commands_in->Take().empty();
+  };
+
+  msgs::FleetState state;
+  const auto at_step = [&](std::uint64_t step) {
+    state.step = step;
+    state.stamp_ns = step * 100'000'000ULL;
+    msgs::VehicleState m1;
+    m1.vehicle_id = "m1";
+    m1.step = state.step;
+    m1.stamp_ns = state.stamp_ns;
+    state.states = {m1};
+  };
+  at_step(0);
+  state.has_wind = true;
+  state.wind_stamp_ns = 0;
+  state.contact_sources = {{"ais", 1}};
+  REQUIRE(fleet_out->Write(state));
+  CHECK_FALSE(answered());  // neither the wind nor ais's list yet
+  msgs::Wind wind;
+  wind.from_rad = 1.0;
+  wind.speed_mps = 3;
+  REQUIRE(wind_out->Write(wind));
+  CHECK_FALSE(answered());  // ais's list still missing
+  msgs::ContactList list;
+  list.source_id = "ais";
+  list.step = 0;
+  REQUIRE(contacts_out->Write(list));
+  CHECK(answered());
+
+  // A newer measurement named by the next state is waited for; an older one does not do.
+  at_step(1);
+  state.wind_stamp_ns = 100'000'000;
+  list.step = 1;
+  REQUIRE(contacts_out->Write(list));
+  REQUIRE(fleet_out->Write(state));
+  CHECK_FALSE(answered());
+  wind.stamp_ns = 100'000'000;
+  REQUIRE(wind_out->Write(wind));
+  CHECK(answered());
+
+  // Past the step wait, the boat answers with what it has (and says so once).
+  at_step(2);
+  state.contact_sources = {{"never-heard", 2}};
+  REQUIRE(fleet_out->Write(state));
+  CHECK_FALSE(answered());
+  clock.Advance(config.wait_for_step);
+  CHECK(answered());
 }
 
 }  // namespace

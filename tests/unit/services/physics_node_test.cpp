@@ -48,7 +48,7 @@ TEST_CASE("lock-step: physics integrates a step only with every answer of that s
 TEST_CASE("a boat that dies slows the run down by the step timeout but does not stop it", "[services][physics]") {
   InProcessFleet fleet(ServiceScenario("pair.yaml"));
   REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 20; }));
-  fleet.Kill("m2");
+  fleet.Kill("boat-m2");
   const Clock::TimePoint killed = fleet.clock().Now();
   REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 25; }));
   // Each step waited step_timeout_s (2 s) of clock time for m2, then went on.

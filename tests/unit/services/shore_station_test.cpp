@@ -13,7 +13,7 @@ msgs::Mission Go(const std::string& id, const std::string& name) {
   mission::MissionSpec spec;
   spec.name = name;
   spec.phases.push_back({"run", field::FieldSpec{{{field::GoX{}, {}}}}, {}, {}, false});
-  return msgs::Mission{id, 0, spec};
+  return msgs::Mission{id, 0, spec, {}};
 }
 
 TEST_CASE("the shore numbers a push above what the boat already runs, and hears the answer", "[services][shore]") {

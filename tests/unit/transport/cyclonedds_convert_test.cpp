@@ -151,7 +151,7 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     SetRaw(command.wire.kind, 5);
     CHECK_THAT(Problems(FromWire(command.wire)), Contains("FleetCommand.kind"));
     Sent<msgs::Event> event(SampleEvent());
-    SetRaw(event.wire.kind, 5);
+    SetRaw(event.wire.kind, 10);
     CHECK_THAT(Problems(FromWire(event.wire)), Contains("Event.kind"));
     Sent<msgs::Mission> mission(SampleMission());
     SetRaw(mission.wire.phases._buffer[1].transitions._buffer[0].condition, 5);

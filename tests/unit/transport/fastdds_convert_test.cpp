@@ -87,7 +87,7 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     command.kind(static_cast<wire::FleetCommandKind>(5));
     CHECK_THAT(Problems(FromWire(command)), Contains("FleetCommand.kind"));
     wire::Event event = *ToWire(SampleEvent());
-    event.kind(static_cast<wire::EventKind>(5));
+    event.kind(static_cast<wire::EventKind>(10));
     CHECK_THAT(Problems(FromWire(event)), Contains("Event.kind"));
     wire::Mission mission = *ToWire(SampleMission());
     mission.phases()[1].transitions()[0].condition(static_cast<wire::ConditionKind>(5));

@@ -28,6 +28,7 @@ template <> const Topic<msgs::ContactList>& TopicOf() { return kContactListTopic
 template <> const Topic<msgs::Mission>& TopicOf() { return kMissionTopic; }
 template <> const Topic<msgs::BoatStatus>& TopicOf() { return kBoatStatusTopic; }
 template <> const Topic<msgs::FleetCommand>& TopicOf() { return kFleetCommandTopic; }
+template <> const Topic<msgs::Heartbeat>& TopicOf() { return kShoreHeartbeatTopic; }
 template <> const Topic<msgs::Event>& TopicOf() { return kEventTopic; }
 
 // The properties of convert_properties.hpp, through a writer and a reader on two participants.

@@ -14,6 +14,7 @@ void ForEachTopic(Topics which, F&& f) {
     if (which == Topics::kAll || topic.qos.durability == Durability::kTransientLocal) f(topic, sample);
   };
   visit(kVehicleStateTopic, SampleVehicleState());
+  visit(kFleetStateTopic, SampleFleetState(3));
   visit(kActuatorCommandTopic, SampleActuatorCommand());
   visit(kSimClockTopic, SampleSimClock());
   visit(kWindTopic, SampleWind());
@@ -21,6 +22,8 @@ void ForEachTopic(Topics which, F&& f) {
   visit(kMissionTopic, SampleMission());
   visit(kBoatStatusTopic, SampleBoatStatus());
   visit(kFleetCommandTopic, SampleFleetCommand());
+  visit(kShoreHeartbeatTopic, SampleHeartbeat());
+  visit(kPhysicsHeartbeatTopic, SampleHeartbeat());
   visit(kEventTopic, SampleEvent());
 }
 

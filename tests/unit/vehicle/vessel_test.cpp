@@ -146,3 +146,43 @@ TEST_CASE("an unattended hull has its motor stopped and its sheet eased out", "[
 
 }  // namespace
 }  // namespace vfleet::vehicle
+
+namespace vfleet::vehicle {
+namespace {
+
+// What a restarted physics relies on: a hull made at step n from the state a hull reached there
+// goes on exactly as that hull does (the gusts included), whatever the step.
+TEST_CASE("a hull started at a later time from the state reached there goes on exactly alike", "[vehicle][vessel]") {
+  Environment sea = Sea();
+  sea.gusts.direction_std_rad = 0.03;
+  sea.gusts.seed = 2013;
+  const double dt = 0.1;
+  Actuation a;
+  a.rudder_rad = 0.05;
+  a.sheet_rad = 0.6;
+  a.thrust_n = 40;
+  a.steering_rad = 0.05;
+  a.motor_on = true;
+  for (VesselKind kind : {VesselKind::kSailboat, VesselKind::kMotorboat}) {
+    const BoatSetup setup = DefaultBoatSetup(kind);
+    std::unique_ptr<Hull> through = MakeHull(setup, At(0, 0, 0.3, 1.0), sea);
+    std::vector<std::unique_ptr<Hull>> restarted;  // one started every 97 steps, and at 2784
+    double worst = 0;
+    for (int n = 1; n <= 3000; ++n) {
+      through->Step(dt, a);
+      for (auto& r : restarted) {
+        r->Step(dt, a);
+        const HullState p = through->state();
+        const HullState q = r->state();
+        worst = std::max({worst, std::abs(p.x_m - q.x_m), std::abs(p.y_m - q.y_m), std::abs(p.surge_mps - q.surge_mps),
+                          std::abs(p.heading_rad - q.heading_rad), std::abs(p.yaw_rate_radps - q.yaw_rate_radps)});
+      }
+      if (n % 97 == 0 || n == 2784) restarted.push_back(MakeHull(setup, through->state(), sea, static_cast<double>(n) * dt));
+    }
+    INFO(KindName(kind));
+    CHECK(worst < 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace vfleet::vehicle

@@ -1,0 +1,46 @@
+#include "services/boat/contact_picture.hpp"
+
+#include <cmath>
+
+namespace vfleet::boat {
+
+ContactPicture PictureContacts(const std::string& self_id, const msgs::FleetState& fleet,
+                               const std::vector<const msgs::ContactList*>& lists, std::uint64_t state_stamp_ns,
+                               const ContactPolicy& policy) {
+  ContactPicture out;
+  for (const auto& other : fleet.states) {
+    if (other.vehicle_id == self_id) continue;
+    out.views.push_back({other.vehicle_id, {other.x_m, other.y_m}, std::atan2(other.vy_mps, other.vx_mps),
+                         std::hypot(other.vx_mps, other.vy_mps)});
+    out.live.push_back({{other.x_m, other.y_m}, 0.0});
+  }
+  const std::size_t fleet_size = out.views.size();
+  std::vector<const msgs::Contact*> best;
+  for (const msgs::ContactList* list : lists) {
+    for (const auto& c : list->contacts) {
+      if (c.contact_id == self_id || c.stale) continue;
+      bool known = false;
+      for (std::size_t i = 0; i < fleet_size && !known; ++i) known = out.views[i].id == c.contact_id;
+      for (auto& b : best) {
+        if (b->contact_id != c.contact_id) continue;
+        known = true;
+        if (c.seen_ns > b->seen_ns) b = &c;
+      }
+      if (!known) best.push_back(&c);
+    }
+  }
+  for (const msgs::Contact* c : best) {
+    const double age = c->seen_ns < state_stamp_ns ? static_cast<double>(state_stamp_ns - c->seen_ns) * 1e-9 : 0.0;
+    if (age > policy.max_age_s) {
+      ++out.too_old;
+      continue;
+    }
+    Eigen::Vector2d p(c->x_m, c->y_m);
+    if (age > 0) p += age * c->speed_mps * Eigen::Vector2d(std::cos(c->course_rad), std::sin(c->course_rad));
+    out.views.push_back({c->contact_id, p, c->course_rad, c->speed_mps});
+    out.live.push_back({p, age * policy.uncertainty_mps});
+  }
+  return out;
+}
+
+}  // namespace vfleet::boat

@@ -1,0 +1,24 @@
+"""The benchmarks' fleet: N boats (half motorboats, half sailboats) on a ring of radius
+max(60, 12 N) m, each crossing it through the centre with its contacts repelling, at a 10 Hz
+control rate. Scenario text up to its `obstacles:` list; the callers add their obstacles."""
+import math
+
+
+def ring_radius(boats):
+    return max(60.0, 12.0 * boats)
+
+
+def ring_fleet(name, boats, clock_mode, sim_s):
+    radius = ring_radius(boats)
+    lines = [f"name: {name}", "wind: {from_deg: 90, speed_mps: 3}",
+             f"clock: {{mode: {clock_mode}, period_s: 0.1, duration_s: {sim_s}, step_timeout_s: 5}}", "boats:"]
+    for i in range(boats):
+        a = 2 * math.pi * i / boats + 0.1
+        x, y = radius * math.cos(a), radius * math.sin(a)
+        toward = math.degrees(a + math.pi)
+        kind = "motorboat" if i % 2 == 0 else "sailboat"
+        tree = (f"{{project_wind: {{of: {{add: [{{shift: {{x: {x:.3f}, y: {y:.3f}, of: {{rotate: {{deg: {toward:.3f}, "
+                f"of: {{add: [attract_line, go_x]}}}}}}}}}}, {{repel_contacts: {{k: 50, range_m: 50}}}}]}}}}}}")
+        lines.append(f"  - {{id: b{i}, kind: {kind}, start: {{x: {x:.3f}, y: {y:.3f}, heading_deg: {toward:.3f}}}, "
+                     f"mission: {{name: cross, phases: [{{name: cross, field: {tree}}}]}}}}")
+    return lines

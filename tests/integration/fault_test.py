@@ -1,0 +1,343 @@
+#!/usr/bin/env python3
+"""Fault injection on real fleets: real processes over DDS (this build's backend) on loopback,
+each case on a DDS domain of its own.
+
+  kill KIND     deploy/scenarios/fleet-demo.yaml, in lock-step; the process of KIND (physics,
+                ais, shore, boat) is killed with SIGKILL at a random moment of the run (several
+                seeds; a random boat for `boat`). The launcher restarts it and the run goes on:
+                exit 0, every check passing, the fault in summary.json, no state row of any
+                boat missing or doubled, the restarted boat in the phase it was in. Lock-step
+                makes more checkable: but for a sailboat's tack timer, nothing of the run depends
+                on the fault, so states.csv equals the run without it, byte for byte.
+  lost_shore    a shore station killed for good: each boat enters the failsafe its mission
+                declares within the declared time (the boats' logs' wall clock).
+  stale_contacts the broadcaster killed for good: the boats carry on their contacts, then halt.
+  many_contacts 300 scripted obstacles (more than one contact list carries): every obstacle is
+                broadcast, in pages, and every boat hears every page of every step (the
+                order of the pages, nearest first, is the broadcaster's unit tests').
+  sigterm       SIGTERM ends each service within a second, whatever its peers are doing (a
+                boat dead, physics waiting for it).
+
+Usage: fault_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE [ARG]
+Exit 0 pass, 1 fail.
+"""
+import csv
+import json
+import os
+import random
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from datetime import datetime
+
+BIN, SRC, WORK, CASE = sys.argv[1:5]
+ARG = sys.argv[5] if len(sys.argv) > 5 else None
+DEMO = os.path.join(SRC, "deploy/scenarios/fleet-demo.yaml")
+SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
+DOMAIN = {"kill": {"physics": 160, "ais": 161, "shore": 162, "boat": 163}.get(ARG, 164), "lost_shore": 165,
+          "stale_contacts": 166, "many_contacts": 167, "sigterm": 168}[CASE]
+SEEDS = (11, 23)
+failures = []
+
+
+def check(condition, what):
+    print(("PASS " if condition else "FAIL ") + what, flush=True)
+    if not condition:
+        failures.append(what)
+
+
+def children(pid):
+    """The processes the launcher started: pid -> command line."""
+    out = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+            if ppid == pid:
+                with open(f"/proc/{entry}/cmdline") as f:
+                    out[int(entry)] = f.read().split("\0")
+        except (OSError, ValueError, IndexError):
+            pass
+    return out
+
+
+def pid_of(launcher, process):
+    """The pid of one of the run's processes: physics, ais, shore or boat-ID."""
+    for pid, argv in children(launcher.pid).items():
+        name = os.path.basename(argv[0])
+        if process == "physics" and name == "vfleet-physics":
+            return pid
+        if process == "ais" and name == "vfleet-ais":
+            return pid
+        if process == "shore" and name == "vfleet-shore":
+            return pid
+        if process.startswith("boat-") and name == "vfleet-boat" and argv[argv.index("--id") + 1] == process[5:]:
+            return pid
+    return None
+
+
+def start(scenario, out, extra=()):
+    shutil.rmtree(out, ignore_errors=True)
+    return subprocess.Popen([os.path.join(BIN, "vfleet-launch"), scenario, "--out", out, "--domain", str(DOMAIN),
+                             *extra], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
+
+
+def wait_for_line(launcher, pattern, lines, seconds=60):
+    """Reads the launcher's output until a line matches (the line), or it ends."""
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        line = launcher.stdout.readline()
+        if not line:
+            return None
+        lines.append(line)
+        if re.search(pattern, line):
+            return line
+    return None
+
+
+def finish(launcher, lines, seconds=300):
+    rest = launcher.communicate(timeout=seconds)[0]
+    lines.append(rest)
+    return launcher.returncode, "".join(lines)
+
+
+def states(out):
+    with open(os.path.join(out, "states.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def events(out):
+    return [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
+
+
+def late_steps(out):
+    """Lock-step waits that ran out (physics stepped without an answer or a list): a run with
+    none is the one lock-step makes exact; with one, a process was slower than step_timeout_s."""
+    return len(re.findall(r"timed out after", open(os.path.join(out, "logs", "physics.log")).read()))
+
+
+def reference_run():
+    """The run without a fault: what a faulty one must equal. Run again (once, saying so) if
+    the machine was too busy for one of its steps."""
+    for attempt in (1, 2):
+        out = os.path.join(WORK, "fault-reference")
+        launcher = start(DEMO, out, ["--quiet"])
+        code, text = finish(launcher, [])
+        if code != 0:
+            print(text[-3000:])
+        if late_steps(out) == 0 or attempt == 2:
+            break
+        print("RETRY: the run without a fault had a late step")
+    check(code == 0 and late_steps(out) == 0, "the run without a fault passes, no step late")
+    wall = re.search(r"simulated in ([0-9.]+) s wall", text)
+    return open(os.path.join(out, "states.csv")).read(), float(wall.group(1)) if wall else 5.0
+
+
+def every_step_once(out):
+    by_boat = {}
+    for r in states(out):
+        by_boat.setdefault(r["vehicle"], []).append(int(r["step"]))
+    ok = True
+    for boat, steps in by_boat.items():
+        if steps != list(range(steps[0], steps[0] + len(steps))) or steps[0] != 0:
+            ok = False
+            print(f"  {boat}: {len(steps)} rows, steps {steps[0]}..{steps[-1]}, not one per step")
+    return ok and len(by_boat) == 4
+
+
+def test_kill():
+    reference, wall_s = reference_run()
+    shutil.copytree(os.path.join(WORK, "fault-reference"), os.path.join(WORK, f"fault-reference-{ARG}"), dirs_exist_ok=True)
+    for seed in SEEDS:
+        rng = random.Random(f"{ARG}-{seed}")
+        process = ARG if ARG != "boat" else "boat-" + rng.choice(["m1", "m2", "s1", "s2"])
+        # Wall seconds after physics started, within the first half of the run (as long as the
+        # reference run took on this machine and build): the fault falls while the boats are at
+        # sea, with time left for the restart's backoff before the run ends.
+        delay = rng.uniform(0.05, 0.5) * wall_s
+        out = os.path.join(WORK, f"fault-{process}-{seed}")
+        launcher = start(DEMO, out)
+        lines = []
+        started = wait_for_line(launcher, r"started physics", lines)
+        check(started is not None, f"[seed {seed}] the run starts")
+        time.sleep(delay)  # the fault's moment, chosen at random: not a synchronisation
+        pid = pid_of(launcher, process)
+        killed = pid is not None
+        if killed:
+            os.kill(pid, signal.SIGKILL)
+        code, text = finish(launcher, lines)
+        print(text[-2500:])
+        if not killed:
+            check(code == 0, f"[seed {seed}] {process} had already ended {delay:.1f} s in: the run passes")
+            continue
+        summary = json.load(open(os.path.join(out, "summary.json")))
+        check(code == 0 and summary["passed"], f"[seed {seed}] {process} killed {delay:.1f} s in: the launcher exits 0, "
+                                               f"every check passing")
+        for c in summary["checks"]:
+            check(c["passed"], f"[seed {seed}] check '{c['name']}': {c['detail']}")
+        faults = [f for f in summary["faults"] if f["process"] == process]
+        check(len(faults) == 1 and faults[0].get("signal") == 9 and faults[0]["restarted_at_t_s"] is not None,
+              f"[seed {seed}] summary.json lists the fault, restarted: {summary['faults']}")
+        kinds = {(e["kind"], e["subject"]) for e in events(out)}
+        check(("process_fault", process) in kinds and ("process_restarted", process) in kinds,
+              f"[seed {seed}] events.jsonl has the death and the restart")
+        check(every_step_once(out), f"[seed {seed}] every boat has one state row per step, none missing")
+        mine = open(os.path.join(out, "states.csv")).read()
+        late = late_steps(out)
+        same = "equals" if mine == reference else "differs from"
+        if process in ("boat-s1", "boat-s2"):
+            # A sailboat's controller holds a tack for a while; the restarted one starts its timer
+            # afresh, so its track may differ (not its mission: the checks above).
+            print(f"  (states.csv {same} the run without the fault)")
+        elif late:
+            # The restart took longer than a step's timeout: physics went on without the answer.
+            print(f"  ({late} late step(s) while {process} restarted: states.csv {same} the run without the fault)")
+        else:
+            check(mine == reference, f"[seed {seed}] no step late, so states.csv equals the run without the fault, "
+                                     "byte for byte")
+        if process.startswith("boat-"):
+            log = open(os.path.join(out, "logs", process + ".log")).read()
+            resumed = re.search(r"accepted \(\d+ phases\), resuming phase '([^']+)'", log)
+            check(resumed is not None, f"[seed {seed}] the restarted boat resumed a phase: "
+                                       f"{resumed.group(0) if resumed else 'no'}")
+            if resumed:
+                t_fault = faults[0]["t_s"]
+                boat = process[5:]
+                before = [e["other"] for e in events(out)
+                          if e["kind"] == "phase_change" and e["subject"] == boat and e["t_s"] <= t_fault]
+                check(before and before[-1] == resumed.group(1),
+                      f"[seed {seed}] ... the phase it was in when it died ({before[-1] if before else None})")
+
+
+def log_time(line):
+    """The wall clock of a service's log line ("HH:MM:SS.mmm [who] ...") in seconds of the day."""
+    t = datetime.strptime(line.split()[0], "%H:%M:%S.%f")
+    return t.hour * 3600 + t.minute * 60 + t.second + t.microsecond * 1e-6
+
+
+def test_lost_shore():
+    out = os.path.join(WORK, "lost-shore")
+    launcher = start(os.path.join(SCENARIOS, "failsafe-lost-shore.yaml"), out, ["--restart-of", "shore=never"])
+    lines = []
+    check(wait_for_line(launcher, r"started physics", lines) is not None, "the run starts")
+    acked = wait_for_line(launcher, r"t=\s*[1-9]", lines)  # a progress line: the missions are running
+    pid = pid_of(launcher, "shore")
+    check(pid is not None and acked is not None, "the shore station runs")
+    if pid is None:
+        return
+    os.kill(pid, signal.SIGKILL)
+    killed_at = datetime.now()
+    killed = killed_at.hour * 3600 + killed_at.minute * 60 + killed_at.second + killed_at.microsecond * 1e-6
+    code, text = finish(launcher, lines)
+    print(text[-2000:])
+    for boat, after, phase in (("m1", 2.0, "hold"), ("m2", 4.0, "home-point")):
+        log = open(os.path.join(out, "logs", f"boat-{boat}.log")).read().splitlines()
+        entered = [l for l in log if "failsafe lost_shore ENTERED" in l]
+        check(bool(entered), f"{boat} enters its lost-shore failsafe")
+        if entered:
+            waited = log_time(entered[0]) - killed
+            # after_s from the last heartbeat, which came at most a second before the shore died.
+            check(after - 1.05 <= waited <= after + 0.5,
+                  f"{boat}: {waited:.2f} s after the shore died (declared {after} s after the last heartbeat)")
+        ev = [e for e in events(out) if e["kind"] == "phase_change" and e["subject"] == boat]
+        check(any(e["other"] == phase for e in ev), f"{boat} switches to the failsafe's phase '{phase}'")
+    check(any(e["kind"] == "failsafe_entered" and e["other"] == "lost_shore" for e in events(out)),
+          "events.jsonl has the failsafes")
+
+
+def test_stale_contacts():
+    out = os.path.join(WORK, "stale-contacts")
+    launcher = start(os.path.join(SCENARIOS, "failsafe-stale-contacts.yaml"), out, ["--restart-of", "ais=never"])
+    lines = []
+    check(wait_for_line(launcher, r"started physics", lines) is not None, "the run starts")
+    wait_for_line(launcher, r"t=\s*[1-9]", lines)
+    pid = pid_of(launcher, "ais")
+    check(pid is not None, "the broadcaster runs")
+    if pid is None:
+        return
+    os.kill(pid, signal.SIGKILL)
+    code, text = finish(launcher, lines)
+    print(text[-2000:])
+    ev = events(out)
+    fault = next((e for e in ev if e["kind"] == "process_fault" and e["subject"] == "ais"), None)
+    entered = next((e for e in ev if e["kind"] == "failsafe_entered" and e["other"] == "stale_contacts"
+                    and e["subject"] == "m1"), None)
+    check(fault is not None and entered is not None, "m1 enters its stale-contacts failsafe after the broadcaster died")
+    if fault and entered:
+        # 1.5 s of the contacts' age (simulated time) after the last list.
+        check(1.4 <= entered["t_s"] - fault["t_s"] <= 3.0,
+              f"... {entered['t_s'] - fault['t_s']:.1f} s (simulated) after the broadcaster died (declared 1.5 s)")
+    rows = [r for r in states(out) if r["vehicle"] == "m1"]
+    if entered:
+        later = [float(r["speed_mps"]) for r in rows if float(r["t_s"]) >= entered["t_s"] + 20]
+        check(bool(later) and max(later) < 0.2, f"m1 halted: speed over ground {max(later) if later else None} m/s "
+                                                "20 s on")
+
+
+def test_many_contacts():
+    # 300 obstacles in a ring around the two boats, written out here: more than one list carries.
+    scenario = os.path.join(WORK, "many-contacts.yaml")
+    os.makedirs(WORK, exist_ok=True)
+    with open(os.path.join(SCENARIOS, "many-contacts-base.yaml")) as f:
+        text = f.read()
+    obstacles = []
+    rng = random.Random(300)
+    for i in range(300):
+        x, y = rng.uniform(-400, 400), rng.uniform(-400, 400)
+        if abs(x) < 40 and abs(y) < 40:
+            x += 80
+        obstacles.append(f"  - {{id: o{i}, radius_m: 1, start: [{x:.1f}, {y:.1f}], velocity: {{x_mps: 0.2, y_mps: 0}}}}")
+    with open(scenario, "w") as f:
+        f.write(text.replace("obstacles: []", "obstacles:\n" + "\n".join(obstacles)))
+    out = os.path.join(WORK, "many-contacts")
+    launcher = start(scenario, out, ["--quiet"])
+    code, text = finish(launcher, [])
+    print(text[-2000:])
+    check(code == 0, "the run with 300 obstacles passes its checks")
+    rows = list(csv.DictReader(open(os.path.join(out, "contacts.csv"))))
+    at_50 = {r["contact"] for r in rows if r["step"] == "50" and r["source"] == "scripted"}
+    check(len(at_50) == 300, f"every obstacle is broadcast at a step ({len(at_50)} of 300)")
+    log = open(os.path.join(out, "logs", "ais.log")).read()
+    check("exceed the wire bound" not in log, "the broadcaster never refuses a list")
+    boat_log = open(os.path.join(out, "logs", "boat-m1.log")).read()
+    check("answered without every contact list" not in boat_log, "m1 hears every page of every step")
+
+
+def test_sigterm():
+    """SIGTERM to each service, one after the other, while the fleet runs with a boat dead."""
+    out = os.path.join(WORK, "sigterm")
+    launcher = start(DEMO, out, ["--restart", "never"])
+    lines = []
+    check(wait_for_line(launcher, r"started physics", lines) is not None, "the run starts")
+    time.sleep(1.0)  # let the run get going: a moment of it, not a synchronisation
+    dead = pid_of(launcher, "boat-m1")
+    if dead:
+        os.kill(dead, signal.SIGKILL)  # physics now waits for m1 at every step
+    time.sleep(0.5)
+    for process in ("boat-m2", "ais", "shore", "boat-s1", "physics"):
+        pid = pid_of(launcher, process)
+        if pid is None:
+            check(False, f"{process} still runs to be told to stop")
+            continue
+        t0 = time.monotonic()
+        os.kill(pid, signal.SIGTERM)
+        gone = False
+        while time.monotonic() - t0 < 10:
+            if not os.path.exists(f"/proc/{pid}") or open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] == "Z":
+                gone = True
+                break
+            time.sleep(0.01)  # polling a process's end: nothing to wait on from here
+        took = time.monotonic() - t0
+        check(gone and took <= 1.0, f"SIGTERM ends {process} in {took:.2f} s (bound 1 s)")
+    launcher.send_signal(signal.SIGINT)
+    finish(launcher, lines, 60)
+
+
+globals()["test_" + CASE]()
+print(f"{CASE} {ARG or ''}: {'FAILED' if failures else 'passed'}")
+sys.exit(1 if failures else 0)
