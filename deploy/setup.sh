@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev catch2 libyaml-cpp-dev libgeographiclib-dev libcli11-dev nlohmann-json3-dev
   libbenchmark-dev libcairo2-dev fonts-dejavu-core
   gpsd-clients clang libclang-rt-14-dev
-  iproute2 tcpdump procps systemd
+  iproute2 tcpdump procps systemd libssl-dev openssl
 )
 
 missing=()

@@ -1,6 +1,7 @@
 #include "common/msgs/names.hpp"
 
 #include <array>
+#include <cctype>
 #include <utility>
 
 namespace vfleet::msgs {
@@ -64,6 +65,14 @@ std::string_view SourceName(ContactSource source) noexcept {
     case ContactSource::kFleet: return "fleet";
   }
   return "?";
+}
+
+bool ValidId(std::string_view id) noexcept {
+  if (id.empty() || id.size() > kMaxIdLength) return false;
+  for (char c : id) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  }
+  return true;
 }
 
 }  // namespace vfleet::msgs

@@ -15,4 +15,7 @@ std::optional<FleetCommandKind> ParseCommand(std::string_view name) noexcept;
 std::string_view EventName(EventKind kind) noexcept;        // "collision", "phase_change", ...
 std::string_view SourceName(ContactSource source) noexcept;  // "scripted", "ais", "fleet"
 
+// A vehicle or contact id as the wire keys it: 1 to kMaxIdLength letters, digits, '_' or '-'.
+bool ValidId(std::string_view id) noexcept;
+
 }  // namespace vfleet::msgs

@@ -5,6 +5,7 @@
 #include "common/config/yaml_reader.hpp"
 #include "common/core/angles.hpp"
 #include "common/mission/mission_yaml.hpp"
+#include "common/msgs/names.hpp"
 
 namespace vfleet::scenario {
 namespace {
@@ -17,14 +18,6 @@ std::string Index(const std::string& path, std::size_t i) { return path + "[" + 
 std::string Folder(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash);
-}
-
-bool ValidId(const std::string& id) {
-  if (id.empty() || id.size() > msgs::kMaxIdLength) return false;
-  for (char c : id) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
-  }
-  return true;
 }
 
 void ReadClock(const YAML::Node& node, const std::string& path, ClockConfig& c, Errors& errors) {
@@ -54,7 +47,7 @@ void ReadBoat(const YAML::Node& node, const std::string& path, const std::string
   MapReader r(node, path, errors);
   BoatConfig b;
   b.id = r.String("id", Need::kRequired).value_or("");
-  if (r.ok() && !ValidId(b.id)) r.Fail("id", "'" + b.id + "': 1 to 11 letters, digits, '_' or '-'");
+  if (r.ok() && !msgs::ValidId(b.id)) r.Fail("id", "'" + b.id + "': 1 to 11 letters, digits, '_' or '-'");
   const std::string kind = r.String("kind", std::string(vehicle::KindName(b.kind)));
   if (auto parsed = vehicle::ParseVesselKind(kind)) b.kind = *parsed;
   else r.Fail("kind", "expected " + std::string(vehicle::kVesselKindNames) + ", got '" + kind + "'");
@@ -88,7 +81,7 @@ void ReadObstacle(const YAML::Node& node, const std::string& path, Scenario& s, 
   MapReader r(node, path, errors);
   ObstacleConfig o;
   o.id = r.String("id", Need::kRequired).value_or("");
-  if (r.ok() && !ValidId(o.id)) r.Fail("id", "'" + o.id + "': 1 to 11 letters, digits, '_' or '-'");
+  if (r.ok() && !msgs::ValidId(o.id)) r.Fail("id", "'" + o.id + "': 1 to 11 letters, digits, '_' or '-'");
   o.name = r.String("name", o.id);
   o.radius_m = r.Number("radius_m", 1.0);
   if (!(o.radius_m > 0)) r.Fail("radius_m", "must be > 0");

@@ -12,6 +12,9 @@ vfleet_library(vfleet_transport_memory
     domain_claim.cpp
   DEPS vfleet_msgs vfleet_core)
 
+# Whether and how a DDS participant is secured (both backends; OpenSSL, no middleware).
+vfleet_library(vfleet_transport_security SOURCES security_policy.cpp DEPS vfleet_transport_memory vfleet_security)
+
 if(VFLEET_DDS STREQUAL "fastdds")
   vfleet_library(vfleet_transport
     SOURCES
@@ -25,7 +28,7 @@ if(VFLEET_DDS STREQUAL "fastdds")
       fastdds/convert_contacts.cpp
       fastdds/convert_mission.cpp
       fastdds/convert_fleet.cpp
-    DEPS vfleet_transport_memory vfleet_msgs vfleet_core)
+    DEPS vfleet_transport_memory vfleet_transport_security vfleet_msgs vfleet_core)
   # tinyxml2 comes with fastrtps (it parses the same profiles); it reads profile names and gives
   # line-numbered syntax errors (fastdds/profile.cpp).
   target_link_libraries(vfleet_transport PRIVATE vfleet_wire_fastdds fastrtps fastcdr tinyxml2::tinyxml2)
@@ -49,7 +52,7 @@ elseif(VFLEET_DDS STREQUAL "cyclonedds")
       cyclonedds/participant.cpp
       cyclonedds/config.cpp
       cyclonedds/endpoint_qos.cpp
-    DEPS vfleet_transport_memory vfleet_msgs vfleet_core)
+    DEPS vfleet_transport_memory vfleet_transport_security vfleet_msgs vfleet_core)
   target_link_libraries(vfleet_transport PRIVATE vfleet_wire_convert_cyclonedds vfleet_wire_cyclonedds
                                                  CycloneDDS::ddsc tinyxml2::tinyxml2)
   # The default configuration: the loopback one of this source tree (BusOptions::profile_path and

@@ -30,6 +30,12 @@ struct BusOptions {
   // Only an explicit LAN profile may use non-loopback interfaces; otherwise the bus refuses to
   // start unless its transport is provably loopback-only.
   bool allow_lan = false;
+  // DDS Security: a keystore made by vfleet-keys (empty: none) and the role whose identity this
+  // participant holds (empty: participant_name). Authentication, access control and encryption
+  // as the keystore's governance says; a LAN profile without it needs allow_insecure.
+  std::string security_dir;
+  std::string identity;
+  bool allow_insecure = false;
 };
 
 // What every writer does whatever it carries.

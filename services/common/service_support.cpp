@@ -1,6 +1,7 @@
 #include "services/common/service_support.hpp"
 
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -22,6 +23,12 @@ void AddDdsOptions(CLI::App& app, DdsOptions& options, const std::string& domain
       ->check(CLI::Range(0, 232));
   app.add_option("--dds-profile", options.profile, transport::ProfileOptionHelp());
   app.add_flag("--lan", options.lan, "Allow a LAN profile (traffic beyond loopback); off by default");
+  app.add_option("--security", options.security,
+                 "DDS Security: a keystore made by vfleet-keys (default $VFLEET_SECURITY; none if unset). "
+                 "Every participant of a secure fleet needs it");
+  app.add_option("--identity", options.identity,
+                 "The keystore's role to hold (default this program's: shore, physics, ais, launch or boat-ID)");
+  app.add_flag("--insecure", options.insecure, "With --lan: run without DDS Security on purpose");
 }
 
 std::unique_ptr<transport::Bus> MakeBus(const DdsOptions& options, const std::string& participant_name,
@@ -31,6 +38,12 @@ std::unique_ptr<transport::Bus> MakeBus(const DdsOptions& options, const std::st
   bus_options.participant_name = participant_name;
   bus_options.profile_path = options.profile;
   bus_options.allow_lan = options.lan;
+  bus_options.security_dir = options.security;
+  if (bus_options.security_dir.empty()) {
+    if (const char* env = std::getenv("VFLEET_SECURITY")) bus_options.security_dir = env;
+  }
+  bus_options.identity = options.identity;
+  bus_options.allow_insecure = options.insecure;
   Result<std::unique_ptr<transport::Bus>> bus = transport::CreateBus(bus_options);
   if (!bus) {
     std::cerr << program << ": refusing to start: " << ToString(bus.errors()) << '\n';

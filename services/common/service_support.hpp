@@ -17,9 +17,12 @@ struct DdsOptions {
   int domain_id = 0;
   std::string profile;
   bool lan = false;
+  std::string security;   // a vfleet-keys keystore ("": $VFLEET_SECURITY, else none)
+  std::string identity;   // the role to hold ("": the program's own)
+  bool insecure = false;  // a LAN profile in the clear, on purpose
 };
 
-// Adds --domain, --dds-profile and --lan to a CLI11 app.
+// Adds --domain, --dds-profile, --lan, --security, --identity and --insecure to a CLI11 app.
 void AddDdsOptions(CLI::App& app, DdsOptions& options,
                    const std::string& domain_help = "DDS domain id of the fleet to join (default 0; "
                                                     "vfleet-launch prints its run's)");

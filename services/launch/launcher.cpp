@@ -7,11 +7,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <optional>
 #include <set>
 #include <thread>
 
 #include "common/msgs/names.hpp"
+#include "common/security/keystore.hpp"
+#include "common/security/roles.hpp"
 #include "common/transport/bus.hpp"
 #include "common/transport/domain_claim.hpp"
 #include "services/launch/checks.hpp"
@@ -23,6 +27,24 @@
 
 namespace vfleet::launch {
 namespace {
+
+// "Fast DDS" or "Cyclone DDS", from a --dds-profile help text ("" if neither).
+std::string VendorOf(const std::string& help) {
+  if (help.find("Fast DDS") != std::string::npos) return "Fast DDS";
+  if (help.find("Cyclone DDS") != std::string::npos) return "Cyclone DDS";
+  return "";
+}
+
+// The DDS vendor a vfleet program was built on, from its --help ("" if it cannot be told).
+std::string VendorOfProgram(const std::string& path) {
+  std::string help;
+  if (FILE* p = ::popen(("'" + path + "' --help 2>&1").c_str(), "r")) {
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) help.append(buf, n);
+    ::pclose(p);
+  }
+  return VendorOf(help);
+}
 
 // A restarted boat's home is still its start: --home=X,Y, exact (%.17g), one argument so that a
 // negative X is not taken for an option.
@@ -101,6 +123,38 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     out << "vfleet-launch: cannot create " << logs << "\n";
     return 2;
   }
+  // A secure run: every process's identity checked before any starts, so that a bad keystore
+  // is one clear message here rather than a process that dies in a restart loop.
+  if (o.dds.security.empty()) {
+    if (const char* env = std::getenv("VFLEET_SECURITY")) o.dds.security = env;
+  }
+  if (!o.dds.security.empty()) {
+    o.dds.security = security::Keystore(o.dds.security).dir();  // children run elsewhere: absolute
+    std::vector<std::string> ids;
+    for (const auto& b : s.boats) ids.push_back(b.id);
+    Errors problems;
+    for (const auto& role : security::FleetRoles(ids)) {
+      auto checked = security::CheckIdentity(security::Keystore(o.dds.security), role, std::time(nullptr));
+      if (!checked) problems.insert(problems.end(), checked.errors().begin(), checked.errors().end());
+    }
+    // Fast DDS 2.9 and Cyclone 0.10 complete a secure handshake only when the Cyclone side starts
+    // it (docs/dds.md §3): a mixed secure fleet would stall, so it is refused.
+    const std::string mine = VendorOf(transport::ProfileOptionHelp());
+    for (const auto& [process, path] : o.bins) {
+      const std::string theirs = VendorOfProgram(path);
+      if (!theirs.empty() && theirs != mine) {
+        out << "vfleet-launch: " << process << " (" << path << ") runs on " << theirs << ", this build on " << mine
+            << ": a secure fleet needs one DDS vendor (their secure handshake fails one way round; docs/dds.md "
+               "§3). Take every process from one build, or run the mixed fleet without --security\n";
+        return 2;
+      }
+    }
+    if (!problems.empty()) {
+      out << "vfleet-launch: the keystore cannot secure this fleet (vfleet-keys check " << o.dds.security
+          << " explains more):\n" << ToString(problems) << "\n";
+      return 2;
+    }
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   auto bus = service::MakeBus(o.dds, "launch", "vfleet-launch");
   if (!bus) return 2;
@@ -123,6 +177,8 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     argv.insert(argv.end(), {"--domain", std::to_string(o.dds.domain_id)});
     if (!o.dds.profile.empty() && o.bins.count(process) == 0) argv.insert(argv.end(), {"--dds-profile", o.dds.profile});
     if (o.dds.lan) argv.push_back("--lan");
+    if (!o.dds.security.empty()) argv.insert(argv.end(), {"--security", o.dds.security});
+    if (o.dds.insecure) argv.push_back("--insecure");
     return argv;
   };
 

@@ -84,13 +84,12 @@ bool PhysicsNode::FleetReady() {
     if (b.config.mission && it->second == 0) return false;
   }
   if (options_.expect_contacts && contacts_in_->matched_writers() == 0) return false;
-  // A run under way (some boat's answers are in): every boat that has answered steps must have
-  // its answers in too (each boat's come from its own writer, discovered on its own), so that
-  // the run is taken up with all of them.
-  if (!early_commands_.empty()) {
-    for (const auto& [id, stamp] : status_stamp_) {
-      if (stamp > 0 && early_commands_.count(id) == 0) return false;
-    }
+  // A run under way (a boat reports a state past the start): every boat that has answered
+  // steps must have its answers in (each boat's come from its own writer, discovered on its
+  // own, maybe after its status), so that the run is taken up with all of them rather than
+  // started again from step 0.
+  for (const auto& [id, stamp] : status_stamp_) {
+    if (stamp > 0 && early_commands_.count(id) == 0) return false;
   }
   return fleet_out_->matched_readers() >= options_.expect_readers;
 }

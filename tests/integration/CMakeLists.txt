@@ -20,6 +20,17 @@ foreach(case "kill physics" "kill ais" "kill shore" "kill boat" lost_shore stale
   set_tests_properties("${name}" PROPERTIES LABELS "integration;faults" TIMEOUT 600 RUN_SERIAL TRUE)
 endforeach()
 
+# DDS Security: keystores from vfleet-keys, attacks on a secure fleet, refused certificates
+# (tests/integration/security_test.py).
+foreach(case fleet certificates)
+  set(name "integration: security ${case}")
+  add_test(NAME "${name}"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/security_test.py ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs ${case})
+  set_tests_properties("${name}" PROPERTIES LABELS "integration;security" SKIP_RETURN_CODE 77 TIMEOUT 600
+                                            RUN_SERIAL TRUE ENVIRONMENT "VFLEET_DDS=${VFLEET_DDS}")
+endforeach()
+
 # A fleet whose processes come from both backends' builds (VFLEET_INTEROP_BUILD, tests/CMakeLists.txt).
 # lan_netns: the same across two network namespaces joined by a veth pair, on the LAN profiles.
 if(VFLEET_INTEROP_BUILD)
@@ -30,6 +41,10 @@ if(VFLEET_INTEROP_BUILD)
     set_tests_properties("integration: ${case}" PROPERTIES
                          LABELS "integration;interop" SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
   endforeach()
+  add_test(NAME "integration: security mixed"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/security_test.py ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs mixed ${VFLEET_INTEROP_BUILD}/bin)
+  set_tests_properties("integration: security mixed" PROPERTIES LABELS "integration;interop;security" TIMEOUT 300)
 endif()
 
 # The paper's experiments (Fig. 5-7) as scenarios: tests/integration/paper_test.py.

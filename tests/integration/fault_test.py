@@ -115,6 +115,13 @@ def events(out):
     return [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
 
 
+def boat_waits_ran_out(out):
+    """Steps a boat answered without all its inputs, its own wait (--step-wait-ms) having run out."""
+    logs = os.path.join(out, "logs")
+    return sum(open(os.path.join(logs, f)).read().count("answered without every contact list")
+               for f in os.listdir(logs) if f.startswith("boat-"))
+
+
 def late_steps(out):
     """Lock-step waits that ran out (physics stepped without an answer or a list): a run with
     none is the one lock-step makes exact; with one, a process was slower than step_timeout_s."""
@@ -134,8 +141,7 @@ def reference_run():
             break
         print("RETRY: the run without a fault had a late step")
     check(code == 0 and late_steps(out) == 0, "the run without a fault passes, no step late")
-    wall = re.search(r"simulated in ([0-9.]+) s wall", text)
-    return open(os.path.join(out, "states.csv")).read(), float(wall.group(1)) if wall else 5.0
+    return open(os.path.join(out, "states.csv")).read()
 
 
 def every_step_once(out):
@@ -151,20 +157,20 @@ def every_step_once(out):
 
 
 def test_kill():
-    reference, wall_s = reference_run()
+    reference = reference_run()
     shutil.copytree(os.path.join(WORK, "fault-reference"), os.path.join(WORK, f"fault-reference-{ARG}"), dirs_exist_ok=True)
     for seed in SEEDS:
         rng = random.Random(f"{ARG}-{seed}")
         process = ARG if ARG != "boat" else "boat-" + rng.choice(["m1", "m2", "s1", "s2"])
-        # Wall seconds after physics started, within the first half of the run (as long as the
-        # reference run took on this machine and build): the fault falls while the boats are at
-        # sea, with time left for the restart's backoff before the run ends.
-        delay = rng.uniform(0.05, 0.5) * wall_s
+        delay = rng.uniform(0.0, 0.3)
         out = os.path.join(WORK, f"fault-{process}-{seed}")
-        launcher = start(DEMO, out)
+        launcher = start(DEMO, out, ["--progress-every", "0.2"])
         lines = []
         started = wait_for_line(launcher, r"started physics", lines)
         check(started is not None, f"[seed {seed}] the run starts")
+        # The first progress line past t=0 (one each 0.2 s of wall time): the boats are at sea;
+        # then a random moment within the next third of a second.
+        wait_for_line(launcher, r"t=\s*[1-9]", lines)
         time.sleep(delay)  # the fault's moment, chosen at random: not a synchronisation
         pid = pid_of(launcher, process)
         killed = pid is not None
@@ -173,10 +179,10 @@ def test_kill():
         code, text = finish(launcher, lines)
         print(text[-2500:])
         if not killed:
-            check(code == 0, f"[seed {seed}] {process} had already ended {delay:.1f} s in: the run passes")
+            check(code == 0, f"[seed {seed}] {process} had already ended: the run passes")
             continue
         summary = json.load(open(os.path.join(out, "summary.json")))
-        check(code == 0 and summary["passed"], f"[seed {seed}] {process} killed {delay:.1f} s in: the launcher exits 0, "
+        check(code == 0 and summary["passed"], f"[seed {seed}] {process} killed: the launcher exits 0, "
                                                f"every check passing")
         for c in summary["checks"]:
             check(c["passed"], f"[seed {seed}] check '{c['name']}': {c['detail']}")
@@ -188,14 +194,15 @@ def test_kill():
               f"[seed {seed}] events.jsonl has the death and the restart")
         check(every_step_once(out), f"[seed {seed}] every boat has one state row per step, none missing")
         mine = open(os.path.join(out, "states.csv")).read()
-        late = late_steps(out)
+        late = late_steps(out) + boat_waits_ran_out(out)
         same = "equals" if mine == reference else "differs from"
         if process in ("boat-s1", "boat-s2"):
             # A sailboat's controller holds a tack for a while; the restarted one starts its timer
             # afresh, so its track may differ (not its mission: the checks above).
             print(f"  (states.csv {same} the run without the fault)")
         elif late:
-            # The restart took longer than a step's timeout: physics went on without the answer.
+            # The restart took longer than a step's timeout: physics (or a boat) went on without
+            # the answer (or a contact list).
             print(f"  ({late} late step(s) while {process} restarted: states.csv {same} the run without the fault)")
         else:
             check(mine == reference, f"[seed {seed}] no step late, so states.csv equals the run without the fault, "

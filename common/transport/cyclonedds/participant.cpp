@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "common/transport/cyclonedds/config.hpp"
+#include "common/transport/security_policy.hpp"
 
 namespace vfleet::transport::cyclonedds {
 
@@ -51,6 +52,39 @@ Result<dds_entity_t> CreateDomain(int domain_id, const LoadedConfig& config) {
                                   ": " + ReturnCodeName(entity) + " (its log above says why)"};
   }
   return entity;
+}
+
+std::string FileUri(const std::string& path) { return "file:" + path; }
+
+// The <Security> element for `security`'s files (the builtin plugins, which Debian's libddsc
+// loads from its own plugin folder).
+std::string SecurityElement(const security::ParticipantSecurity& security) {
+  return "<Security><Authentication><IdentityCA>" + FileUri(security.ca_certificate) +
+         "</IdentityCA><IdentityCertificate>" + FileUri(security.certificate) +
+         "</IdentityCertificate><PrivateKey>" + FileUri(security.private_key) +
+         "</PrivateKey></Authentication><AccessControl><PermissionsCA>" + FileUri(security.ca_certificate) +
+         "</PermissionsCA><Governance>" + FileUri(security.governance) + "</Governance><Permissions>" +
+         FileUri(security.permissions) + "</Permissions></AccessControl><Cryptographic/></Security>";
+}
+
+// The verified configuration with the keystore's <Security> as the first child of its <Domain>.
+Result<bool> AddSecurity(LoadedConfig& config, const security::ParticipantSecurity& security) {
+  if (config.text.find("<Security") != std::string::npos) {
+    return Error{config.path, "the configuration has a <Security> element: security comes from --security DIR (a "
+                              "vfleet-keys keystore), not the profile"};
+  }
+  const auto domain = config.text.find("<Domain");
+  const auto open_end = domain == std::string::npos ? domain : config.text.find('>', domain);
+  if (open_end == std::string::npos || config.text[open_end - 1] == '/') {
+    return Error{config.path, "no <Domain> element to add DDS Security to"};
+  }
+  config.text.insert(open_end + 1, SecurityElement(security));
+  // What the domain is made from: exactly one <Security>, ours.
+  if (config.text.find(SecurityElement(security)) == std::string::npos ||
+      config.text.find("<Security", config.text.find("<Security") + 1) != std::string::npos) {
+    return Error{config.path, "DDS Security could not be added to the configuration; refusing to go on"};
+  }
+  return true;
 }
 
 Result<bool> AcquireDomain(int domain_id, const LoadedConfig& config) {
@@ -100,13 +134,21 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
                                    std::to_string(highest_index) + " would need UDP port " + std::to_string(port) +
                                    ": choose a lower domain id"};
   }
-  if (auto acquired = AcquireDomain(options.domain_id, *loaded); !acquired) return acquired.errors();
+  auto security = SecurityFor(options, description->find("[LAN allowed") != std::string::npos, loaded->path);
+  if (!security) return security.errors();
+  LoadedConfig config = *loaded;
+  if (*security) {
+    if (auto added = AddSecurity(config, **security); !added) return added.errors();
+  }
+  if (auto acquired = AcquireDomain(options.domain_id, config); !acquired) return acquired.errors();
 
   std::shared_ptr<Participant> self(new Participant());
   self->domain_id_ = options.domain_id;
-  self->transport_description_ = std::move(description).value();
+  self->transport_description_ = std::move(description).value() + "; " + DescribeSecurity(*security) +
+                                 (*security ? " [verified]" : "");
+  if (*security) self->security_role_ = (*security)->role;
   dds_qos_t* qos = dds_create_qos();
-  dds_qset_entity_name(qos, options.participant_name.c_str());
+  dds_qset_entity_name(qos, AnnouncedName(options, security->has_value()).c_str());
   self->participant_ = dds_create_participant(static_cast<dds_domainid_t>(options.domain_id), qos, nullptr);
   dds_delete_qos(qos);
   if (self->participant_ < 0) {
@@ -114,7 +156,9 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
     self->participant_ = 0;
     return Error{loaded->path, "Cyclone DDS could not create a participant on domain " +
                                    std::to_string(options.domain_id) + ": " + ReturnCodeName(rc) +
-                                   " (e.g. no free participant index: see MaxAutoParticipantIndex)"};
+                                   (*security ? " with DDS Security (the keystore's files passed vfleet's checks; "
+                                                "its log above says what the middleware refused)"
+                                              : " (e.g. no free participant index: see MaxAutoParticipantIndex)")};
   }
   return self;
 }

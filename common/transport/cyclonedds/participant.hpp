@@ -40,6 +40,8 @@ class Participant {
   dds_entity_t entity() const { return participant_; }
   DataNotifier& notifier() { return notifier_; }
   const std::string& transport_description() const { return transport_description_; }
+  // The keystore role this participant holds ("" when it is not secure).
+  const std::string& security_role() const { return security_role_; }
 
  private:
   Participant() = default;
@@ -54,6 +56,7 @@ class Participant {
   std::map<std::string, TopicEntry, std::less<>> topics_;
   DataNotifier notifier_;
   std::string transport_description_;
+  std::string security_role_;
 };
 
 }  // namespace vfleet::transport::cyclonedds

@@ -21,6 +21,7 @@
 #include "common/transport/bus.hpp"
 #include "common/transport/cyclonedds/endpoint_qos.hpp"
 #include "common/transport/cyclonedds/participant.hpp"
+#include "common/transport/security_policy.hpp"
 #include "common/transport/cyclonedds/wire_types.hpp"
 
 namespace vfleet::transport::cyclonedds {
@@ -46,7 +47,8 @@ class CycloneReader final : public Reader<T> {
     dds_delete_listener(listener);  // the reader keeps its own copy
     if (reader_ < 0) {
       throw std::runtime_error("vfleet transport: creating a reader on '" + topic_name_ +
-                               "' failed: " + ReturnCodeName(reader_));
+                               "' failed: " + ReturnCodeName(reader_) +
+                               PermissionHint(participant_->security_role(), topic_name_, false));
     }
   }
   // dds_delete waits for a listener call in progress, so `this` outlives the last one.

@@ -15,6 +15,7 @@
 #include "common/transport/bus.hpp"
 #include "common/transport/cyclonedds/endpoint_qos.hpp"
 #include "common/transport/cyclonedds/participant.hpp"
+#include "common/transport/security_policy.hpp"
 #include "common/transport/cyclonedds/wire_arena.hpp"
 #include "common/transport/cyclonedds/wire_types.hpp"
 
@@ -32,7 +33,8 @@ class CycloneWriter final : public Writer<T> {
     writer_ = dds_create_writer(participant_->entity(), dds_topic, qos.get(), nullptr);
     if (writer_ < 0) {
       throw std::runtime_error("vfleet transport: creating a writer on '" + topic_name_ +
-                               "' failed: " + ReturnCodeName(writer_));
+                               "' failed: " + ReturnCodeName(writer_) +
+                               PermissionHint(participant_->security_role(), topic_name_, true));
     }
   }
   ~CycloneWriter() override {

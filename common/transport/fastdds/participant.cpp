@@ -5,6 +5,7 @@
 
 #include "common/transport/fastdds/profile.hpp"
 #include "common/transport/fastdds/transport_check.hpp"
+#include "common/transport/security_policy.hpp"
 
 namespace vfleet::transport::fastdds {
 namespace {
@@ -13,6 +14,31 @@ using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
 // RTPS ports are 7400 + 250 * domain + offsets and must stay below 65536.
 constexpr int kMaxDomainId = 232;
+
+std::string FileUri(const std::string& path) { return "file://" + path; }
+
+// The builtin plugins of DDS Security (PKI-DH, Access-Permissions, AES-GCM-GMAC) on `security`'s
+// files, as participant properties.
+std::vector<std::pair<std::string, std::string>> SecurityProperties(const security::ParticipantSecurity& security) {
+  return {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", FileUri(security.ca_certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", FileUri(security.certificate)},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", FileUri(security.private_key)},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", FileUri(security.ca_certificate)},
+      {"dds.sec.access.builtin.Access-Permissions.governance", FileUri(security.governance)},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", FileUri(security.permissions)},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+}
+
+const std::string* PropertyValue(const eprosima::fastrtps::rtps::PropertyPolicy& policy, const std::string& name) {
+  for (const auto& p : policy.properties()) {
+    if (p.name() == name) return &p.value();
+  }
+  return nullptr;
+}
 
 // Destructors cannot return errors: they say what failed on stderr.
 void Report(const char* what, const ReturnCode& code) noexcept {
@@ -50,17 +76,44 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
   auto description = VerifyTransport(*loaded, options.allow_lan);
   if (!description) return description.errors();
 
-  std::shared_ptr<Participant> self(new Participant());
-  self->transport_description_ = std::move(description).value();
+  auto security = SecurityFor(options, description->find("[LAN allowed") != std::string::npos, loaded->path);
+  if (!security) return security.errors();
   dds::DomainParticipantQos qos = loaded->qos;
-  qos.name(options.participant_name);
+  for (const auto& p : qos.properties().properties()) {
+    if (p.name().rfind("dds.sec.", 0) == 0) {
+      return Error{loaded->path, "the profile sets the DDS Security property '" + p.name() +
+                                     "': security comes from --security DIR (a vfleet-keys keystore), not the profile"};
+    }
+  }
+  if (*security) {
+    for (const auto& [name, value] : SecurityProperties(**security)) qos.properties().properties().emplace_back(name, value);
+  }
+
+  std::shared_ptr<Participant> self(new Participant());
+  self->transport_description_ = std::move(description).value() + "; " + DescribeSecurity(*security);
+  if (*security) self->security_role_ = (*security)->role;
+  qos.name(AnnouncedName(options, security->has_value()));
   self->factory_ = dds::DomainParticipantFactory::get_shared_instance();
   self->participant_ = self->factory_->create_participant(static_cast<dds::DomainId_t>(options.domain_id),
                                                           qos, nullptr, dds::StatusMask::none());
   if (self->participant_ == nullptr) {
     return Error{loaded->path, "Fast DDS could not create a participant from profile '" +
                                    loaded->profile_name + "' on domain " + std::to_string(options.domain_id) +
-                                   " (its log above says why)"};
+                                   (*security ? " with DDS Security (the keystore's files passed vfleet's checks; "
+                                                "its log above says what the middleware refused)"
+                                              : " (its log above says why)")};
+  }
+  // What the participant runs with, not what was asked: each plugin and file, as given.
+  if (*security) {
+    const auto& running = self->participant_->get_qos().properties();
+    for (const auto& [name, value] : SecurityProperties(**security)) {
+      const std::string* got = PropertyValue(running, name);
+      if (got == nullptr || *got != value) {
+        return Error{loaded->path, "the participant does not run with DDS Security property '" + name + "' = '" +
+                                       value + "'; refusing to go on"};
+      }
+    }
+    self->transport_description_ += " [verified]";
   }
   // Fresh QoS objects, not PUBLISHER_QOS_DEFAULT: an XML default profile (a partition, say)
   // must not change what the bus matches.
@@ -123,7 +176,8 @@ dds::DataWriter* Participant::CreateWriter(dds::Topic* topic, const dds::DataWri
   dds::DataWriter* writer = publisher_->create_datawriter(topic, qos, nullptr, dds::StatusMask::none());
   if (writer == nullptr) {
     throw std::runtime_error("vfleet transport: creating a writer on '" + topic->get_name() +
-                             "' failed (Fast DDS's log says why, e.g. inconsistent QoS)");
+                             "' failed (Fast DDS's log says why, e.g. inconsistent QoS" +
+                             PermissionHint(security_role_, topic->get_name(), true) + ")");
   }
   return writer;
 }
@@ -134,7 +188,8 @@ dds::DataReader* Participant::CreateReader(dds::Topic* topic, const dds::DataRea
       subscriber_->create_datareader(topic, qos, listener, dds::StatusMask::data_available());
   if (reader == nullptr) {
     throw std::runtime_error("vfleet transport: creating a reader on '" + topic->get_name() +
-                             "' failed (Fast DDS's log says why, e.g. inconsistent QoS)");
+                             "' failed (Fast DDS's log says why, e.g. inconsistent QoS" +
+                             PermissionHint(security_role_, topic->get_name(), false) + ")");
   }
   return reader;
 }

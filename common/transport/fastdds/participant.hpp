@@ -64,6 +64,8 @@ class Participant {
 
   DataNotifier& notifier() { return notifier_; }
   const std::string& transport_description() const { return transport_description_; }
+  // The keystore role this participant holds ("" when it is not secure).
+  const std::string& security_role() const { return security_role_; }
 
  private:
   Participant() = default;
@@ -80,6 +82,7 @@ class Participant {
   std::map<std::string, dds::Topic*, std::less<>> topics_;
   DataNotifier notifier_;
   std::string transport_description_;
+  std::string security_role_;
 };
 
 }  // namespace vfleet::transport::fastdds

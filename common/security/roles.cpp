@@ -1,0 +1,59 @@
+#include "common/security/roles.hpp"
+
+#include "common/msgs/names.hpp"
+#include "common/transport/topics.hpp"
+
+namespace vfleet::security {
+namespace {
+
+using namespace transport;
+
+std::string Name(std::string_view topic) { return std::string(topic); }
+
+}  // namespace
+
+std::string BoatIdOf(std::string_view role) {
+  constexpr std::string_view kPrefix = "boat-";
+  return role.substr(0, kPrefix.size()) == kPrefix ? std::string(role.substr(kPrefix.size())) : std::string();
+}
+
+Result<Grant> GrantOf(std::string_view role) {
+  if (role == "shore") {
+    return Grant{{Name(kMissionTopic.name), Name(kFleetCommandTopic.name), Name(kShoreHeartbeatTopic.name)},
+                 {Name(kBoatStatusTopic.name), Name(kRunStateTopic.name)}};
+  }
+  if (role == "physics") {
+    return Grant{{Name(kVehicleStateTopic.name), Name(kFleetStateTopic.name), Name(kSimClockTopic.name),
+                  Name(kRunStateTopic.name), Name(kWindTopic.name), Name(kPhysicsHeartbeatTopic.name),
+                  Name(kEventTopic.name)},
+                 {Name(kActuatorCommandTopic.name), Name(kBoatStatusTopic.name), Name(kContactListTopic.name)}};
+  }
+  if (role == "ais") {
+    return Grant{{Name(kContactListTopic.name)},
+                 {Name(kFleetStateTopic.name), Name(kRunStateTopic.name), Name(kSimClockTopic.name)}};
+  }
+  if (role == "launch") {
+    return Grant{{Name(kEventTopic.name)},
+                 {Name(kBoatStatusTopic.name), Name(kContactListTopic.name), Name(kEventTopic.name),
+                  Name(kFleetStateTopic.name), Name(kRunStateTopic.name)}};
+  }
+  const std::string id = BoatIdOf(role);
+  if (!id.empty()) {
+    if (!msgs::ValidId(id)) {
+      return Error{std::string(role), "'" + id + "' is not a boat id (1 to 11 letters, digits, '_' or '-')"};
+    }
+    return Grant{{Name(kActuatorCommandTopic.name), Name(kBoatStatusTopic.name), Name(kEventTopic.name)},
+                 {Name(kBoatStatusTopic.name), Name(kContactListTopic.name), Name(kFleetCommandTopic.name),
+                  Name(kFleetStateTopic.name), Name(kMissionTopic.name), Name(kPhysicsHeartbeatTopic.name),
+                  Name(kRunStateTopic.name), Name(kShoreHeartbeatTopic.name), Name(kWindTopic.name)}};
+  }
+  return Error{std::string(role), "unknown role (expected shore, physics, ais, launch or boat-ID)"};
+}
+
+std::vector<std::string> FleetRoles(const std::vector<std::string>& boat_ids) {
+  std::vector<std::string> roles = {"shore", "physics", "ais", "launch"};
+  for (const auto& id : boat_ids) roles.push_back("boat-" + id);
+  return roles;
+}
+
+}  // namespace vfleet::security

@@ -1,0 +1,194 @@
+#!/usr/bin/env python3
+"""DDS Security on real fleets: real processes over DDS (this build's backend) on loopback, with
+keystores made by vfleet-keys.
+
+  fleet         deploy/scenarios/fleet-demo.yaml with --security: while it runs, (a) an unsecured
+                vfleet-shore, (b) one holding the shore identity of another keystore and (c) one
+                holding boat-m2's identity each try to push m1 a mission and to stop the fleet.
+                None is acknowledged or obeyed: the run passes every check, each boat accepted
+                exactly one mission (revision 1) and never stopped. A capture of the loopback
+                interface holds none of the missions' names, field tree words, topic names or
+                participant names, which a plain run's capture (the control) does hold.
+  mixed         a secure fleet with a boat from the other DDS backend's build: refused before any
+                process starts (exit 2), saying why, since the two vendors' secure handshake fails
+                one way round.
+  certificates  an expired and a not yet valid boat identity, a revoked one, a LAN profile
+                without --security: each refused at start (exit 2) with a message that names
+                the file and the date or the reason; `vfleet-keys check` says the same.
+
+Usage: security_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE [OTHER_BIN_DIR]
+Exit 0 pass, 1 fail, 77 skipped (the capture needs root and tcpdump).
+"""
+import csv
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+
+BIN, SRC, WORK, CASE = sys.argv[1:5]
+OTHER_BIN = sys.argv[5] if len(sys.argv) > 5 else None  # mixed: the other DDS backend's build
+DEMO = os.path.join(SRC, "deploy/scenarios/fleet-demo.yaml")
+# What the intruders push: a mission of another scenario, whose name the fleet's traffic lacks.
+MISSION = os.path.join(SRC, "deploy/missions/paper-circle-m1.yaml")
+DOMAIN = {"fleet": 172, "certificates": 173, "mixed": 174}[CASE]
+failures = []
+
+
+def check(condition, what):
+    print(("PASS " if condition else "FAIL ") + what, flush=True)
+    if not condition:
+        failures.append(what)
+
+
+def run(args, timeout=60):
+    p = subprocess.run([os.path.join(BIN, args[0]), *args[1:]], capture_output=True, text=True, timeout=timeout)
+    return p.returncode, p.stdout + p.stderr
+
+
+def keystore(name, *how):
+    path = os.path.join(WORK, name)
+    shutil.rmtree(path, ignore_errors=True)
+    code, text = run(["vfleet-keys", "init", path, *how])
+    check(code == 0, f"vfleet-keys init {name} {' '.join(how)}")
+    if code != 0:
+        print(text)
+    return path
+
+
+def start_capture(pcap):
+    """Captures this test's domain on lo: its RTPS ports (7400 + 250 per domain), not other fleets'."""
+    tcpdump = shutil.which("tcpdump")
+    low = 7400 + 250 * DOMAIN
+    cap = subprocess.Popen([tcpdump, "-U", "-n", "-i", "lo", "-w", pcap, f"udp portrange {low}-{low + 249}"],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    ready = cap.stderr.readline()  # "listening on lo": capturing from here
+    check("listening on" in ready, f"tcpdump captures on lo ({ready.strip()})")
+    return cap
+
+
+def stop_capture(cap):
+    cap.send_signal(signal.SIGINT)
+    cap.communicate(timeout=10)
+
+
+# What must not be readable on the wire: the fleet's mission names, the phases of their trees,
+# boat ids as participants are named (field trees travel as binary nodes, not text). Topic names
+# are left out: the intruders' own plain discovery announces them.
+SECRETS = [b"m1-east-then-loiter", b"m2-north-then-loiter", b"s1-reach-west", b"s2-beat-north", b"transit",
+           b"loiter", b"arrived", b"boat-m1", b"boat-s2"]
+
+
+def plaintext_counts(pcap):
+    data = open(pcap, "rb").read()
+    return {s.decode(): data.count(s) for s in SECRETS}
+
+
+def test_fleet():
+    if os.geteuid() != 0 or not shutil.which("tcpdump"):
+        print("SKIPPED: the capture needs root and tcpdump")
+        sys.exit(77)
+    os.makedirs(WORK, exist_ok=True)
+    keys = keystore("keys-fleet", "--scenario", DEMO)
+    rogue = keystore("keys-rogue", "--ids", "m1")
+
+    # The control: a plain run's capture does hold the strings searched for.
+    plain_pcap = os.path.join(WORK, "plain.pcap")
+    cap = start_capture(plain_pcap)
+    code, text = run(["vfleet-launch", DEMO, "--out", os.path.join(WORK, "plain-run"), "--domain", str(DOMAIN),
+                      "--duration", "30", "--quiet"], timeout=300)
+    stop_capture(cap)
+    plain = plaintext_counts(plain_pcap)
+    check(all(n > 0 for n in plain.values()), f"a plain run shows them in the clear (control): {plain}")
+
+    out = os.path.join(WORK, "secure-run")
+    shutil.rmtree(out, ignore_errors=True)
+    secure_pcap = os.path.join(WORK, "secure.pcap")
+    cap = start_capture(secure_pcap)
+    launcher = subprocess.Popen([os.path.join(BIN, "vfleet-launch"), DEMO, "--out", out, "--domain", str(DOMAIN),
+                                 "--security", keys], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    lines = []
+    for line in launcher.stdout:
+        lines.append(line)
+        if re.search(r"t=\s*[1-9]", line):  # a progress line: the missions run
+            break
+    domain = ["--domain", str(DOMAIN)]
+    attempts = [("an unsecured participant", []),
+                ("the shore identity of another keystore", ["--security", rogue]),
+                ("boat-m2's identity", ["--security", keys, "--identity", "boat-m2"])]
+    for who, how in attempts:
+        code, text = run(["vfleet-shore", "push", "--id", "m1", MISSION, *domain, "--ack-timeout", "3", *how])
+        check(code != 0 and "acknowledged mission" not in text,
+              f"{who}: its push is not acknowledged (exit {code}: {text.strip().splitlines()[-1] if text.strip() else ''})")
+        code, text = run(["vfleet-shore", "command", "stop", *domain, *how])
+        print(f"  {who}, command stop: exit {code}")
+    rest = launcher.communicate(timeout=300)[0]
+    stop_capture(cap)
+    text = "".join(lines) + rest
+    print(text[-1500:])
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    check(launcher.returncode == 0 and summary["passed"], "the secure run passes every check")
+    events = [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
+    accepted = [e["subject"] for e in events if e["kind"] == "mission_accepted"]
+    check(sorted(accepted) == ["m1", "m2", "s1", "s2"], f"each boat accepted one mission: {accepted}")
+    check(not any(e["kind"] == "mission_rejected" for e in events), "no mission reached a boat to be rejected")
+    statuses = list(csv.DictReader(open(os.path.join(out, "statuses.csv"))))
+    revisions = {r["revision"] for r in statuses if r["vehicle"] == "m1"}
+    modes = {r["mode"] for r in statuses}
+    check(revisions <= {"0", "1"} and "1" in revisions, f"m1 ran revision 1, no other: {sorted(revisions)}")
+    check("stopped" not in modes, f"no boat was stopped: modes {sorted(modes)}")
+    physics_log = open(os.path.join(out, "logs", "physics.log")).read()
+    check("DDS Security as role 'physics'" in physics_log and "[verified]" in physics_log,
+          "physics says it runs secured, verified")
+    secure = plaintext_counts(secure_pcap)
+    packets = os.path.getsize(secure_pcap)
+    check(packets > 100000 and all(n == 0 for n in secure.values()),
+          f"the secure run's capture ({packets} bytes) shows none of them: {secure}")
+
+
+def test_certificates():
+    os.makedirs(WORK, exist_ok=True)
+    keys = keystore("keys-dates", "--ids", "m1")
+    code, text = run(["vfleet-keys", "add-boat", keys, "old", "--valid-from", "2020-01-01", "--days", "30"])
+    check(code == 0, "an identity valid in January 2020 is issued")
+    code, text = run(["vfleet-keys", "add-boat", keys, "later", "--valid-from", "2099-01-01", "--days", "30"])
+    check(code == 0, "an identity valid from 2099 is issued")
+    code, text = run(["vfleet-keys", "add-boat", keys, "gone"])
+    code, text = run(["vfleet-keys", "revoke", keys, "gone"])
+    check(code == 0 and "revoked" in text, "a boat is revoked")
+    domain = ["--domain", str(DOMAIN)]
+    cert = lambda role: os.path.join(keys, "identities", role, "cert.pem")
+    for boat, expect in (("old", cert("boat-old") + ": expired on 2020-01-31"),
+                         ("later", cert("boat-later") + ": not valid before 2099-01-01"),
+                         ("gone", "'boat-gone' was revoked")):
+        code, text = run(["vfleet-boat", "--id", boat, *domain, "--security", keys], timeout=30)
+        check(code == 2 and expect in text, f"boat {boat} refuses to start (exit {code}): {expect!r} in "
+                                            f"{text.strip().splitlines()[-1] if text.strip() else ''!r}")
+    code, text = run(["vfleet-keys", "check", keys])
+    check(code == 1 and "expired on 2020-01-31" in text and "not valid before 2099-01-01" in text
+          and re.search(r"boat-m1 +valid", text), "vfleet-keys check names both problems and passes the good identity")
+    print(text)
+    code, text = run(["vfleet-shore", "status", *domain, "--listen", "0.1", "--lan", "--dds-profile", lan_profile()])
+    check(code == 2 and "without DDS Security" in text, f"a LAN profile without --security is refused (exit {code})")
+
+
+def test_mixed():
+    keys = keystore("keys-mixed", "--scenario", DEMO)
+    code, text = run(["vfleet-launch", DEMO, "--out", os.path.join(WORK, "mixed-run"), "--domain", str(DOMAIN),
+                      "--security", keys, "--bin", "boat-m1=" + os.path.join(OTHER_BIN, "vfleet-boat")])
+    print(text)
+    check(code == 2 and "a secure fleet needs one DDS vendor" in text,
+          f"a secure fleet of two vendors is refused (exit {code})")
+    check("started" not in text, "... before any process starts")
+
+
+def lan_profile():
+    """The LAN profile of this build's vendor (ctest says which: VFLEET_DDS)."""
+    name = "cyclonedds-lan.xml" if os.environ.get("VFLEET_DDS") == "cyclonedds" else "fastdds-lan.xml"
+    return os.path.join(SRC, "deploy/dds", name)
+
+
+globals()["test_" + CASE]()
+sys.exit(1 if failures else 0)

@@ -1,0 +1,61 @@
+// Who may publish what on a secure fleet (common/security/roles.hpp): the permissions vfleet-keys
+// signs come from these grants, so each rule of the security issue is checked here.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <set>
+
+#include "common/security/roles.hpp"
+#include "common/transport/topics.hpp"
+
+namespace vfleet::security {
+namespace {
+
+bool Has(const std::vector<std::string>& topics, std::string_view topic) {
+  return std::find(topics.begin(), topics.end(), std::string(topic)) != topics.end();
+}
+
+std::set<std::string> Publishers(std::string_view topic) {
+  std::set<std::string> out;
+  for (const auto& role : FleetRoles({"m1", "s1"})) {
+    if (Has(GrantOf(role)->publish, topic)) out.insert(role);
+  }
+  return out;
+}
+
+TEST_CASE("only the shore publishes missions and fleet commands", "[security]") {
+  CHECK(Publishers(transport::kMissionTopic.name) == std::set<std::string>{"shore"});
+  CHECK(Publishers(transport::kFleetCommandTopic.name) == std::set<std::string>{"shore"});
+  CHECK(Publishers(transport::kShoreHeartbeatTopic.name) == std::set<std::string>{"shore"});
+}
+
+TEST_CASE("only physics publishes states, wind, clock and run state, only ais contact lists", "[security]") {
+  for (auto topic : {transport::kVehicleStateTopic.name, transport::kFleetStateTopic.name, transport::kWindTopic.name,
+                     transport::kSimClockTopic.name, transport::kRunStateTopic.name,
+                     transport::kPhysicsHeartbeatTopic.name}) {
+    INFO(topic);
+    CHECK(Publishers(topic) == std::set<std::string>{"physics"});
+  }
+  CHECK(Publishers(transport::kContactListTopic.name) == std::set<std::string>{"ais"});
+}
+
+TEST_CASE("boats publish their commands, statuses and events, and never read commands or states of physics' inputs",
+          "[security]") {
+  CHECK(Publishers(transport::kActuatorCommandTopic.name) == std::set<std::string>{"boat-m1", "boat-s1"});
+  CHECK(Publishers(transport::kBoatStatusTopic.name) == std::set<std::string>{"boat-m1", "boat-s1"});
+  const Grant boat = GrantOf("boat-m1").value();
+  CHECK_FALSE(Has(boat.subscribe, transport::kActuatorCommandTopic.name));
+  CHECK(Has(boat.subscribe, transport::kMissionTopic.name));
+}
+
+TEST_CASE("roles are named exactly, and a boat role needs a valid boat id", "[security]") {
+  CHECK_FALSE(GrantOf("Shore").ok());
+  CHECK_FALSE(GrantOf("boat-").ok());
+  CHECK_FALSE(GrantOf("boat-this-id-is-too-long").ok());
+  CHECK(BoatIdOf("boat-m1") == "m1");
+  CHECK(BoatIdOf("shore").empty());
+  CHECK(FleetRoles({"a"}) == std::vector<std::string>{"shore", "physics", "ais", "launch", "boat-a"});
+}
+
+}  // namespace
+}  // namespace vfleet::security
