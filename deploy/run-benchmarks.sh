@@ -5,7 +5,8 @@
 #   2. control-loop latency through a real vfleet-boat vs a raw Fast DDS ping-pong, same QoS;
 #   3. lock-step throughput of fleets of 1, 10 and 30 boats, CPU and memory per process;
 #   4. a busy sea in real time: 50 boats among 500 obstacles (paged contact lists) against the
-#      same fleet among 2, late steps and CPU per process.
+#      same fleet among 2, late steps and CPU per process;
+#   5. DDS Security: time to a matched fleet, lock-step throughput and CPU, secure vs plain.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
@@ -41,3 +42,9 @@ python3 tests/bench/fleet_throughput.py build/bin out/bench/throughput "${VFLEET
 echo
 echo "== 4. a busy sea in real time (50 boats, 500 obstacles vs 2) =="
 python3 tests/bench/busy_sea.py build/bin out/bench/busy-sea "${VFLEET_BENCH_BUSY_S:-60}" 50 500
+
+echo
+echo "== 5. what DDS Security costs (plain vs secure, both builds when the Cyclone build exists) =="
+bins=(build/bin)
+[[ -x build-cyclone/bin/vfleet-launch ]] && bins+=(build-cyclone/bin)
+python3 tests/bench/security_cost.py out/bench/security "${VFLEET_BENCH_SIM_S:-120}" "${bins[@]}"

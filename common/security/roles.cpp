@@ -26,7 +26,9 @@ Result<Grant> GrantOf(std::string_view role) {
     return Grant{{Name(kVehicleStateTopic.name), Name(kFleetStateTopic.name), Name(kSimClockTopic.name),
                   Name(kRunStateTopic.name), Name(kWindTopic.name), Name(kPhysicsHeartbeatTopic.name),
                   Name(kEventTopic.name)},
-                 {Name(kActuatorCommandTopic.name), Name(kBoatStatusTopic.name), Name(kContactListTopic.name)}};
+                 {Name(kBoatStatusTopic.name), Name(kContactListTopic.name)},
+                 {},
+                 {{Name(kActuatorCommandTopic.name), "*"}}};
   }
   if (role == "ais") {
     return Grant{{Name(kContactListTopic.name)},
@@ -42,12 +44,27 @@ Result<Grant> GrantOf(std::string_view role) {
     if (!msgs::ValidId(id)) {
       return Error{std::string(role), "'" + id + "' is not a boat id (1 to 11 letters, digits, '_' or '-')"};
     }
-    return Grant{{Name(kActuatorCommandTopic.name), Name(kBoatStatusTopic.name), Name(kEventTopic.name)},
+    return Grant{{Name(kBoatStatusTopic.name), Name(kEventTopic.name)},
                  {Name(kBoatStatusTopic.name), Name(kContactListTopic.name), Name(kFleetCommandTopic.name),
                   Name(kFleetStateTopic.name), Name(kMissionTopic.name), Name(kPhysicsHeartbeatTopic.name),
-                  Name(kRunStateTopic.name), Name(kShoreHeartbeatTopic.name), Name(kWindTopic.name)}};
+                  Name(kRunStateTopic.name), Name(kShoreHeartbeatTopic.name), Name(kWindTopic.name)},
+                 {{Name(kActuatorCommandTopic.name), id}},
+                 {}};
   }
   return Error{std::string(role), "unknown role (expected shore, physics, ais, launch or boat-ID)"};
+}
+
+bool Grant::Allows(std::string_view topic, std::string_view partition, bool publish_it) const {
+  if (partition.empty()) {
+    for (const auto& t : publish_it ? publish : subscribe) {
+      if (t == topic) return true;
+    }
+    return false;
+  }
+  for (const auto& t : publish_it ? publish_in : subscribe_in) {
+    if (t.topic == topic && (t.partition == "*" || t.partition == partition)) return true;
+  }
+  return false;
 }
 
 std::vector<std::string> FleetRoles(const std::vector<std::string>& boat_ids) {

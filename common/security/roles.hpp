@@ -9,8 +9,10 @@
 //   launch    events (faults); reads what it records
 //   boat-ID   its commands, its status and its events; reads what its controller needs
 //
-// DDS permissions restrict topics (and partitions), not instance keys: a boat identity may write
-// a status or a command under another boat's id. Receivers that care check the id they expect.
+// DDS permissions restrict topics and partitions, not instance keys. Actuator commands travel in
+// each boat's partition (transport::CommandTopicOf), so boat-ID may command only ID's hull, and
+// physics drops a command in ID's partition that names another boat. Statuses and events are
+// one topic for all: a boat identity may write one under another boat's id.
 
 #include <string>
 #include <string_view>
@@ -23,9 +25,19 @@ namespace vfleet::security {
 // The domains a keystore's documents cover: Cyclone DDS 0.10 refuses ids above 230 in them.
 inline constexpr int kMaxSecureDomain = 230;
 
+// A topic in a partition other than the default; "*" is any partition.
+struct PartitionedTopic {
+  std::string topic, partition;
+};
+
 struct Grant {
-  std::vector<std::string> publish;    // topic names
+  std::vector<std::string> publish;    // topic names, in the default partition
   std::vector<std::string> subscribe;
+  std::vector<PartitionedTopic> publish_in;
+  std::vector<PartitionedTopic> subscribe_in;
+
+  // Whether the grant lets `topic` in `partition` ("" the default one) be published or read.
+  bool Allows(std::string_view topic, std::string_view partition, bool publish) const;
 };
 
 // The grant of a role: shore, physics, ais, launch or boat-ID (ID a valid boat id).

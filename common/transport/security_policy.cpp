@@ -28,16 +28,17 @@ std::string AnnouncedName(const BusOptions& options, bool secure) {
   return secure ? std::string("vfleet") : options.participant_name;
 }
 
-std::string PermissionHint(const std::string& role, const std::string& topic, bool publish) {
+std::string PermissionHint(const std::string& role, const std::string& topic, std::string_view partition,
+                           bool publish) {
   if (role.empty()) return {};
   auto grant = security::GrantOf(role);
-  bool granted = false;
-  if (grant) {
-    for (const auto& t : publish ? grant->publish : grant->subscribe) granted = granted || t == topic;
+  const std::string where = partition.empty() ? "'" + topic + "'" : "'" + topic + "' in partition '" +
+                                                                         std::string(partition) + "'";
+  if (grant && grant->Allows(topic, partition, publish)) {
+    return "; role '" + role + "' is granted " + where + ": check the keystore (vfleet-keys check)";
   }
-  if (granted) return "; role '" + role + "' is granted it: check the keystore (vfleet-keys check)";
-  return "; role '" + role + "' may not " + (publish ? "publish" : "subscribe to") + " '" + topic +
-         "' (its permissions, signed in the keystore)";
+  return "; role '" + role + "' may not " + (publish ? "publish " : "subscribe to ") + where +
+         " (its permissions, signed in the keystore)";
 }
 
 std::string DescribeSecurity(const std::optional<security::ParticipantSecurity>& security) {

@@ -23,7 +23,8 @@ std::string AnnouncedName(const BusOptions& options, bool secure);
 
 // For an endpoint the middleware would not create: "" on a plain participant, else the likely
 // reason, e.g. "; role 'boat-m2' may not publish 'vf_mission' (its permissions, vfleet-keys)".
-std::string PermissionHint(const std::string& role, const std::string& topic, bool publish);
+std::string PermissionHint(const std::string& role, const std::string& topic, std::string_view partition,
+                           bool publish);
 
 // "DDS Security as role 'shore' (keystore /abs/dir) [verified]", or "no DDS Security".
 std::string DescribeSecurity(const std::optional<security::ParticipantSecurity>& security);

@@ -21,11 +21,21 @@ struct Qos {
   int liveliness_lease_ms = 0;
 };
 
+// A topic, and the DDS partition its endpoints join ("": the default one). Only endpoints of the
+// same partition match. Secure fleets grant a boat its actuator commands in its own partition
+// only (common/security/roles.hpp), so that a boat cannot command another's hull.
 template <typename T>
 struct Topic {
   std::string_view name;
   Qos qos;
+  std::string_view partition{};
 };
+
+// `topic` in partition `partition` (which must outlive the endpoint's creation).
+template <typename T>
+constexpr Topic<T> InPartition(const Topic<T>& topic, std::string_view partition) {
+  return Topic<T>{topic.name, topic.qos, partition};
+}
 
 // The lease of the heartbeats (the shore's and physics', once a second), whose writers' death
 // the failsafes act on. Only those: each sample a reader takes of a writer with a lease renews
@@ -60,6 +70,13 @@ inline constexpr Topic<msgs::FleetCommand> kFleetCommandTopic{"vf_fleet_command"
 // failsafes.
 inline constexpr Topic<msgs::Heartbeat> kShoreHeartbeatTopic{"vf_heartbeat", {Reliability::kReliable, Durability::kVolatile, 1, kLivelinessLeaseMs}};
 inline constexpr Topic<msgs::Heartbeat> kPhysicsHeartbeatTopic{"vf_physics_heartbeat", {Reliability::kReliable, Durability::kVolatile, 1, kLivelinessLeaseMs}};
+// A boat's actuator commands travel in its own partition (its id): a secure fleet's permissions
+// let boat-ID write commands there only, and physics reads each boat's partition on its own.
+// `boat_id` must outlive the endpoint's creation.
+inline constexpr Topic<msgs::ActuatorCommand> CommandTopicOf(std::string_view boat_id) {
+  return InPartition(kActuatorCommandTopic, boat_id);
+}
+
 // Events: transient local (last 64 per writer), so a recorder that matches a boat late (a boat
 // started late, a slow discovery) still hears its phase changes.
 inline constexpr Topic<msgs::Event> kEventTopic{"vf_event", {Reliability::kReliable, Durability::kTransientLocal, 64}};

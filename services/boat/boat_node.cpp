@@ -56,7 +56,7 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
       heartbeat_in_(transport::MakeReader(bus, transport::kShoreHeartbeatTopic)),
       physics_heartbeat_in_(transport::MakeReader(bus, transport::kPhysicsHeartbeatTopic)),
       status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
-      command_out_(transport::MakeWriter(bus, transport::kActuatorCommandTopic)),
+      command_out_(transport::MakeWriter(bus, transport::CommandTopicOf(config_.id))),
       status_out_(transport::MakeWriter(bus, transport::kBoatStatusTopic)),
       events_out_(transport::MakeWriter(bus, transport::kEventTopic)),
       helm_(vehicle::MakeHelm(vehicle::DefaultBoatSetup(config_.kind))) {

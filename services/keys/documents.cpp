@@ -14,6 +14,16 @@ std::string Topics(const std::vector<std::string>& topics) {
   return out + "</topics>";
 }
 
+// One <publish> or <subscribe> rule per partitioned topic.
+std::string PartitionRules(const char* what, const std::vector<security::PartitionedTopic>& topics) {
+  std::string out;
+  for (const auto& t : topics) {
+    out += std::string("        <") + what + "><topics><topic>" + t.topic + "</topic></topics><partitions><partition>" +
+           t.partition + "</partition></partitions></" + what + ">\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string GovernanceXml() {
@@ -60,7 +70,8 @@ std::string PermissionsXml(const std::string& subject, const security::Grant& gr
          "</not_after></validity>\n"
          "      <allow_rule>\n        " + kDomains + "\n"
          "        <publish>" + Topics(grant.publish) + "</publish>\n"
-         "        <subscribe>" + Topics(grant.subscribe) + "</subscribe>\n"
+         "        <subscribe>" + Topics(grant.subscribe) + "</subscribe>\n" +
+         PartitionRules("publish", grant.publish_in) + PartitionRules("subscribe", grant.subscribe_in) +
          "      </allow_rule>\n"
          "      <default>DENY</default>\n"
          "    </grant>\n"

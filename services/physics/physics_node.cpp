@@ -45,7 +45,6 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
       state_out_(transport::MakeWriter(bus, transport::kVehicleStateTopic)),
       event_out_(transport::MakeWriter(bus, transport::kEventTopic)),
       heartbeat_(bus, transport::kPhysicsHeartbeatTopic, "physics", clock),
-      commands_in_(transport::MakeReader(bus, transport::kActuatorCommandTopic)),
       contacts_in_(transport::MakeReader(bus, transport::kContactListTopic)),
       status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
       wind_(vehicle::Wind{scenario_.wind.from_rad, scenario_.wind.speed_mps}, GustsOf(scenario_.wind)) {
@@ -65,7 +64,27 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
     boat.heard = clock_.Now();
     boats_.push_back(std::move(boat));
   }
+  for (const auto& b : boats_) commands_in_.push_back(transport::MakeReader(bus, transport::CommandTopicOf(b.config.id)));
   deadline_ = clock_.Now() + Span(options_.start_timeout_s);
+}
+
+std::vector<msgs::ActuatorCommand> PhysicsNode::TakeCommandSamples() {
+  std::vector<msgs::ActuatorCommand> out;
+  for (std::size_t i = 0; i < boats_.size(); ++i) {
+    for (auto& c : commands_in_[i]->Take()) {
+      if (c.vehicle_id == boats_[i].config.id) {
+        out.push_back(std::move(c));
+        continue;
+      }
+      // Only boat-ID may write in ID's partition on a secure fleet; a plain one has no such
+      // guard, and a writer there naming another boat is a fault or a forgery either way.
+      if (stats_.foreign_commands++ < 5) {
+        service::Log(who_, "dropped a command for '" + c.vehicle_id + "' written in " + boats_[i].config.id +
+                               "'s partition");
+      }
+    }
+  }
+  return out;
 }
 
 void PhysicsNode::TakeStatuses() {
@@ -259,7 +278,7 @@ void PhysicsNode::TakeContacts() {
 
 void PhysicsNode::TakeCommands() {
   const Clock::TimePoint now = clock_.Now();
-  for (auto& c : commands_in_->Take()) {
+  for (auto& c : TakeCommandSamples()) {
     for (auto& b : boats_) {
       if (b.config.id != c.vehicle_id || c.step > step_) continue;
       b.up = true;
@@ -319,7 +338,7 @@ Clock::TimePoint PhysicsNode::DueTime() const {
 bool PhysicsNode::PollFleet() {
   TakeStatuses();
   // Commands before the first step come from a run under way (transient local): keep them.
-  for (auto& c : commands_in_->Take()) {
+  for (auto& c : TakeCommandSamples()) {
     auto& kept = early_commands_[c.vehicle_id];
     const std::uint64_t step = c.step;
     kept[step] = std::move(c);

@@ -49,6 +49,7 @@ struct RunStats {
   // period after they were due (the machine fell behind).
   std::uint64_t late_steps = 0;
   std::optional<std::uint64_t> taken_up_at;  // the step a restarted physics went on from
+  std::uint64_t foreign_commands = 0;        // commands for another boat in a boat's partition: dropped
   double wall_s = 0;
   std::uint64_t collisions = 0;
 };
@@ -131,7 +132,10 @@ class PhysicsNode {
   std::unique_ptr<transport::Writer<msgs::VehicleState>> state_out_;
   std::unique_ptr<transport::Writer<msgs::Event>> event_out_;
   service::HeartbeatSender heartbeat_;
-  std::unique_ptr<transport::Reader<msgs::ActuatorCommand>> commands_in_;
+  // One per boat, in that boat's partition (transport::CommandTopicOf), in the order of boats_.
+  std::vector<std::unique_ptr<transport::Reader<msgs::ActuatorCommand>>> commands_in_;
+  // Every boat's new commands; one that names another boat than its partition's is dropped.
+  std::vector<msgs::ActuatorCommand> TakeCommandSamples();
   std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_in_;
   std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_in_;
 

@@ -436,9 +436,10 @@ def test_lan_netns():
                 "boat-m2": on_host_b("m2-boat", os.path.join(BIN, "vfleet-boat")),
                 "ais": on_host_b("ais", os.path.join(BIN, "vfleet-ais"))}
         out = os.path.join(folder, "run")
+        # Plain on purpose (--insecure): a fleet of both vendors cannot be secure (README, Security).
         argv = [ip, "netns", "exec", ns_a, "env", *[f"{k}={v}" for k, v in env_a.items()],
                 os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "avoid.yaml"), "--out", out,
-                "--domain", str(DOMAIN), "--lan", "--quiet", *[a for p, b in bins.items() for a in ("--bin", f"{p}={b}")]]
+                "--domain", str(DOMAIN), "--lan", "--insecure", "--quiet", *[a for p, b in bins.items() for a in ("--bin", f"{p}={b}")]]
         run = subprocess.run(argv, capture_output=True, text=True, timeout=300)
         print(run.stdout[-3000:], run.stderr[-2000:], sep="\n")
         check(run.returncode == 0, "launch across the two namespaces exits 0 (every check passes)")

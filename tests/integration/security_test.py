@@ -4,11 +4,19 @@ keystores made by vfleet-keys.
 
   fleet         deploy/scenarios/fleet-demo.yaml with --security: while it runs, (a) an unsecured
                 vfleet-shore, (b) one holding the shore identity of another keystore and (c) one
-                holding boat-m2's identity each try to push m1 a mission and to stop the fleet.
+                holding boat-m2's identity each try to push m1 a mission and to stop the fleet;
+                (d) a vfleet-boat holding boat-m2's identity tries to command m1's hull.
                 None is acknowledged or obeyed: the run passes every check, each boat accepted
                 exactly one mission (revision 1) and never stopped. A capture of the loopback
                 interface holds none of the missions' names, field tree words, topic names or
                 participant names, which a plain run's capture (the control) does hold.
+  replay        a secure run in which the shore pushes m1 a second mission (revision 2, acknowledged)
+                is captured; the packets of that push are sent again, byte for byte, to the same
+                ports during a second secure run of the same keystore (the same identities, new
+                session keys): m1 never runs revision 2 there. This does not tell which layer
+                refuses them: the participants' GUIDs of the second run may differ from the
+                first's (only part of a secure GUID comes from the identity), and RTPS drops
+                data of unknown writers before any decryption.
   mixed         a secure fleet with a boat from the other DDS backend's build: refused before any
                 process starts (exit 2), saying why, since the two vendors' secure handshake fails
                 one way round.
@@ -25,15 +33,18 @@ import os
 import re
 import shutil
 import signal
+import socket
+import struct
 import subprocess
 import sys
+import time
 
 BIN, SRC, WORK, CASE = sys.argv[1:5]
 OTHER_BIN = sys.argv[5] if len(sys.argv) > 5 else None  # mixed: the other DDS backend's build
 DEMO = os.path.join(SRC, "deploy/scenarios/fleet-demo.yaml")
 # What the intruders push: a mission of another scenario, whose name the fleet's traffic lacks.
 MISSION = os.path.join(SRC, "deploy/missions/paper-circle-m1.yaml")
-DOMAIN = {"fleet": 172, "certificates": 173, "mixed": 174}[CASE]
+DOMAIN = {"fleet": 172, "certificates": 173, "mixed": 174, "replay": 175}[CASE]
 failures = []
 
 
@@ -81,15 +92,19 @@ SECRETS = [b"m1-east-then-loiter", b"m2-north-then-loiter", b"s1-reach-west", b"
            b"loiter", b"arrived", b"boat-m1", b"boat-s2"]
 
 
+def need_capture():
+    if os.geteuid() != 0 or not shutil.which("tcpdump"):
+        print("SKIPPED: the capture needs root and tcpdump")
+        sys.exit(77)
+
+
 def plaintext_counts(pcap):
     data = open(pcap, "rb").read()
     return {s.decode(): data.count(s) for s in SECRETS}
 
 
 def test_fleet():
-    if os.geteuid() != 0 or not shutil.which("tcpdump"):
-        print("SKIPPED: the capture needs root and tcpdump")
-        sys.exit(77)
+    need_capture()
     os.makedirs(WORK, exist_ok=True)
     keys = keystore("keys-fleet", "--scenario", DEMO)
     rogue = keystore("keys-rogue", "--ids", "m1")
@@ -103,17 +118,9 @@ def test_fleet():
     plain = plaintext_counts(plain_pcap)
     check(all(n > 0 for n in plain.values()), f"a plain run shows them in the clear (control): {plain}")
 
-    out = os.path.join(WORK, "secure-run")
-    shutil.rmtree(out, ignore_errors=True)
     secure_pcap = os.path.join(WORK, "secure.pcap")
     cap = start_capture(secure_pcap)
-    launcher = subprocess.Popen([os.path.join(BIN, "vfleet-launch"), DEMO, "--out", out, "--domain", str(DOMAIN),
-                                 "--security", keys], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    lines = []
-    for line in launcher.stdout:
-        lines.append(line)
-        if re.search(r"t=\s*[1-9]", line):  # a progress line: the missions run
-            break
+    launcher, out, lines = secure_run("secure-run", keys)
     domain = ["--domain", str(DOMAIN)]
     attempts = [("an unsecured participant", []),
                 ("the shore identity of another keystore", ["--security", rogue]),
@@ -124,6 +131,12 @@ def test_fleet():
               f"{who}: its push is not acknowledged (exit {code}: {text.strip().splitlines()[-1] if text.strip() else ''})")
         code, text = run(["vfleet-shore", "command", "stop", *domain, *how])
         print(f"  {who}, command stop: exit {code}")
+    # (d) boat-m2's identity driving m1's hull: m1's commands go in m1's partition, which its
+    # permissions do not grant; a command naming m1 in its own partition physics drops
+    # (the physics unit tests).
+    code, text = run(["vfleet-boat", "--id", "m1", *domain, "--security", keys, "--identity", "boat-m2"], timeout=30)
+    check(code != 0 and "may not publish 'vf_actuator_command' in partition 'm1'" in text,
+          f"boat-m2's identity cannot write m1's commands (exit {code})")
     rest = launcher.communicate(timeout=300)[0]
     stop_capture(cap)
     text = "".join(lines) + rest
@@ -172,6 +185,68 @@ def test_certificates():
     print(text)
     code, text = run(["vfleet-shore", "status", *domain, "--listen", "0.1", "--lan", "--dds-profile", lan_profile()])
     check(code == 2 and "without DDS Security" in text, f"a LAN profile without --security is refused (exit {code})")
+
+
+def udp_packets(pcap, t_from, t_to):
+    """(time, destination port, payload) of the UDP datagrams of a capture on lo between two times."""
+    data = open(pcap, "rb").read()
+    out, at = [], 24  # the global header
+    while at + 16 <= len(data):
+        sec, usec, incl, _ = struct.unpack_from("<IIII", data, at)
+        frame = data[at + 16: at + 16 + incl]
+        at += 16 + incl
+        t = sec + usec * 1e-6
+        if len(frame) < 14 + 20 + 8 or not t_from <= t <= t_to or frame[12:14] != b"\x08\x00":
+            continue
+        ihl = (frame[14] & 0x0F) * 4
+        if frame[14 + 9] != 17:
+            continue
+        udp = frame[14 + ihl:]
+        out.append((t, struct.unpack_from(">H", udp, 2)[0], udp[8:]))
+    return out
+
+
+def secure_run(name, keys, extra=()):
+    out = os.path.join(WORK, name)
+    shutil.rmtree(out, ignore_errors=True)
+    launcher = subprocess.Popen([os.path.join(BIN, "vfleet-launch"), DEMO, "--out", out, "--domain", str(DOMAIN),
+                                 "--security", keys, *extra], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                text=True)
+    lines = []
+    for line in launcher.stdout:
+        lines.append(line)
+        if re.search(r"t=\s*[1-9]", line):
+            break
+    return launcher, out, lines
+
+
+def test_replay():
+    need_capture()
+    os.makedirs(WORK, exist_ok=True)
+    keys = keystore("keys-replay", "--scenario", DEMO)
+    pcap = os.path.join(WORK, "replay.pcap")
+    cap = start_capture(pcap)
+    launcher, out, _ = secure_run("replay-a", keys)
+    t0 = time.time()
+    code, text = run(["vfleet-shore", "push", "--id", "m1", MISSION, "--domain", str(DOMAIN), "--security", keys])
+    t1 = time.time()
+    check(code == 0 and "acknowledged mission" in text, "run A: the shore pushes m1 revision 2, acknowledged")
+    launcher.communicate(timeout=300)
+    stop_capture(cap)
+    packets = udp_packets(pcap, t0 - 0.5, t1 + 0.5)
+    check(len(packets) > 50, f"run A: {len(packets)} packets captured around the push")
+
+    launcher, out, _ = secure_run("replay-b", keys)
+    sender = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    for _, port, payload in packets:
+        sender.sendto(payload, ("127.0.0.1", port))
+    print(f"  run B: {len(packets)} packets of run A's push sent again")
+    launcher.communicate(timeout=300)
+    statuses = list(csv.DictReader(open(os.path.join(out, "statuses.csv"))))
+    revisions = {r["revision"] for r in statuses if r["vehicle"] == "m1"}
+    check(revisions <= {"0", "1"}, f"run B: m1 never runs the replayed revision 2: {sorted(revisions)}")
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    check(summary["passed"], "run B passes every check")
 
 
 def test_mixed():

@@ -19,7 +19,7 @@ class Probe {
       : status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
         events_in_(transport::MakeReader(bus, transport::kEventTopic)),
         fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
-        commands_in_(transport::MakeReader(bus, transport::kActuatorCommandTopic)) {}
+        bus_(bus) {}
 
   // Takes everything that arrived.
   void Take() {
@@ -32,12 +32,19 @@ class Probe {
       for (auto& s : f.states) {
         const std::string id = s.vehicle_id;
         states_[id] = s;
+        // Each boat's commands come in its own partition: listen there once the boat is known
+        // (transient local: its recent commands come too).
+        if (commands_in_.count(id) == 0) {
+          commands_in_[id] = transport::MakeReader(bus_, transport::CommandTopicOf(states_.find(id)->first));
+        }
       }
       fleets_.push_back(std::move(f));
     }
-    for (auto& c : commands_in_->Take()) {
-      const std::string id = c.vehicle_id;
-      commands_[id] = std::move(c);
+    for (auto& [boat, reader] : commands_in_) {
+      for (auto& c : reader->Take()) {
+        const std::string id = c.vehicle_id;
+        commands_[id] = std::move(c);
+      }
     }
   }
 
@@ -73,7 +80,8 @@ class Probe {
   std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_in_;
   std::unique_ptr<transport::Reader<msgs::Event>> events_in_;
   std::unique_ptr<transport::Reader<msgs::FleetState>> fleet_in_;
-  std::unique_ptr<transport::Reader<msgs::ActuatorCommand>> commands_in_;
+  transport::Bus& bus_;
+  std::map<std::string, std::unique_ptr<transport::Reader<msgs::ActuatorCommand>>> commands_in_;
   std::map<std::string, msgs::BoatStatus> statuses_;
   std::map<std::string, msgs::VehicleState> states_;
   std::map<std::string, msgs::ActuatorCommand> commands_;

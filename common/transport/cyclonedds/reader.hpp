@@ -39,6 +39,9 @@ class CycloneReader final : public Reader<T> {
       : participant_(std::move(participant)), topic_name_(topic.name), has_lease_(topic.qos.liveliness_lease_ms > 0) {
     const dds_entity_t dds_topic = participant_->TopicFor(topic.name, WireOf<T>::Descriptor());
     const QosPtr qos = MakeReaderQos(topic.qos);
+    // The implicit publisher or subscriber Cyclone makes for this endpoint takes its partition.
+    const std::string partition(topic.partition);
+    if (!partition.empty()) dds_qset_partition1(qos.get(), partition.c_str());
     dds_listener_t* listener = dds_create_listener(this);
     dds_lset_data_available(listener, &CycloneReader::OnDataAvailable);
     // The listener may run inside dds_create_reader (for transient-local data already there),
@@ -48,7 +51,7 @@ class CycloneReader final : public Reader<T> {
     if (reader_ < 0) {
       throw std::runtime_error("vfleet transport: creating a reader on '" + topic_name_ +
                                "' failed: " + ReturnCodeName(reader_) +
-                               PermissionHint(participant_->security_role(), topic_name_, false));
+                               PermissionHint(participant_->security_role(), topic_name_, partition, false));
     }
   }
   // dds_delete waits for a listener call in progress, so `this` outlives the last one.

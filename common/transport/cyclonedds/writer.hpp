@@ -30,11 +30,14 @@ class CycloneWriter final : public Writer<T> {
       : participant_(std::move(participant)), topic_name_(topic.name) {
     const dds_entity_t dds_topic = participant_->TopicFor(topic.name, WireOf<T>::Descriptor());
     const QosPtr qos = MakeWriterQos(topic.qos);
+    // The implicit publisher or subscriber Cyclone makes for this endpoint takes its partition.
+    const std::string partition(topic.partition);
+    if (!partition.empty()) dds_qset_partition1(qos.get(), partition.c_str());
     writer_ = dds_create_writer(participant_->entity(), dds_topic, qos.get(), nullptr);
     if (writer_ < 0) {
       throw std::runtime_error("vfleet transport: creating a writer on '" + topic_name_ +
                                "' failed: " + ReturnCodeName(writer_) +
-                               PermissionHint(participant_->security_role(), topic_name_, true));
+                               PermissionHint(participant_->security_role(), topic_name_, partition, true));
     }
   }
   ~CycloneWriter() override {

@@ -172,36 +172,62 @@ std::uint32_t Participant::TypeSize(const dds::Topic* topic) const {
   return type.empty() ? 0 : type->m_typeSize;
 }
 
-dds::DataWriter* Participant::CreateWriter(dds::Topic* topic, const dds::DataWriterQos& qos) {
-  dds::DataWriter* writer = publisher_->create_datawriter(topic, qos, nullptr, dds::StatusMask::none());
+dds::Publisher* Participant::PublisherFor(std::string_view partition) {
+  if (partition.empty()) return publisher_;
+  std::lock_guard<std::mutex> lock(partitions_mutex_);
+  if (auto it = partition_publishers_.find(partition); it != partition_publishers_.end()) return it->second;
+  dds::PublisherQos qos;
+  qos.partition().push_back(std::string(partition).c_str());
+  dds::Publisher* p = participant_->create_publisher(qos, nullptr, dds::StatusMask::none());
+  if (p == nullptr) throw std::runtime_error("vfleet transport: a publisher in partition '" + std::string(partition) + "' failed");
+  partition_publishers_.emplace(std::string(partition), p);
+  return p;
+}
+
+dds::Subscriber* Participant::SubscriberFor(std::string_view partition) {
+  if (partition.empty()) return subscriber_;
+  std::lock_guard<std::mutex> lock(partitions_mutex_);
+  if (auto it = partition_subscribers_.find(partition); it != partition_subscribers_.end()) return it->second;
+  dds::SubscriberQos qos;
+  qos.partition().push_back(std::string(partition).c_str());
+  dds::Subscriber* s = participant_->create_subscriber(qos, nullptr, dds::StatusMask::none());
+  if (s == nullptr) throw std::runtime_error("vfleet transport: a subscriber in partition '" + std::string(partition) + "' failed");
+  partition_subscribers_.emplace(std::string(partition), s);
+  return s;
+}
+
+dds::DataWriter* Participant::CreateWriter(dds::Topic* topic, const dds::DataWriterQos& qos, std::string_view partition) {
+  dds::DataWriter* writer = PublisherFor(partition)->create_datawriter(topic, qos, nullptr, dds::StatusMask::none());
   if (writer == nullptr) {
     throw std::runtime_error("vfleet transport: creating a writer on '" + topic->get_name() +
                              "' failed (Fast DDS's log says why, e.g. inconsistent QoS" +
-                             PermissionHint(security_role_, topic->get_name(), true) + ")");
+                             PermissionHint(security_role_, topic->get_name(), partition, true) + ")");
   }
   return writer;
 }
 
 dds::DataReader* Participant::CreateReader(dds::Topic* topic, const dds::DataReaderQos& qos,
-                                           dds::DataReaderListener* listener) {
+                                           dds::DataReaderListener* listener, std::string_view partition) {
   dds::DataReader* reader =
-      subscriber_->create_datareader(topic, qos, listener, dds::StatusMask::data_available());
+      SubscriberFor(partition)->create_datareader(topic, qos, listener, dds::StatusMask::data_available());
   if (reader == nullptr) {
     throw std::runtime_error("vfleet transport: creating a reader on '" + topic->get_name() +
                              "' failed (Fast DDS's log says why, e.g. inconsistent QoS" +
-                             PermissionHint(security_role_, topic->get_name(), false) + ")");
+                             PermissionHint(security_role_, topic->get_name(), partition, false) + ")");
   }
   return reader;
 }
 
 void Participant::Delete(dds::DataWriter* writer) noexcept {
-  if (const auto rc = publisher_->delete_datawriter(writer); rc != ReturnCode::RETCODE_OK) {
+  if (const auto rc = const_cast<dds::Publisher*>(writer->get_publisher())->delete_datawriter(writer);
+      rc != ReturnCode::RETCODE_OK) {
     Report("deleting a writer", rc);
   }
 }
 
 void Participant::Delete(dds::DataReader* reader) noexcept {
-  if (const auto rc = subscriber_->delete_datareader(reader); rc != ReturnCode::RETCODE_OK) {
+  if (const auto rc = const_cast<dds::Subscriber*>(reader->get_subscriber())->delete_datareader(reader);
+      rc != ReturnCode::RETCODE_OK) {
     Report("deleting a reader", rc);
   }
 }

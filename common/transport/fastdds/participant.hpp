@@ -55,10 +55,11 @@ class Participant {
   // The bound of the topic's serialized samples (TopicDataType::m_typeSize).
   std::uint32_t TypeSize(const dds::Topic* topic) const;
 
-  // Both throw std::runtime_error naming the topic if Fast DDS refuses.
-  dds::DataWriter* CreateWriter(dds::Topic* topic, const dds::DataWriterQos& qos);
+  // Both throw std::runtime_error naming the topic if Fast DDS refuses. `partition` "" is the
+  // default partition; another gets a publisher or subscriber of its own.
+  dds::DataWriter* CreateWriter(dds::Topic* topic, const dds::DataWriterQos& qos, std::string_view partition);
   dds::DataReader* CreateReader(dds::Topic* topic, const dds::DataReaderQos& qos,
-                                dds::DataReaderListener* listener);
+                                dds::DataReaderListener* listener, std::string_view partition);
   void Delete(dds::DataWriter* writer) noexcept;
   void Delete(dds::DataReader* reader) noexcept;
 
@@ -78,6 +79,11 @@ class Participant {
   dds::DomainParticipant* participant_ = nullptr;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
+  std::mutex partitions_mutex_;
+  std::map<std::string, dds::Publisher*, std::less<>> partition_publishers_;
+  std::map<std::string, dds::Subscriber*, std::less<>> partition_subscribers_;
+  dds::Publisher* PublisherFor(std::string_view partition);
+  dds::Subscriber* SubscriberFor(std::string_view partition);
   std::mutex topics_mutex_;
   std::map<std::string, dds::Topic*, std::less<>> topics_;
   DataNotifier notifier_;

@@ -41,7 +41,7 @@ class FastReader final : public Reader<T> {
         listener_(*this) {
     dds::Topic* dds_topic = participant_->TopicFor<PubSubType>(topic.name);
     const auto max_size = participant_->TypeSize(dds_topic);
-    reader_ = participant_->CreateReader(dds_topic, MakeReaderQos(topic.qos, max_size), &listener_);
+    reader_ = participant_->CreateReader(dds_topic, MakeReaderQos(topic.qos, max_size), &listener_, topic.partition);
   }
   // Fast DDS detaches the listener and removes the RTPS reader (under the lock its callbacks run
   // with) before delete_datareader returns, so the listener outlives its last call.

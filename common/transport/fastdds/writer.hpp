@@ -23,7 +23,7 @@ class FastWriter final : public Writer<T> {
       : participant_(std::move(participant)), topic_name_(topic.name) {
     dds::Topic* dds_topic = participant_->TopicFor<PubSubType>(topic.name);
     const auto max_size = participant_->TypeSize(dds_topic);
-    writer_ = participant_->CreateWriter(dds_topic, MakeWriterQos(topic.qos, max_size));
+    writer_ = participant_->CreateWriter(dds_topic, MakeWriterQos(topic.qos, max_size), topic.partition);
   }
   ~FastWriter() override { participant_->Delete(writer_); }
   FastWriter(const FastWriter&) = delete;

@@ -60,12 +60,14 @@ template <typename T>
 class MemoryReader final : public Reader<T> {
  public:
   MemoryReader(std::shared_ptr<DomainState> domain, std::shared_ptr<DataNotifier> notifier, const Topic<T>& topic)
-      : domain_(std::move(domain)), notifier_(std::move(notifier)) {
+      : domain_(std::move(domain)), notifier_(std::move(notifier)), partition_(topic.partition) {
     std::lock_guard<std::mutex> lock(domain_->mutex);
     topic_ = &domain_->TopicFor(topic);
     topic_->readers.push_back(this);
     if (topic.qos.durability == Durability::kTransientLocal) {
-      for (const MemoryWriter<T>* w : topic_->writers) w->Replay(*this);
+      for (const MemoryWriter<T>* w : topic_->writers) {
+        if (w->partition() == partition_) w->Replay(*this);
+      }
     }
   }
   ~MemoryReader() override {
@@ -84,8 +86,10 @@ class MemoryReader final : public Reader<T> {
   }
   int matched_writers() const override {
     std::lock_guard<std::mutex> lock(domain_->mutex);
-    return static_cast<int>(topic_->writers.size());
+    return static_cast<int>(std::count_if(topic_->writers.begin(), topic_->writers.end(),
+                                          [&](const MemoryWriter<T>* w) { return w->partition() == partition_; }));
   }
+  const std::string& partition() const noexcept { return partition_; }
   // A writer of this process is alive for as long as it exists: a killed service's go with it.
   int alive_writers() const override { return matched_writers(); }
   std::uint64_t rejected() const override {
@@ -107,6 +111,7 @@ class MemoryReader final : public Reader<T> {
  private:
   std::shared_ptr<DomainState> domain_;
   std::shared_ptr<DataNotifier> notifier_;
+  std::string partition_;
   TopicState<T>* topic_ = nullptr;
   std::deque<T> unread_;
   std::uint64_t rejected_ = 0;
@@ -116,7 +121,7 @@ template <typename T>
 class MemoryWriter final : public Writer<T> {
  public:
   MemoryWriter(std::shared_ptr<DomainState> domain, const Topic<T>& topic)
-      : domain_(std::move(domain)), qos_(topic.qos), name_(topic.name) {
+      : domain_(std::move(domain)), qos_(topic.qos), name_(topic.name), partition_(topic.partition) {
     std::lock_guard<std::mutex> lock(domain_->mutex);
     topic_ = &domain_->TopicFor(topic);
     topic_->writers.push_back(this);
@@ -133,14 +138,18 @@ class MemoryWriter final : public Writer<T> {
     Errors errors = WireBoundErrors(value);
     if (!errors.empty()) return errors;
     std::lock_guard<std::mutex> lock(domain_->mutex);
-    for (MemoryReader<T>* r : topic_->readers) r->Deliver(value);
+    for (MemoryReader<T>* r : topic_->readers) {
+      if (r->partition() == partition_) r->Deliver(value);
+    }
     if (qos_.durability == Durability::kTransientLocal) Keep(value);
     return true;
   }
   int matched_readers() const override {
     std::lock_guard<std::mutex> lock(domain_->mutex);
-    return static_cast<int>(topic_->readers.size());
+    return static_cast<int>(std::count_if(topic_->readers.begin(), topic_->readers.end(),
+                                          [&](const MemoryReader<T>* r) { return r->partition() == partition_; }));
   }
+  const std::string& partition() const noexcept { return partition_; }
   bool WaitForAcknowledgments(std::chrono::nanoseconds /*timeout*/) override { return true; }
 
   // What a late transient-local reader gets; with the domain's mutex held.
@@ -162,6 +171,7 @@ class MemoryWriter final : public Writer<T> {
   std::shared_ptr<DomainState> domain_;
   Qos qos_;
   std::string name_;
+  std::string partition_;
   TopicState<T>* topic_ = nullptr;
   std::deque<std::pair<std::string, T>> history_;
 };

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   auto states = vfleet::transport::MakeWriter(bus, vfleet::transport::kFleetStateTopic);
   auto missions = vfleet::transport::MakeWriter(bus, vfleet::transport::kMissionTopic);
   auto wind = vfleet::transport::MakeWriter(bus, vfleet::transport::kWindTopic);
-  auto commands = vfleet::transport::MakeReader(bus, vfleet::transport::kActuatorCommandTopic);
+  auto commands = vfleet::transport::MakeReader(bus, vfleet::transport::CommandTopicOf("b1"));
   auto status = vfleet::transport::MakeReader(bus, vfleet::transport::kBoatStatusTopic);
 
   const std::string domain_text = std::to_string(domain);

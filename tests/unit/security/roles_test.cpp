@@ -39,13 +39,22 @@ TEST_CASE("only physics publishes states, wind, clock and run state, only ais co
   CHECK(Publishers(transport::kContactListTopic.name) == std::set<std::string>{"ais"});
 }
 
-TEST_CASE("boats publish their commands, statuses and events, and never read commands or states of physics' inputs",
+TEST_CASE("a boat commands only its own hull: its commands in its own partition, read there by physics alone",
           "[security]") {
-  CHECK(Publishers(transport::kActuatorCommandTopic.name) == std::set<std::string>{"boat-m1", "boat-s1"});
+  const std::string commands(transport::kActuatorCommandTopic.name);
+  CHECK(Publishers(commands).empty());  // nobody in the default partition
+  const Grant m1 = GrantOf("boat-m1").value();
+  CHECK(m1.Allows(commands, "m1", true));
+  CHECK_FALSE(m1.Allows(commands, "s1", true));
+  CHECK_FALSE(m1.Allows(commands, "m1", false));
+  CHECK(GrantOf("physics")->Allows(commands, "m1", false));
+  CHECK(GrantOf("physics")->Allows(commands, "s1", false));
+  CHECK_FALSE(GrantOf("physics")->Allows(commands, "m1", true));
+  CHECK_FALSE(GrantOf("shore")->Allows(commands, "m1", true));
+  // The partition is the boat's id, as the transport names it.
+  CHECK(transport::CommandTopicOf("m1").partition == "m1");
   CHECK(Publishers(transport::kBoatStatusTopic.name) == std::set<std::string>{"boat-m1", "boat-s1"});
-  const Grant boat = GrantOf("boat-m1").value();
-  CHECK_FALSE(Has(boat.subscribe, transport::kActuatorCommandTopic.name));
-  CHECK(Has(boat.subscribe, transport::kMissionTopic.name));
+  CHECK(m1.Allows(transport::kMissionTopic.name, "", false));
 }
 
 TEST_CASE("roles are named exactly, and a boat role needs a valid boat id", "[security]") {

@@ -150,7 +150,7 @@ TEST_CASE("a boat answers a state only with the wind and the contact lists physi
   auto fleet_out = transport::MakeWriter(*physics_bus, transport::kFleetStateTopic);
   auto wind_out = transport::MakeWriter(*physics_bus, transport::kWindTopic);
   auto contacts_out = transport::MakeWriter(*physics_bus, transport::kContactListTopic);
-  auto commands_in = transport::MakeReader(*physics_bus, transport::kActuatorCommandTopic);
+  auto commands_in = transport::MakeReader(*physics_bus, transport::CommandTopicOf(config.id));
   const auto answered = [&] {
     for (int i = 0; i < 5; ++i) boat.Spin(std::chrono::nanoseconds(0));
     return !commands_in->Take().empty();

@@ -78,5 +78,37 @@ TEST_CASE("two in-process runs of a scenario give the same states, step for step
   }
 }
 
+TEST_CASE("a command written in another boat's partition is dropped: m2's writer cannot drive m1's hull",
+          "[services][physics]") {
+  const auto run = [](bool forge) {
+    InProcessFleet fleet(ServiceScenario("pair.yaml"));
+    Probe probe(fleet.Join("probe"));
+    auto forged_out = transport::MakeWriter(fleet.Join("intruder"), transport::CommandTopicOf("m2"));
+    REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 50; }));
+    if (forge) {
+      probe.Take();
+      // m1's own last answer, at full astern, claimed for the next steps from m2's partition.
+      msgs::ActuatorCommand c = probe.last_command("m1");
+      c.thrust_n = -c.thrust_n - 50;
+      for (std::uint64_t k = 0; k < 20; ++k) {
+        c.step = fleet.physics().step() + k;
+        REQUIRE(forged_out->Write(c).ok());
+      }
+    }
+    REQUIRE(fleet.RunToEnd());
+    probe.Take();
+    return std::make_pair(probe.fleet_states().back(), fleet.physics().stats().foreign_commands);
+  };
+  const auto [plain, plain_dropped] = run(false);
+  const auto [forged, dropped] = run(true);
+  CHECK(plain_dropped == 0);
+  CHECK(dropped == 20);
+  REQUIRE(forged.states.size() == plain.states.size());
+  for (std::size_t i = 0; i < plain.states.size(); ++i) {
+    CHECK(forged.states[i].x_m == plain.states[i].x_m);
+    CHECK(forged.states[i].y_m == plain.states[i].y_m);
+  }
+}
+
 }  // namespace
 }  // namespace vfleet::test
