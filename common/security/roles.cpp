@@ -20,7 +20,9 @@ std::string BoatIdOf(std::string_view role) {
 Result<Grant> GrantOf(std::string_view role) {
   if (role == "shore") {
     return Grant{{Name(kMissionTopic.name), Name(kFleetCommandTopic.name), Name(kShoreHeartbeatTopic.name)},
-                 {Name(kBoatStatusTopic.name), Name(kRunStateTopic.name)}};
+                 {Name(kBoatStatusTopic.name), Name(kRunStateTopic.name)},
+                 {},
+                 {}};
   }
   if (role == "physics") {
     return Grant{{Name(kVehicleStateTopic.name), Name(kFleetStateTopic.name), Name(kSimClockTopic.name),
@@ -32,12 +34,16 @@ Result<Grant> GrantOf(std::string_view role) {
   }
   if (role == "ais") {
     return Grant{{Name(kContactListTopic.name)},
-                 {Name(kFleetStateTopic.name), Name(kRunStateTopic.name), Name(kSimClockTopic.name)}};
+                 {Name(kFleetStateTopic.name), Name(kRunStateTopic.name), Name(kSimClockTopic.name)},
+                 {},
+                 {}};
   }
   if (role == "launch") {
     return Grant{{Name(kEventTopic.name)},
                  {Name(kBoatStatusTopic.name), Name(kContactListTopic.name), Name(kEventTopic.name),
-                  Name(kFleetStateTopic.name), Name(kRunStateTopic.name)}};
+                  Name(kFleetStateTopic.name), Name(kRunStateTopic.name)},
+                 {},
+                 {}};
   }
   const std::string id = BoatIdOf(role);
   if (!id.empty()) {

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,13 @@ struct BusOptions {
   std::string security_dir;
   std::string identity;
   bool allow_insecure = false;
+};
+
+// The middleware would not create an endpoint: its permissions (a secure participant), or QoS it
+// refuses. A set-up error: the services exit 2 on it, which supervisors do not restart.
+class EndpointRefused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // What every writer does whatever it carries.

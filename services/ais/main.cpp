@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "common/transport/bus.hpp"
 #include "services/ais/contacts_command.hpp"
 #include "services/ais/decode_command.hpp"
 #include "services/ais_broadcast/broadcast_command.hpp"
@@ -126,6 +127,9 @@ int main(int argc, char** argv) {
       contacts.reassembly.timeout_ns = SecondsToNs(contacts_timeout_s);
       return vfleet::ais_cli::RunContacts(contacts, std::cout, std::cerr);
     }
+  } catch (const vfleet::transport::EndpointRefused& e) {
+    std::cerr << "vfleet-ais: " << e.what() << '\n';
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "vfleet-ais: " << e.what() << '\n';
     return 1;

@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
     }
     vfleet::service::Log(node.who(), vfleet::service::StopRequested() ? "stopped by signal" : "run finished");
     return 0;
+  } catch (const vfleet::transport::EndpointRefused& e) {
+    std::cerr << "vfleet-boat " << config.id << ": " << e.what() << '\n';
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "vfleet-boat " << config.id << ": " << e.what() << '\n';
     return 1;

@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
   vfleet::service::InstallStopHandlers();
   try {
     return vfleet::launch::Launch(*scenario, options, std::cout);
+  } catch (const vfleet::transport::EndpointRefused& e) {
+    std::cerr << "vfleet-launch: " << e.what() << '\n';
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "vfleet-launch: " << e.what() << '\n';
     return 1;

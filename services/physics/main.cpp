@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
     const auto stats = node.Run([] { return vfleet::service::StopRequested(); });
     vfleet::service::Log(node.who(), std::to_string(stats.steps) + " steps in " + std::to_string(stats.wall_s) + " s wall");
     return 0;
+  } catch (const vfleet::transport::EndpointRefused& e) {
+    std::cerr << "vfleet-physics: " << e.what() << '\n';
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "vfleet-physics: " << e.what() << '\n';
     return 1;

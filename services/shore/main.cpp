@@ -153,6 +153,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     return Report(missing);
+  } catch (const vfleet::transport::EndpointRefused& e) {
+    std::cerr << "vfleet-shore: " << e.what() << '\n';
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "vfleet-shore: " << e.what() << '\n';
     return 1;

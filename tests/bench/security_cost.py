@@ -4,7 +4,8 @@ lock-step, plain and then secure (a keystore from vfleet-keys, VFLEET_SECURITY) 
 for each build given. Per fleet: the time from physics' participant up to a matched fleet with
 every mission acknowledged (discovery, secure handshakes, the first transient-local samples),
 the lock-step throughput (simulated s per wall s of stepping) and CPU per boat, and the ratios
-secure / plain.
+secure / plain. Then the control loop's round trip through a real vfleet-boat (physics -> boat ->
+physics, tests/bench/loop), plain and secure, for each build that has the benchmark built.
 
 Usage: security_cost.py WORK_DIR SIM_SECONDS BIN_DIR [BIN_DIR ...]
 """
@@ -69,6 +70,28 @@ def main():
                   f"{s['boat_cpu_s_mean'] / p['boat_cpu_s_mean']:>5.2f}x")
     print("(ready: physics' participant up to the fleet matched with every mission acknowledged; "
           "CPU per boat includes start-up)")
+    print()
+    print(f"{'control loop, 5000 round trips':<32} {'p50 us plain':>12} {'secure':>7} {'x':>6}   "
+          f"{'p99 us plain':>12} {'secure':>7} {'x':>6}")
+    for k, bin_dir in enumerate(BINS):
+        bench = os.path.join(os.path.dirname(os.path.abspath(bin_dir)), "tests", "bench", "vfleet-bench-loop")
+        name = os.path.basename(os.path.dirname(os.path.abspath(bin_dir)))
+        if not os.path.exists(bench):
+            print(f"{name:<32} (no {bench}: built with VFLEET_BUILD_BENCHMARKS=ON only)")
+            continue
+        figures = []
+        for secure in (None, keys):
+            env = dict(os.environ)
+            env.pop("VFLEET_SECURITY", None)
+            if secure:
+                env["VFLEET_SECURITY"] = secure
+            out = subprocess.run([bench, "--boat", os.path.join(bin_dir, "vfleet-boat"), "--round-trips", "5000",
+                                  "--domain", str(193 + k)], env=env, capture_output=True, text=True,
+                                 timeout=600).stdout
+            m = re.search(r"p50 ([0-9.]+) +p90 [0-9.]+ +p99 ([0-9.]+)", out)
+            figures.append((float(m.group(1)), float(m.group(2))))
+        (p50, p99), (s50, s99) = figures
+        print(f"{name:<32} {p50:>12.1f} {s50:>7.1f} {s50 / p50:>5.2f}x   {p99:>12.1f} {s99:>7.1f} {s99 / p99:>5.2f}x")
 
 
 if __name__ == "__main__":

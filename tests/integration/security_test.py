@@ -135,8 +135,8 @@ def test_fleet():
     # permissions do not grant; a command naming m1 in its own partition physics drops
     # (the physics unit tests).
     code, text = run(["vfleet-boat", "--id", "m1", *domain, "--security", keys, "--identity", "boat-m2"], timeout=30)
-    check(code != 0 and "may not publish 'vf_actuator_command' in partition 'm1'" in text,
-          f"boat-m2's identity cannot write m1's commands (exit {code})")
+    check(code == 2 and "may not publish 'vf_actuator_command' in partition 'm1'" in text,
+          f"boat-m2's identity cannot write m1's commands (exit {code}: a set-up error, not restarted)")
     rest = launcher.communicate(timeout=300)[0]
     stop_capture(cap)
     text = "".join(lines) + rest

@@ -49,7 +49,7 @@ class CycloneReader final : public Reader<T> {
     reader_ = dds_create_reader(participant_->entity(), dds_topic, qos.get(), listener);
     dds_delete_listener(listener);  // the reader keeps its own copy
     if (reader_ < 0) {
-      throw std::runtime_error("vfleet transport: creating a reader on '" + topic_name_ +
+      throw EndpointRefused("vfleet transport: creating a reader on '" + topic_name_ +
                                "' failed: " + ReturnCodeName(reader_) +
                                PermissionHint(participant_->security_role(), topic_name_, partition, false));
     }

@@ -35,7 +35,7 @@ class CycloneWriter final : public Writer<T> {
     if (!partition.empty()) dds_qset_partition1(qos.get(), partition.c_str());
     writer_ = dds_create_writer(participant_->entity(), dds_topic, qos.get(), nullptr);
     if (writer_ < 0) {
-      throw std::runtime_error("vfleet transport: creating a writer on '" + topic_name_ +
+      throw EndpointRefused("vfleet transport: creating a writer on '" + topic_name_ +
                                "' failed: " + ReturnCodeName(writer_) +
                                PermissionHint(participant_->security_role(), topic_name_, partition, true));
     }

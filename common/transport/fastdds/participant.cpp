@@ -199,7 +199,7 @@ dds::Subscriber* Participant::SubscriberFor(std::string_view partition) {
 dds::DataWriter* Participant::CreateWriter(dds::Topic* topic, const dds::DataWriterQos& qos, std::string_view partition) {
   dds::DataWriter* writer = PublisherFor(partition)->create_datawriter(topic, qos, nullptr, dds::StatusMask::none());
   if (writer == nullptr) {
-    throw std::runtime_error("vfleet transport: creating a writer on '" + topic->get_name() +
+    throw EndpointRefused("vfleet transport: creating a writer on '" + topic->get_name() +
                              "' failed (Fast DDS's log says why, e.g. inconsistent QoS" +
                              PermissionHint(security_role_, topic->get_name(), partition, true) + ")");
   }
@@ -211,7 +211,7 @@ dds::DataReader* Participant::CreateReader(dds::Topic* topic, const dds::DataRea
   dds::DataReader* reader =
       SubscriberFor(partition)->create_datareader(topic, qos, listener, dds::StatusMask::data_available());
   if (reader == nullptr) {
-    throw std::runtime_error("vfleet transport: creating a reader on '" + topic->get_name() +
+    throw EndpointRefused("vfleet transport: creating a reader on '" + topic->get_name() +
                              "' failed (Fast DDS's log says why, e.g. inconsistent QoS" +
                              PermissionHint(security_role_, topic->get_name(), partition, false) + ")");
   }

@@ -5,6 +5,7 @@
 // benchmark script runs both and prints the ratio.
 //
 //   vfleet-bench-loop [--boat PATH] [--domain N] [--round-trips N] [--kind motorboat|sailboat]
+//   (with VFLEET_SECURITY=DIR: the same, every participant secure)
 
 #include <signal.h>
 #include <spawn.h>
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -62,20 +64,31 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  vfleet::transport::BusOptions options;
-  options.domain_id = domain;
-  options.participant_name = "bench-physics";
-  auto bus_result = vfleet::transport::CreateBus(options);
-  if (!bus_result) {
-    std::fprintf(stderr, "vfleet-bench-loop: %s\n", vfleet::ToString(bus_result.errors()).c_str());
+  // Two participants, as a fleet has them: "physics" (states, wind, the commands back) and
+  // "shore" (the mission, the acknowledgement). With $VFLEET_SECURITY (a keystore with shore,
+  // physics and boat-b1) both are secure, and so is the boat, which inherits the environment.
+  const char* keystore = std::getenv("VFLEET_SECURITY");
+  const auto make_bus = [&](const char* role) {
+    vfleet::transport::BusOptions options;
+    options.domain_id = domain;
+    options.participant_name = role;
+    if (keystore != nullptr) options.security_dir = keystore;
+    return vfleet::transport::CreateBus(options);
+  };
+  auto bus_result = make_bus("physics");
+  auto shore_result = make_bus("shore");
+  if (!bus_result || !shore_result) {
+    std::fprintf(stderr, "vfleet-bench-loop: %s\n",
+                 vfleet::ToString(!bus_result ? bus_result.errors() : shore_result.errors()).c_str());
     return 2;
   }
   auto& bus = *bus_result.value();
+  auto& shore = *shore_result.value();
   auto states = vfleet::transport::MakeWriter(bus, vfleet::transport::kFleetStateTopic);
-  auto missions = vfleet::transport::MakeWriter(bus, vfleet::transport::kMissionTopic);
+  auto missions = vfleet::transport::MakeWriter(shore, vfleet::transport::kMissionTopic);
   auto wind = vfleet::transport::MakeWriter(bus, vfleet::transport::kWindTopic);
   auto commands = vfleet::transport::MakeReader(bus, vfleet::transport::CommandTopicOf("b1"));
-  auto status = vfleet::transport::MakeReader(bus, vfleet::transport::kBoatStatusTopic);
+  auto status = vfleet::transport::MakeReader(shore, vfleet::transport::kBoatStatusTopic);
 
   const std::string domain_text = std::to_string(domain);
   std::vector<const char*> args{boat_path.c_str(), "--id", "b1", "--kind", kind.c_str(), "--domain", domain_text.c_str(), nullptr};
@@ -90,7 +103,7 @@ int main(int argc, char** argv) {
   const auto deadline = Clock::now() + std::chrono::seconds(30);
   bool acked = false;
   while (!acked && Clock::now() < deadline) {
-    bus.Wait(std::chrono::milliseconds(50));
+    shore.Wait(std::chrono::milliseconds(50));
     for (const auto& s : status->Take()) acked = acked || s.mission_revision == 1;
   }
   if (!acked) {
