@@ -33,11 +33,7 @@ std::uint64_t DrawInstance() {
   return drawn == 0 ? 1 : drawn;
 }
 
-std::string Seconds(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", t);
-  return buf;
-}
+using service::Seconds;
 
 }  // namespace
 

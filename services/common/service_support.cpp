@@ -75,4 +75,10 @@ void Log(const std::string& who, const std::string& message) {
   std::cerr << stamp << " [" << who << "] " << message << std::endl;
 }
 
+std::string Seconds(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", t);
+  return buf;
+}
+
 }  // namespace vfleet::service

@@ -38,4 +38,7 @@ bool StopRequested() noexcept;
 // "[vfleet-boat sail1] message" on stderr, with wall-clock time.
 void Log(const std::string& who, const std::string& message);
 
+// Seconds as logs write them: "12.3".
+std::string Seconds(double t);
+
 }  // namespace vfleet::service

@@ -23,13 +23,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string OpenSslDate(std::time_t t) {
+std::string UtcText(std::time_t t, const char* format) {
   std::tm tm{};
   gmtime_r(&t, &tm);
   char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d%H%M%SZ", &tm);
+  std::strftime(buf, sizeof buf, format, &tm);
   return buf;
 }
+
+// As `openssl ca -startdate` takes it.
+std::string OpenSslDate(std::time_t t) { return UtcText(t, "%Y%m%d%H%M%SZ"); }
 
 // Runs `openssl ARGS...`; its error output is the error.
 Result<bool> OpenSsl(const std::vector<std::string>& args, const std::string& what) {
@@ -95,13 +98,7 @@ std::string OpaqueName() {
 
 }  // namespace
 
-std::string XmlDate(std::time_t t) {
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
-  return buf;
-}
+std::string XmlDate(std::time_t t) { return UtcText(t, "%Y-%m-%dT%H:%M:%S"); }
 
 Result<bool> CreateAuthority(const security::Keystore& k, Validity ca) {
   if (fs::exists(k.ca_certificate())) {

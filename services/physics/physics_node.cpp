@@ -25,11 +25,7 @@ Clock::Duration Span(double seconds) {
   return std::chrono::duration_cast<Clock::Duration>(std::chrono::duration<double>(seconds));
 }
 
-std::string Seconds(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", t);
-  return buf;
-}
+using service::Seconds;
 
 }  // namespace
 
