@@ -55,7 +55,7 @@ add_subdirectory(services)
 
 # `cmake --install build` (default prefix /usr/local): the programs, the DDS profiles and the
 # systemd units of deploy/systemd/ (whose paths assume that prefix), for a boat computer.
-install(TARGETS vfleet-boat vfleet-physics vfleet-shore vfleet-ais vfleet-launch vfleet-field vfleet-keys RUNTIME DESTINATION bin)
+install(TARGETS vfleet-boat vfleet-physics vfleet-shore vfleet-ais vfleet-launch vfleet-field vfleet-keys vfleet-record vfleet-replay RUNTIME DESTINATION bin)
 install(DIRECTORY deploy/dds/ DESTINATION share/vfleet/dds FILES_MATCHING PATTERN "*.xml")
 install(FILES deploy/systemd/vfleet-boat@.service deploy/systemd/vfleet-shore.service deploy/systemd/vfleet-ais.service
         DESTINATION lib/systemd/system)

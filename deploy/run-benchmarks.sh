@@ -48,3 +48,7 @@ echo "== 5. what DDS Security costs (plain vs secure, both builds when the Cyclo
 bins=(build/bin)
 [[ -x build-cyclone/bin/vfleet-launch ]] && bins+=(build-cyclone/bin)
 python3 tests/bench/security_cost.py out/bench/security "${VFLEET_BENCH_SIM_S:-120}" "${bins[@]}"
+
+echo
+echo "== 6. what recording costs (run.mcap vs --no-record, 10 boats; both builds when the Cyclone build exists) =="
+python3 tests/bench/record_cost.py out/bench/record "${VFLEET_BENCH_SIM_S:-120}" "${VFLEET_BENCH_ROUNDS:-3}" "${bins[@]}"

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs, idempotently, every Debian package vfleet needs to build, run and test.
+# Installs, idempotently, every Debian package vfleet needs to build, run and test, and the npm
+# packages of tests/js/ (independent readers the tests check recordings with), exactly as
+# tests/js/package-lock.json pins them.
 # Usage: deploy/setup.sh   (as root on Debian 12; the only network access vfleet ever needs)
 # Both DDS backends' packages are installed: the test command builds and tests both.
 set -euo pipefail
@@ -11,8 +13,13 @@ packages=(
   libeigen3-dev catch2 libyaml-cpp-dev libgeographiclib-dev libcli11-dev nlohmann-json3-dev
   libbenchmark-dev libcairo2-dev fonts-dejavu-core
   gpsd-clients clang libclang-rt-14-dev
-  iproute2 tcpdump procps systemd libssl-dev openssl
+  iproute2 tcpdump procps systemd libssl-dev openssl libzstd-dev zlib1g-dev
 )
+# Node.js runs the test tools; a node and npm already on the PATH (another packaging of them)
+# will do, else Debian's.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -21,8 +28,21 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# The npm packages, installed again only when the lock file changed since the last install.
+install_npm_tools() {
+  local js
+  js="$(cd "$(dirname "$0")/.." && pwd)/tests/js"
+  if [[ -f "$js/node_modules/.package-lock.json" && "$js/node_modules/.package-lock.json" -nt "$js/package-lock.json" ]]; then
+    echo "setup: npm packages of tests/js already installed"
+    return
+  fi
+  echo "setup: installing the npm packages of tests/js (package-lock.json)"
+  (cd "$js" && npm ci --no-audit --no-fund --loglevel=error)
+}
+
 if ((${#missing[@]} == 0)); then
   echo "setup: all ${#packages[@]} packages already installed"
+  install_npm_tools
   exit 0
 fi
 
@@ -36,4 +56,5 @@ echo "setup: installing ${#missing[@]} missing packages: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_npm_tools
 echo "setup: done"

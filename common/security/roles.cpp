@@ -1,5 +1,7 @@
 #include "common/security/roles.hpp"
 
+#include <algorithm>
+
 #include "common/msgs/names.hpp"
 #include "common/transport/topics.hpp"
 
@@ -45,6 +47,14 @@ Result<Grant> GrantOf(std::string_view role) {
                  {},
                  {}};
   }
+  if (role == "observer") {  // every topic, read only: recorders and viewers
+    Grant g;
+    ForEachTopic([&](const auto& topic) {
+      if (PartitionedByKey(topic.name)) g.subscribe_in.push_back({Name(topic.name), "*"});
+      else if (std::find(g.subscribe.begin(), g.subscribe.end(), Name(topic.name)) == g.subscribe.end()) g.subscribe.push_back(Name(topic.name));
+    });
+    return g;
+  }
   const std::string id = BoatIdOf(role);
   if (!id.empty()) {
     if (!msgs::ValidId(id)) {
@@ -57,7 +67,7 @@ Result<Grant> GrantOf(std::string_view role) {
                  {{Name(kActuatorCommandTopic.name), id}},
                  {}};
   }
-  return Error{std::string(role), "unknown role (expected shore, physics, ais, launch or boat-ID)"};
+  return Error{std::string(role), "unknown role (expected shore, physics, ais, launch, observer or boat-ID)"};
 }
 
 bool Grant::Allows(std::string_view topic, std::string_view partition, bool publish_it) const {
@@ -74,7 +84,7 @@ bool Grant::Allows(std::string_view topic, std::string_view partition, bool publ
 }
 
 std::vector<std::string> FleetRoles(const std::vector<std::string>& boat_ids) {
-  std::vector<std::string> roles = {"shore", "physics", "ais", "launch"};
+  std::vector<std::string> roles = {"shore", "physics", "ais", "launch", "observer"};
   for (const auto& id : boat_ids) roles.push_back("boat-" + id);
   return roles;
 }

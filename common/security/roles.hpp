@@ -8,6 +8,7 @@
 //   ais       contact lists
 //   launch    events (faults); reads what it records
 //   boat-ID   its commands, its status and its events; reads what its controller needs
+//   observer  nothing; reads every topic (vfleet-record, viewers)
 //
 // DDS permissions restrict topics and partitions, not instance keys. Actuator commands travel in
 // each boat's partition (transport::CommandTopicOf), so boat-ID may command only ID's hull, and
@@ -40,10 +41,11 @@ struct Grant {
   bool Allows(std::string_view topic, std::string_view partition, bool publish) const;
 };
 
-// The grant of a role: shore, physics, ais, launch or boat-ID (ID a valid boat id).
+// The grant of a role: shore, physics, ais, launch, observer or boat-ID (ID a valid boat id).
 Result<Grant> GrantOf(std::string_view role);
 
-// The roles of a fleet: the four services, then boat-ID for every boat, in the given order.
+// The roles of a fleet: the four services and the observer, then boat-ID for every boat, in the
+// given order.
 std::vector<std::string> FleetRoles(const std::vector<std::string>& boat_ids);
 
 // "boat-m1" -> "m1"; "" for the other roles.

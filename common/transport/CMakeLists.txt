@@ -3,12 +3,24 @@
 # VFLEET_DDS. Only the backend sees generated wire types or DDS headers: they are PRIVATE
 # dependencies, so services linking vfleet_transport get neither on their include path.
 
+# The IDL's text, compiled in: recordings carry it as their schemas (raw_bus.hpp WireIdlText).
+set(idl_file ${PROJECT_SOURCE_DIR}/idl/vfleet.idl)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${idl_file})
+file(READ ${idl_file} idl_text)
+if(idl_text MATCHES "\\)vfleet_idl\"")
+  message(FATAL_ERROR "vfleet.idl contains the raw string delimiter used to embed it")
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/wire_idl_text.cpp CONTENT
+  "// Generated from idl/vfleet.idl by common/transport/CMakeLists.txt.\n#include \"common/transport/raw_bus.hpp\"\nconst char* vfleet::transport::WireIdlText() {\n  return R\"vfleet_idl(@idl_text@)vfleet_idl\";\n}\n" @ONLY)
+
 # What needs no middleware: the in-process bus, the wire's bounds and paths, the domain claim.
 vfleet_library(vfleet_transport_memory
   SOURCES
     memory/memory_bus.cpp
     wire_support/bounds.cpp
     wire_support/field_path.cpp
+    wire_support/type_names.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/wire_idl_text.cpp
     domain_claim.cpp
   DEPS vfleet_msgs vfleet_core)
 
@@ -19,6 +31,7 @@ if(VFLEET_DDS STREQUAL "fastdds")
   vfleet_library(vfleet_transport
     SOURCES
       fastdds/bus.cpp
+      fastdds/raw_bus.cpp
       fastdds/participant.cpp
       fastdds/profile.cpp
       fastdds/transport_check.cpp
@@ -49,6 +62,7 @@ elseif(VFLEET_DDS STREQUAL "cyclonedds")
   vfleet_library(vfleet_transport
     SOURCES
       cyclonedds/bus.cpp
+      cyclonedds/raw_bus.cpp
       cyclonedds/participant.cpp
       cyclonedds/config.cpp
       cyclonedds/endpoint_qos.cpp

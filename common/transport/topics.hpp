@@ -45,13 +45,16 @@ constexpr Topic<T> InPartition(const Topic<T>& topic, std::string_view partition
 inline constexpr int kLivelinessLeaseMs = 1000;
 
 // Lock-step needs every state, command and clock tick delivered: reliable, and deep enough per
-// instance that a burst is not overwritten before the reader takes it. The fleet's states and
+// instance that a burst is not overwritten before the reader takes it. 32 for the states and
+// commands: a reader outside the lock-step barrier (the recorder) may fall that many steps
+// behind, at 40x real time 80 ms, before it loses one (8 was lost under a secure fleet's
+// handshakes on two busy cores). The fleet's states and
 // the commands are transient local: a restarted boat gets at once the state it owes an answer
 // to, a restarted physics takes the run up from the boats' last answers (they echo the state
 // they answer).
-inline constexpr Topic<msgs::VehicleState> kVehicleStateTopic{"vf_vehicle_state", {Reliability::kReliable, Durability::kVolatile, 8}};
-inline constexpr Topic<msgs::FleetState> kFleetStateTopic{"vf_fleet_state", {Reliability::kReliable, Durability::kTransientLocal, 8}};
-inline constexpr Topic<msgs::ActuatorCommand> kActuatorCommandTopic{"vf_actuator_command", {Reliability::kReliable, Durability::kTransientLocal, 8}};
+inline constexpr Topic<msgs::VehicleState> kVehicleStateTopic{"vf_vehicle_state", {Reliability::kReliable, Durability::kVolatile, 32}};
+inline constexpr Topic<msgs::FleetState> kFleetStateTopic{"vf_fleet_state", {Reliability::kReliable, Durability::kTransientLocal, 32}};
+inline constexpr Topic<msgs::ActuatorCommand> kActuatorCommandTopic{"vf_actuator_command", {Reliability::kReliable, Durability::kTransientLocal, 32}};
 inline constexpr Topic<msgs::SimClock> kSimClockTopic{"vf_sim_clock", {Reliability::kReliable, Durability::kTransientLocal, 1}};
 // The run's start and end (finished = true), for processes that need no per-step clock.
 inline constexpr Topic<msgs::SimClock> kRunStateTopic{"vf_run_state", {Reliability::kReliable, Durability::kTransientLocal, 1}};
@@ -80,5 +83,30 @@ inline constexpr Topic<msgs::ActuatorCommand> CommandTopicOf(std::string_view bo
 // Events: transient local (last 64 per writer), so a recorder that matches a boat late (a boat
 // started late, a slow discovery) still hears its phase changes.
 inline constexpr Topic<msgs::Event> kEventTopic{"vf_event", {Reliability::kReliable, Durability::kTransientLocal, 64}};
+
+}  // namespace vfleet::transport
+
+namespace vfleet::transport {
+
+// Every topic above, once, for what handles them all (the recorder, the replayer): f(topic).
+template <typename F>
+void ForEachTopic(F&& f) {
+  f(kVehicleStateTopic);
+  f(kFleetStateTopic);
+  f(kActuatorCommandTopic);
+  f(kSimClockTopic);
+  f(kRunStateTopic);
+  f(kWindTopic);
+  f(kContactListTopic);
+  f(kMissionTopic);
+  f(kBoatStatusTopic);
+  f(kFleetCommandTopic);
+  f(kShoreHeartbeatTopic);
+  f(kPhysicsHeartbeatTopic);
+  f(kEventTopic);
+}
+
+// Topics whose samples travel in the partition their key names (CommandTopicOf).
+constexpr bool PartitionedByKey(std::string_view topic_name) { return topic_name == kActuatorCommandTopic.name; }
 
 }  // namespace vfleet::transport

@@ -55,7 +55,7 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
       command_out_(transport::MakeWriter(bus, transport::CommandTopicOf(config_.id))),
       status_out_(transport::MakeWriter(bus, transport::kBoatStatusTopic)),
       events_out_(transport::MakeWriter(bus, transport::kEventTopic)),
-      helm_(vehicle::MakeHelm(vehicle::DefaultBoatSetup(config_.kind))) {
+      helm_(vehicle::MakeHelm(config_.setup ? *config_.setup : vehicle::DefaultBoatSetup(config_.kind))) {
   if (config_.instance == 0) config_.instance = DrawInstance();
   (void)monitor_.Configure(mission::EffectiveFailsafes(mission::MissionSpec{}));
   status_.vehicle_id = config_.id;

@@ -52,6 +52,8 @@ struct BoatConfig {
   std::chrono::milliseconds claim_window{3000};
   ContactPolicy contacts;  // how reports are carried on and when they are too old
   std::uint64_t instance = 0;  // 0: drawn at random
+  // The hull's models and controller parameters (--controller tuning); unset: the kind's defaults.
+  std::optional<vehicle::BoatSetup> setup;
 };
 
 class BoatNode {

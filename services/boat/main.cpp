@@ -2,11 +2,22 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <vector>
 
+#include "common/vehicle/controller_tuning.hpp"
 #include "services/boat/boat_node.hpp"
+#include "services/boat/boat_replay.hpp"
 #include "services/common/service_support.hpp"
+
+namespace {
+std::string Join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"vfleet-boat: one boat's controller. Follows the mission pushed by vfleet-shore over DDS; "
@@ -16,7 +27,7 @@ int main(int argc, char** argv) {
   int wait_ms = 2000;
   vfleet::service::DdsOptions dds;
   app.add_option("--id", config.id, "Vehicle id (1-11 characters), as in the scenario")->required();
-  app.add_option("--kind", kind, std::string(vfleet::vehicle::kVesselKindNames) + " (default motorboat)")
+  auto* kind_option = app.add_option("--kind", kind, std::string(vfleet::vehicle::kVesselKindNames) + " (default motorboat)")
       ->check([](const std::string& v) {
         return vfleet::vehicle::ParseVesselKind(v) ? std::string() : "expected sailboat or motorboat, got '" + v + "'";
       });
@@ -27,6 +38,16 @@ int main(int argc, char** argv) {
                                  "(default: the first position heard)")
       ->expected(2)
       ->delimiter(',');
+  std::vector<std::string> tuning;
+  app.add_option("--controller", tuning,
+                 "NAME=VALUE: a low-level controller parameter (repeatable). Motorboat: " +
+                     Join(vfleet::vehicle::ControllerParameterNames(vfleet::vehicle::VesselKind::kMotorboat)) +
+                     "; sailboat: " + Join(vfleet::vehicle::ControllerParameterNames(vfleet::vehicle::VesselKind::kSailboat)));
+  std::string replay;
+  app.add_option("--replay", replay,
+                 "Re-run this boat's controller offline against the inputs an MCAP recording holds (run.mcap) and "
+                 "compare its commands with the recorded ones: exit 0 identical, 1 different (the first step that "
+                 "differs is printed), 2 unusable recording. --kind defaults to the recorded boat's");
   vfleet::service::AddDdsOptions(app, dds);
   try {
     app.parse(argc, argv);
@@ -38,6 +59,32 @@ int main(int argc, char** argv) {
     return 2;
   }
   config.kind = *vfleet::vehicle::ParseVesselKind(kind);
+  if (!replay.empty() && kind_option->count() == 0) {
+    // The recorded boat's kind, which ReplayBoat reads; tuning needs it first.
+    const auto recorded = vfleet::boat::RecordedKind(replay, config.id);
+    if (!recorded) {
+      std::cerr << "vfleet-boat --replay: " << vfleet::ToString(recorded.errors()) << "\n";
+      return 2;
+    }
+    config.kind = *recorded;
+  }
+  if (!tuning.empty()) {
+    vfleet::vehicle::BoatSetup setup = vfleet::vehicle::DefaultBoatSetup(config.kind);
+    for (const auto& t : tuning) {
+      const auto eq = t.find('=');
+      char* end = nullptr;
+      const double value = eq == std::string::npos ? 0.0 : std::strtod(t.c_str() + eq + 1, &end);
+      if (eq == std::string::npos || end == t.c_str() + eq + 1 || *end != '\0') {
+        std::cerr << "vfleet-boat: --controller " << t << ": expected NAME=NUMBER\n";
+        return 2;
+      }
+      if (auto set = vfleet::vehicle::SetControllerParameter(setup, t.substr(0, eq), value); !set) {
+        std::cerr << "vfleet-boat: --controller " << vfleet::ToString(set.errors()) << '\n';
+        return 2;
+      }
+    }
+    config.setup = setup;
+  }
   if (!home.empty()) {
     if (!std::isfinite(home[0]) || !std::isfinite(home[1])) {
       std::cerr << "vfleet-boat: --home must be two finite numbers X,Y\n";
@@ -46,6 +93,7 @@ int main(int argc, char** argv) {
     config.home = Eigen::Vector2d(home[0], home[1]);
   }
   config.wait_for_step = std::chrono::milliseconds(wait_ms);
+  if (!replay.empty()) return vfleet::boat::ReplayBoat(replay, config, std::cout);
   vfleet::service::InstallStopHandlers();
   try {
     auto bus = vfleet::service::MakeBus(dds, "boat-" + config.id, "vfleet-boat");

@@ -31,8 +31,7 @@ void AddDdsOptions(CLI::App& app, DdsOptions& options, const std::string& domain
   app.add_flag("--insecure", options.insecure, "With --lan: run without DDS Security on purpose");
 }
 
-std::unique_ptr<transport::Bus> MakeBus(const DdsOptions& options, const std::string& participant_name,
-                                        const std::string& program) {
+transport::BusOptions ToBusOptions(const DdsOptions& options, const std::string& participant_name) {
   transport::BusOptions bus_options;
   bus_options.domain_id = options.domain_id;
   bus_options.participant_name = participant_name;
@@ -44,12 +43,30 @@ std::unique_ptr<transport::Bus> MakeBus(const DdsOptions& options, const std::st
   }
   bus_options.identity = options.identity;
   bus_options.allow_insecure = options.insecure;
-  Result<std::unique_ptr<transport::Bus>> bus = transport::CreateBus(bus_options);
+  return bus_options;
+}
+
+namespace {
+
+template <typename BusType>
+std::unique_ptr<BusType> OrRefuse(Result<std::unique_ptr<BusType>> bus, const std::string& program) {
   if (!bus) {
     std::cerr << program << ": refusing to start: " << ToString(bus.errors()) << '\n';
     return nullptr;
   }
   return std::move(bus).value();
+}
+
+}  // namespace
+
+std::unique_ptr<transport::Bus> MakeBus(const DdsOptions& options, const std::string& participant_name,
+                                        const std::string& program) {
+  return OrRefuse(transport::CreateBus(ToBusOptions(options, participant_name)), program);
+}
+
+std::unique_ptr<transport::RawBus> MakeRawBus(const DdsOptions& options, const std::string& participant_name,
+                                              const std::string& program) {
+  return OrRefuse(transport::CreateRawBus(ToBusOptions(options, participant_name)), program);
 }
 
 void InstallStopHandlers() {

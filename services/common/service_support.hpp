@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/transport/bus.hpp"
+#include "common/transport/raw_bus.hpp"
 
 namespace vfleet::service {
 
@@ -30,6 +31,11 @@ void AddDdsOptions(CLI::App& app, DdsOptions& options,
 // Creates the bus or prints why not (to stderr, prefixed with the program name) and returns null.
 std::unique_ptr<transport::Bus> MakeBus(const DdsOptions& options, const std::string& participant_name,
                                         const std::string& program);
+
+// The same, as a participant of raw (CDR bytes) endpoints: recorder and replayer.
+std::unique_ptr<transport::RawBus> MakeRawBus(const DdsOptions& options, const std::string& participant_name,
+                                              const std::string& program);
+transport::BusOptions ToBusOptions(const DdsOptions& options, const std::string& participant_name);
 
 // Installs SIGINT/SIGTERM handlers; StopRequested() turns true on the first signal.
 void InstallStopHandlers();

@@ -14,6 +14,13 @@ std::string Topics(const std::vector<std::string>& topics) {
   return out + "</topics>";
 }
 
+// A <publish> or <subscribe> rule of the default partition; none for no topics (Fast DDS refuses a
+// rule without a topic: the observer publishes nothing).
+std::string Rule(const char* what, const std::vector<std::string>& topics) {
+  if (topics.empty()) return {};
+  return std::string("        <") + what + ">" + Topics(topics) + "</" + what + ">\n";
+}
+
 // One <publish> or <subscribe> rule per partitioned topic.
 std::string PartitionRules(const char* what, const std::vector<security::PartitionedTopic>& topics) {
   std::string out;
@@ -68,9 +75,8 @@ std::string PermissionsXml(const std::string& subject, const security::Grant& gr
          "      <subject_name>" + subject + "</subject_name>\n"
          "      <validity><not_before>" + not_before + "</not_before><not_after>" + not_after +
          "</not_after></validity>\n"
-         "      <allow_rule>\n        " + kDomains + "\n"
-         "        <publish>" + Topics(grant.publish) + "</publish>\n"
-         "        <subscribe>" + Topics(grant.subscribe) + "</subscribe>\n" +
+         "      <allow_rule>\n        " + kDomains + "\n" +
+         Rule("publish", grant.publish) + Rule("subscribe", grant.subscribe) +
          PartitionRules("publish", grant.publish_in) + PartitionRules("subscribe", grant.subscribe_in) +
          "      </allow_rule>\n"
          "      <default>DENY</default>\n"

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
 #include <optional>
 #include <set>
 #include <thread>
@@ -109,12 +110,12 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     o.dds.domain_id = claim->domain_id();
   }
   for (const auto& [process, path] : o.bins) {
-    const bool known = process == "physics" || process == "ais" || process == "shore" ||
+    const bool known = process == "physics" || process == "ais" || process == "shore" || process == "record" ||
                        std::any_of(s.boats.begin(), s.boats.end(),
                                    [&](const scenario::BoatConfig& b) { return process == "boat-" + b.id; });
     if (!known) {
       out << "vfleet-launch: --bin " << process << "=" << path << ": scenario '" << s.name
-          << "' has no process of that name (physics, ais, shore, boat-ID)\n";
+          << "' has no process of that name (physics, ais, shore, record, boat-ID)\n";
       return 2;
     }
   }
@@ -185,6 +186,18 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   const bool broadcaster = !s.obstacles.empty() || !s.ais.files.empty() || s.ais.udp_port != 0;
   std::vector<ProcessSpec> now;
   std::vector<std::pair<double, ProcessSpec>> later;
+  const std::size_t late_boats = static_cast<std::size_t>(
+      std::count_if(s.boats.begin(), s.boats.end(), [](const scenario::BoatConfig& b) { return b.start_delay_s > 0; }));
+  // The recorder first: it says it is ready (a file) once it has matched every boat due now.
+  const std::string ready_file = logs + "/record.ready";
+  if (o.record) {
+    std::remove(ready_file.c_str());
+    now.push_back({"record",
+                   with_common("record", {bin("record", "vfleet-record"), "-o", o.out_dir + "/run.mcap", "--progress-every",
+                                          "0", "--ready-file", ready_file, "--ready-boats",
+                                          std::to_string(s.boats.size() - late_boats)}),
+                   logs + "/record.log"});
+  }
   if (broadcaster) now.push_back({"ais", with_common("ais", {bin("ais", "vfleet-ais"), "broadcast", s.path}), logs + "/ais.log"});
   for (const auto& b : s.boats) {
     ProcessSpec p{"boat-" + b.id,
@@ -197,8 +210,9 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   std::vector<std::string> physics_argv = with_common("physics", {bin("physics", "vfleet-physics"), s.path});
   if (broadcaster) physics_argv.push_back("--expect-contacts");
   if (o.duration_s) physics_argv.insert(physics_argv.end(), {"--duration", std::to_string(*o.duration_s)});
-  // Readers of the states at the start: the boats due now, the broadcaster and the recorder.
-  const std::size_t state_readers = s.boats.size() - later.size() + (broadcaster ? 1 : 0) + 1;
+  // Readers of the states at the start: the boats due now, the broadcaster, the launcher's recorder
+  // and vfleet-record.
+  const std::size_t state_readers = s.boats.size() - later.size() + (broadcaster ? 1 : 0) + 1 + (o.record ? 1 : 0);
   physics_argv.insert(physics_argv.end(), {"--expect-readers", std::to_string(state_readers)});
   now.push_back({"physics", physics_argv, logs + "/physics.log"});
 
@@ -206,7 +220,11 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       << " obstacles), DDS domain " << o.dds.domain_id << ", " << bus->transport_description() << "\n"
       << "  run folder " << o.out_dir << "\n";
   Supervisor supervisor;
-  auto policy = [&](const std::string& process) { return o.supervision.For(process); };
+  // A restarted recorder would start run.mcap anew: it is not restarted, and a recording cut short
+  // still yields every chunk it closed (vfleet-record info says where it ends).
+  scenario::RestartPolicy never;
+  never.restart = scenario::Restart::kNever;
+  auto policy = [&](const std::string& process) { return process == "record" ? never : o.supervision.For(process); };
   auto start = [&](const ProcessSpec& p) {
     std::string error;
     if (!supervisor.Start(p, policy(p.name), error)) {
@@ -224,7 +242,8 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   const int boats_now = static_cast<int>(s.boats.size() - later.size());
   const auto discovery_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   const auto heard_everyone = [&] {
-    return recorder.matched_boats() >= boats_now && (!broadcaster || recorder.matched_broadcasters() >= 1);
+    return recorder.matched_boats() >= boats_now && (!broadcaster || recorder.matched_broadcasters() >= 1) &&
+           (!o.record || !supervisor.Running("record") || std::ifstream(ready_file).good());
   };
   while (!heard_everyone() && std::chrono::steady_clock::now() < discovery_deadline && !service::StopRequested()) {
     recorder.Wait(std::chrono::milliseconds(50));
@@ -325,7 +344,8 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     recorder.Wait(std::chrono::milliseconds(100));
     recorder.Take(record, nullptr);
   }
-  for (const auto& ended : supervisor.StopAll(std::chrono::milliseconds(5000))) {
+  // The recorder last, so that it hears everything the others send until they end.
+  for (const auto& ended : supervisor.StopAll(std::chrono::milliseconds(5000), "record")) {
     if (ended.code != 0 && ended.code != -15 && ended.name != "physics") {
       info.problems.push_back(ended.Describe() + " at shutdown; see its log");
     }
@@ -346,8 +366,11 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     passed = passed && c.passed;
   }
   for (const auto& p : info.problems) out << "  [FAIL] " << p << "\n";
+  const bool record_died = std::any_of(info.faults.begin(), info.faults.end(), [](const Fault& f) { return f.process == "record"; });
   out << "  " << o.out_dir << "/summary.json, states.csv, contacts.csv, events.jsonl"
-      << (plotted ? ", tracks.png" : " (plot failed: " + plot_error + ")") << "\n";
+      << (plotted ? ", tracks.png" : " (plot failed: " + plot_error + ")")
+      << (!o.record ? "" : record_died ? ", run.mcap (cut short: vfleet-record died, see logs/record.log)" : ", run.mcap")
+      << "\n";
   out << (passed ? "PASSED" : "FAILED") << "\n";
   return passed ? 0 : 1;
 }

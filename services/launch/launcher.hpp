@@ -20,6 +20,7 @@ struct LaunchOptions {
   bool domain_given = false;
   bool quiet = false;                        // no progress lines
   double progress_every_s = 2.0;             // wall seconds between progress lines
+  bool record = true;                        // vfleet-record writes run.mcap into the run folder
   std::optional<double> duration_s;
   // Restart policies: the scenario's, with the command line's overrides (main.cpp).
   scenario::SupervisionConfig supervision;

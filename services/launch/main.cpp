@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
                                 "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, boat-ID)");
   app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
   app.add_flag("--quiet", options.quiet, "No progress lines");
+  bool no_record = false;
+  app.add_flag("--no-record", no_record, "Do not record the run's DDS traffic to run.mcap (vfleet-record)");
   app.add_option("--progress-every", options.progress_every_s, "Wall seconds between progress lines (default 2)")
       ->check(CLI::Range(0.05, 3600.0));
   std::string restart;

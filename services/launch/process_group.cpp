@@ -136,27 +136,34 @@ std::optional<ExitInfo> ProcessGroup::WaitFor(const std::string& name, std::chro
   }
 }
 
-std::vector<ExitInfo> ProcessGroup::StopAll(std::chrono::milliseconds grace) {
+std::vector<ExitInfo> ProcessGroup::StopAll(std::chrono::milliseconds grace, const std::string& last) {
   std::vector<ExitInfo> ended = Poll();
   SampleMemory();
-  for (auto& c : children_) {
-    if (c.alive) kill(c.pid, SIGTERM);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + grace;
-  while (running() > 0 && std::chrono::steady_clock::now() < deadline) {
-    for (auto& e : Poll()) ended.push_back(e);
-    if (running() > 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  for (auto& c : children_) {
-    if (!c.alive) continue;
-    kill(c.pid, SIGKILL);
-    ExitInfo info;
-    Reap(c.pid, true, c.name, info);
-    info.max_rss_kb = c.peak_rss_kb;
-    c.alive = false;
-    reaped_.push_back(info);
-    info.name += " (killed after " + std::to_string(grace.count()) + " ms grace)";
-    ended.push_back(info);
+  // Two rounds: everyone but `last`, then `last` (which hears the others to the end).
+  for (const bool last_round : {false, true}) {
+    for (auto& c : children_) {
+      if (c.alive && (c.name == last) == last_round) kill(c.pid, SIGTERM);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + grace;
+    const auto waiting = [&] {
+      return std::any_of(children_.begin(), children_.end(),
+                         [&](const Child& c) { return c.alive && (last_round || c.name != last); });
+    };
+    while (waiting() && std::chrono::steady_clock::now() < deadline) {
+      for (auto& e : Poll()) ended.push_back(e);
+      if (waiting()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    for (auto& c : children_) {
+      if (!c.alive || (!last_round && c.name == last)) continue;
+      kill(c.pid, SIGKILL);
+      ExitInfo info;
+      Reap(c.pid, true, c.name, info);
+      info.max_rss_kb = c.peak_rss_kb;
+      c.alive = false;
+      reaped_.push_back(info);
+      info.name += " (killed after " + std::to_string(grace.count()) + " ms grace)";
+      ended.push_back(info);
+    }
   }
   return ended;
 }

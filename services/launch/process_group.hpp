@@ -35,8 +35,9 @@ class ProcessGroup {
   std::vector<ExitInfo> Poll();
   bool Running(const std::string& name) const;
   std::size_t running() const;
-  // SIGTERM to all, wait up to grace, then SIGKILL; returns how each ended.
-  std::vector<ExitInfo> StopAll(std::chrono::milliseconds grace);
+  // SIGTERM to all, wait up to grace, then SIGKILL; returns how each ended. The process named
+  // `last` is stopped only once the others have ended.
+  std::vector<ExitInfo> StopAll(std::chrono::milliseconds grace, const std::string& last = "");
   // Waits for one named process to end by itself, up to timeout.
   std::optional<ExitInfo> WaitFor(const std::string& name, std::chrono::milliseconds timeout);
   // The pid of the running process of that name.

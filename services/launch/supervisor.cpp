@@ -77,10 +77,10 @@ Supervisor::Changes Supervisor::Poll(double sim_t_s, SteadyTime now) {
   return changes;
 }
 
-std::vector<ExitInfo> Supervisor::StopAll(std::chrono::milliseconds grace) {
+std::vector<ExitInfo> Supervisor::StopAll(std::chrono::milliseconds grace, const std::string& last) {
   stopping_ = true;
   for (auto& [name, e] : entries_) e.restart_at.reset();
-  return group_.StopAll(grace);
+  return group_.StopAll(grace, last);
 }
 
 std::optional<ExitInfo> Supervisor::WaitFor(const std::string& name, std::chrono::milliseconds timeout) {

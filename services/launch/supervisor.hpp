@@ -51,8 +51,9 @@ class Supervisor {
   };
   Changes Poll(double sim_t_s, SteadyTime now = std::chrono::steady_clock::now());
 
-  // Stops supervising (no more restarts), SIGTERM to all, SIGKILL after `grace`.
-  std::vector<ExitInfo> StopAll(std::chrono::milliseconds grace);
+  // Stops supervising (no more restarts), SIGTERM to all, SIGKILL after `grace`; `last` only
+  // once the others have ended.
+  std::vector<ExitInfo> StopAll(std::chrono::milliseconds grace, const std::string& last = "");
   std::optional<ExitInfo> WaitFor(const std::string& name, std::chrono::milliseconds timeout);
 
   bool Running(const std::string& name) const { return group_.Running(name); }

@@ -31,6 +31,16 @@ foreach(case fleet replay certificates)
                                             RUN_SERIAL TRUE ENVIRONMENT "VFLEET_DDS=${VFLEET_DDS}")
 endforeach()
 
+# Recordings: run.mcap of real runs, checked by an independent MCAP reader (Node.js, tests/js/),
+# replayed, cut short by SIGKILL, corrupted (tests/integration/record_test.py).
+foreach(case lockstep killed republish bad_input)
+  set(name "integration: record ${case}")
+  add_test(NAME "${name}"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/record_test.py ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs/record ${case})
+  set_tests_properties("${name}" PROPERTIES LABELS "integration;record" TIMEOUT 600 RUN_SERIAL TRUE)
+endforeach()
+
 # A fleet whose processes come from both backends' builds (VFLEET_INTEROP_BUILD, tests/CMakeLists.txt).
 # lan_netns: the same across two network namespaces joined by a veth pair, on the LAN profiles.
 if(VFLEET_INTEROP_BUILD)

@@ -2,7 +2,8 @@
 """DDS Security on real fleets: real processes over DDS (this build's backend) on loopback, with
 keystores made by vfleet-keys.
 
-  fleet         deploy/scenarios/fleet-demo.yaml with --security: while it runs, (a) an unsecured
+  fleet         deploy/scenarios/fleet-demo.yaml with --security (recorded by vfleet-record as the
+                read-only observer: every fleet state and command is in run.mcap): while it runs, (a) an unsecured
                 vfleet-shore, (b) one holding the shore identity of another keystore and (c) one
                 holding boat-m2's identity each try to push m1 a mission and to stop the fleet;
                 (d) a vfleet-boat holding boat-m2's identity tries to command m1's hull.
@@ -155,6 +156,14 @@ def test_fleet():
     physics_log = open(os.path.join(out, "logs", "physics.log")).read()
     check("DDS Security as role 'physics'" in physics_log and "[verified]" in physics_log,
           "physics says it runs secured, verified")
+    # The recorder holds the read-only observer identity: it hears every topic, every boat's
+    # commands (their partitions) included.
+    code, text = run(["vfleet-record", "info", os.path.join(out, "run.mcap")])
+    counts = {m.group(1): int(m.group(2)) for m in re.finditer(r"^\s+\(\d+\) (\S+)\s+(\d+) msgs", text, re.M)}
+    steps = len({r["step"] for r in csv.DictReader(open(os.path.join(out, "states.csv")))})
+    check(code == 0 and counts.get("vf_fleet_state") == steps and counts.get("vf_actuator_command") == 4 * steps,
+          f"the secure run is recorded by the observer identity: {counts.get('vf_fleet_state')} fleet states, "
+          f"{counts.get('vf_actuator_command')} commands for {steps} steps")
     secure = plaintext_counts(secure_pcap)
     packets = os.path.getsize(secure_pcap)
     check(packets > 100000 and all(n == 0 for n in secure.values()),

@@ -2,6 +2,7 @@
 // Writer<T> over a Fast DDS DataWriter: converts to the wire type (refusing values that break a
 // wire bound) and writes synchronously on the caller's thread.
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <utility>
@@ -12,6 +13,20 @@
 #include "common/transport/fastdds/wire_types.hpp"
 
 namespace vfleet::transport::fastdds {
+
+// WriterBase's two, for any DataWriter.
+inline bool WaitForAcks(dds::DataWriter& writer, std::chrono::nanoseconds timeout) {
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+  const auto nanos = timeout - seconds;
+  return writer.wait_for_acknowledgments(eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(seconds.count()),
+                                                                       static_cast<std::uint32_t>(nanos.count()))) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
+inline int MatchedReaders(dds::DataWriter& writer) {
+  dds::PublicationMatchedStatus status;
+  if (writer.get_publication_matched_status(status) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return 0;
+  return status.current_count;
+}
 
 template <typename T>
 class FastWriter final : public Writer<T> {
@@ -39,23 +54,8 @@ class FastWriter final : public Writer<T> {
     return true;
   }
 
-  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) override {
-    const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(timeout);
-    const auto nanos = timeout - seconds;
-    return writer_->wait_for_acknowledgments(
-               eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(seconds.count()),
-                                              static_cast<std::uint32_t>(nanos.count()))) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
-  }
-
-  int matched_readers() const override {
-    dds::PublicationMatchedStatus status;
-    if (writer_->get_publication_matched_status(status) !=
-        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      return 0;
-    }
-    return status.current_count;
-  }
+  bool WaitForAcknowledgments(std::chrono::nanoseconds timeout) override { return WaitForAcks(*writer_, timeout); }
+  int matched_readers() const override { return MatchedReaders(*writer_); }
 
  private:
   std::shared_ptr<Participant> participant_;

@@ -57,13 +57,30 @@ TEST_CASE("a boat commands only its own hull: its commands in its own partition,
   CHECK(m1.Allows(transport::kMissionTopic.name, "", false));
 }
 
+TEST_CASE("the observer reads every topic, every boat's commands included, and publishes nothing", "[security]") {
+  const Grant g = GrantOf("observer").value();
+  CHECK(g.publish.empty());
+  CHECK(g.publish_in.empty());
+  transport::ForEachTopic([&](const auto& topic) {
+    INFO(topic.name);
+    if (transport::PartitionedByKey(topic.name)) {
+      CHECK(g.Allows(topic.name, "m1", false));
+      CHECK_FALSE(g.Allows(topic.name, "m1", true));
+    } else {
+      CHECK(g.Allows(topic.name, "", false));
+      CHECK_FALSE(g.Allows(topic.name, "", true));
+    }
+  });
+  CHECK(Publishers(transport::kMissionTopic.name).count("observer") == 0);
+}
+
 TEST_CASE("roles are named exactly, and a boat role needs a valid boat id", "[security]") {
   CHECK_FALSE(GrantOf("Shore").ok());
   CHECK_FALSE(GrantOf("boat-").ok());
   CHECK_FALSE(GrantOf("boat-this-id-is-too-long").ok());
   CHECK(BoatIdOf("boat-m1") == "m1");
   CHECK(BoatIdOf("shore").empty());
-  CHECK(FleetRoles({"a"}) == std::vector<std::string>{"shore", "physics", "ais", "launch", "boat-a"});
+  CHECK(FleetRoles({"a"}) == std::vector<std::string>{"shore", "physics", "ais", "launch", "observer", "boat-a"});
 }
 
 }  // namespace
