@@ -19,6 +19,7 @@
 #include "common/security/roles.hpp"
 #include "common/transport/bus.hpp"
 #include "common/transport/domain_claim.hpp"
+#include "common/transport/topics.hpp"
 #include "services/launch/checks.hpp"
 #include "services/launch/process_group.hpp"
 #include "services/launch/supervisor.hpp"
@@ -192,10 +193,18 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   const std::string ready_file = logs + "/record.ready";
   if (o.record) {
     std::remove(ready_file.c_str());
+    // Every topic but the per-vehicle states, which repeat the fleet states' content: recording
+    // them would make physics send each boat's state twice a step, a fifth more lock-step time.
+    std::string topics;
+    transport::ForEachTopic([&](const auto& t) {
+      if (t.name == transport::kVehicleStateTopic.name || topics.find(std::string(t.name) + ",") != std::string::npos) return;
+      topics += std::string(t.name) + ",";
+    });
+    topics.pop_back();
     now.push_back({"record",
                    with_common("record", {bin("record", "vfleet-record"), "-o", o.out_dir + "/run.mcap", "--progress-every",
                                           "0", "--ready-file", ready_file, "--ready-boats",
-                                          std::to_string(s.boats.size() - late_boats)}),
+                                          std::to_string(s.boats.size() - late_boats), "--topics", topics}),
                    logs + "/record.log"});
   }
   if (broadcaster) now.push_back({"ais", with_common("ais", {bin("ais", "vfleet-ais"), "broadcast", s.path}), logs + "/ais.log"});

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   options.domain_given = app.get_option("--domain")->count() > 0;
+  options.record = !no_record;
   for (const auto& b : bins) {
     const auto eq = b.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == b.size()) {

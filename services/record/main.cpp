@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <thread>
 
 #include "common/record/mcap_reader.hpp"
 #include "common/record/mcap_writer.hpp"
@@ -63,7 +64,9 @@ int Record(const RecordOptions& o) {
   bool ready = o.ready_file.empty();
   int status = 0;
   while (!service::StopRequested()) {
-    bus->Wait(std::chrono::milliseconds(100));
+    // Batches, not a wake-up per sample: the readers buffer what arrives meanwhile (65536 each),
+    // and a recorder that woke for every sample would take CPU the lock-step fleet needs.
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
     auto pumped = (*recorder)->Pump();
     if (!pumped) {
       std::cerr << who << ": " << ToString(pumped.errors()) << '\n';

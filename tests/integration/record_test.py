@@ -89,7 +89,9 @@ def test_lockstep():
     rows = states_rows(out)
     steps = len({r["step"] for r in rows})
     boats = len({r["vehicle"] for r in rows})
-    check(code == 0 and len(counts) == 13, f"info lists all 13 topics (exit {code}, {len(counts)} listed)")
+    # Every topic but vf_vehicle_state, whose states vf_fleet_state carries (the launcher leaves it out).
+    check(code == 0 and len(counts) == 12 and "vf_vehicle_state" not in counts,
+          f"info lists the 12 topics the launcher records (exit {code}, {len(counts)} listed)")
     check(counts.get("vf_fleet_state") == steps, f"one fleet state per step: {counts.get('vf_fleet_state')} for {steps} steps")
     check(counts.get("vf_actuator_command") == steps * boats,
           f"one command per boat and step: {counts.get('vf_actuator_command')} for {steps} x {boats}")
@@ -147,6 +149,7 @@ def test_killed():
     size = os.path.getsize(mcap)
     launcher.communicate(timeout=600)
     check(launcher.returncode == 0, f"the run itself is unaffected (exit {launcher.returncode})")
+    check(not os.path.exists(os.path.join(out, "run.mcap")), "--no-record: the launcher recorded nothing itself")
     code, text, err = run(["vfleet-record", "info", mcap])
     print(text, err)
     counts = info_counts(text)
