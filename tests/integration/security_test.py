@@ -235,7 +235,8 @@ def test_replay():
     keys = keystore("keys-replay", "--scenario", DEMO)
     pcap = os.path.join(WORK, "replay.pcap")
     cap = start_capture(pcap)
-    launcher, out, _ = secure_run("replay-a", keys)
+    # Unrecorded: the replayed packets are the subject here (the fleet case checks the recording).
+    launcher, out, _ = secure_run("replay-a", keys, ("--no-record",))
     t0 = time.time()
     code, text = run(["vfleet-shore", "push", "--id", "m1", MISSION, "--domain", str(DOMAIN), "--security", keys])
     t1 = time.time()
@@ -245,7 +246,7 @@ def test_replay():
     packets = udp_packets(pcap, t0 - 0.5, t1 + 0.5)
     check(len(packets) > 50, f"run A: {len(packets)} packets captured around the push")
 
-    launcher, out, _ = secure_run("replay-b", keys)
+    launcher, out, _ = secure_run("replay-b", keys, ("--no-record",))
     sender = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     for _, port, payload in packets:
         sender.sendto(payload, ("127.0.0.1", port))
