@@ -248,8 +248,9 @@ def test_lost_shore():
         check(bool(entered), f"{boat} enters its lost-shore failsafe")
         if entered:
             waited = log_time(entered[0]) - killed
-            # after_s from the last heartbeat, which came at most a second before the shore died.
-            check(after - 1.05 <= waited <= after + 0.5,
+            # after_s from the last heartbeat, which came at most a heartbeat period (1 s) before the
+            # shore died, give or take its sender's scheduling on two loaded cores (0.25 s).
+            check(after - 1.25 <= waited <= after + 0.5,
                   f"{boat}: {waited:.2f} s after the shore died (declared {after} s after the last heartbeat)")
         ev = [e for e in events(out) if e["kind"] == "phase_change" and e["subject"] == boat]
         check(any(e["other"] == phase for e in ev), f"{boat} switches to the failsafe's phase '{phase}'")
@@ -276,9 +277,15 @@ def test_stale_contacts():
                     and e["subject"] == "m1"), None)
     check(fault is not None and entered is not None, "m1 enters its stale-contacts failsafe after the broadcaster died")
     if fault and entered:
-        # 1.5 s of the contacts' age (simulated time) after the last list.
-        check(1.4 <= entered["t_s"] - fault["t_s"] <= 3.0,
-              f"... {entered['t_s'] - fault['t_s']:.1f} s (simulated) after the broadcaster died (declared 1.5 s)")
+        # 1.5 s of the contacts' age (simulated time) after the last list the boats had, whose stamp
+        # contacts.csv holds (the launcher notices the death itself up to a poll later, so the
+        # fault's time is no bound from below).
+        lists = [float(r["t_s"]) for r in csv.DictReader(open(os.path.join(out, "contacts.csv")))
+                 if r["source"] == "scripted"]
+        last = max(lists) if lists else fault["t_s"]
+        check(1.5 - 1e-6 <= entered["t_s"] - last <= 3.0 and entered["t_s"] >= fault["t_s"] - 1.0,
+              f"... {entered['t_s'] - last:.2f} s (simulated) after the last contact list, at t={last:.1f} s "
+              f"(declared 1.5 s; the broadcaster's death noticed at t={fault['t_s']:.1f} s)")
     rows = [r for r in states(out) if r["vehicle"] == "m1"]
     if entered:
         later = [float(r["speed_mps"]) for r in rows if float(r["t_s"]) >= entered["t_s"] + 20]
