@@ -161,6 +161,7 @@ struct BoatStatus {
   bool motor_stopped = false;
   std::string failsafe;  // the failsafe in force, e.g. "lost_shore" ("": none)
   std::uint64_t failsafe_since_ns = 0;
+  std::uint64_t command_sequence = 0;  // the last fleet command received: the shore's acknowledgement (0: none)
 };
 
 // "I am here", every second of wall time (the shore station's: a boat's lost-shore failsafe
@@ -175,7 +176,9 @@ struct Heartbeat {
 enum class FleetCommandKind : std::uint8_t { kStop = 0, kResume = 1, kReturnHome = 2, kAbort = 3, kOperator = 4 };
 struct FleetCommand {
   std::string target;
-  std::uint32_t sequence = 0;
+  // Unique per command (the shore draws it); a command resent until acknowledged keeps it, and
+  // a boat applies each sequence once.
+  std::uint64_t sequence = 0;
   FleetCommandKind kind = FleetCommandKind::kStop;
   std::string argument;  // kOperator: the command name transitions wait for
 };

@@ -185,6 +185,13 @@ void BoatNode::OnMission(const msgs::Mission& m) {
 }
 
 void BoatNode::OnCommand(const msgs::FleetCommand& c) {
+  status_.command_sequence = c.sequence;
+  status_dirty_ = true;
+  if (c.sequence != 0) {
+    if (std::find(recent_commands_.begin(), recent_commands_.end(), c.sequence) != recent_commands_.end()) return;
+    if (recent_commands_.size() >= 32) recent_commands_.erase(recent_commands_.begin());
+    recent_commands_.push_back(c.sequence);
+  }
   switch (c.kind) {
     case msgs::FleetCommandKind::kStop:
       if (mode_ != msgs::BoatMode::kAborted) mode_ = msgs::BoatMode::kStopped;

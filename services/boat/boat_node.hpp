@@ -124,6 +124,9 @@ class BoatNode {
   std::optional<mission::MissionController> mission_;
   std::uint32_t active_revision_ = 0;
   std::vector<std::string> operator_commands_;
+  // The fleet commands applied lately: the shore resends a command until this boat's status
+  // acknowledges it, and a resent one must not act twice (an operator command, say).
+  std::vector<std::uint64_t> recent_commands_;
   msgs::BoatMode mode_ = msgs::BoatMode::kIdle;      // as commanded
   msgs::BoatMode reported_mode_ = msgs::BoatMode::kIdle;  // as reported (a mission may stop the motor)
   std::unique_ptr<vehicle::Helm> helm_;

@@ -47,13 +47,17 @@ int main(int argc, char** argv) {
   status->add_option("--wait-for", wait_for, "Return as soon as this boat has reported (within --listen)");
 
   std::string verb, target = "*", argument;
-  auto* command = app.add_subcommand("command", "Send a fleet command: stop, resume, home, abort, or operator NAME");
+  auto* command = app.add_subcommand("command", "Send a fleet command: stop, resume, home, abort, or operator NAME; "
+                                                "resent until the boats acknowledge it (exit 0 all did, 1 not all)");
   command->add_option("VERB", verb, "stop | resume | home | abort | operator")->required()
       ->check([](const std::string& v) {
         return vfleet::msgs::ParseCommand(v) ? std::string() : "expected stop, resume, home, abort or operator, got '" + v + "'";
       });
   command->add_option("NAME", argument, "For 'operator': the command name transitions wait for");
-  command->add_option("--id", target, "Target boat (default '*': every boat)");
+  command->add_option("--id", target, "Target boat (default '*': every boat heard)");
+  double command_timeout = 10;
+  command->add_option("--ack-timeout", command_timeout,
+                      "Seconds to wait until every targeted boat acknowledges (default 10; resent meanwhile)");
 
   try {
     app.parse(argc, argv);
@@ -89,6 +93,7 @@ int main(int argc, char** argv) {
     if (!bus) return 2;
     vfleet::shore::ShoreStation shore(*bus);
     const auto ack_ms = std::chrono::milliseconds(static_cast<long>(ack_timeout * 1000));
+    const auto command_ms = std::chrono::milliseconds(static_cast<long>(command_timeout * 1000));
 
     if (*status) {
       const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long>(listen * 1000));
@@ -101,22 +106,13 @@ int main(int argc, char** argv) {
     }
     if (*command) {
       const FleetCommandKind kind = *vfleet::msgs::ParseCommand(verb);
-      // Wait until every boat that reports (statuses are transient local, so all of them show up
-      // at once after discovery) also reads the commands: a volatile command sent earlier would
-      // not reach it.
-      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-      auto covered = [&] {
-        return !shore.fleet().empty() && shore.command_readers() >= shore.fleet().size() &&
-               (target == "*" || shore.fleet().count(target));
-      };
-      while (!covered() && std::chrono::steady_clock::now() < until) shore.Spin(std::chrono::milliseconds(50), nullptr);
-      if (!covered()) std::cerr << "vfleet-shore: not every boat was reached within 10 s; sending anyway\n";
-      // The reader matched may not yet know this writer (discovery is two-sided): a short settle.
-      shore.Spin(std::chrono::milliseconds(300), nullptr);
-      shore.Command(target, kind, argument);
-      shore.Spin(std::chrono::milliseconds(500), nullptr);  // lets reliable delivery complete before exit
-      std::cout << "sent '" << verb << (argument.empty() ? "" : " " + argument) << "' to " << target << "\n";
-      return 0;
+      const auto missing = shore.CommandAcknowledged(target, kind, argument, command_ms, std::cout);
+      if (!missing.empty()) {
+        std::cerr << "vfleet-shore: not acknowledged within " << command_timeout << " s by:";
+        for (const auto& boat : missing) std::cerr << " " << boat;
+        std::cerr << "\n";
+      }
+      return Report(missing);
     }
     std::vector<std::string> ids;
     for (const auto& m : missions) ids.push_back(m.vehicle_id);

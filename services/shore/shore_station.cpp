@@ -18,7 +18,10 @@ ShoreStation::ShoreStation(transport::Bus& bus, Clock& clock)
       commands_out_(transport::MakeWriter(bus, transport::kFleetCommandTopic)),
       heartbeat_(bus, transport::kShoreHeartbeatTopic, "shore", clock),
       status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
-      clock_in_(transport::MakeReader(bus, transport::kRunStateTopic)) {}
+      clock_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
+      command_sequence_(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                       std::chrono::system_clock::now().time_since_epoch())
+                                                       .count())) {}
 
 void ShoreStation::KeepResume(const msgs::BoatStatus& s) {
   auto it = missions_.find(s.vehicle_id);
@@ -165,17 +168,67 @@ std::vector<std::string> ShoreStation::AwaitAcks(const Sent& sent, std::chrono::
   return Unanswered(sent);
 }
 
-void ShoreStation::Command(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument) {
-  msgs::FleetCommand c;
-  c.target = target;
-  c.sequence = ++command_sequence_;
-  c.kind = kind;
-  c.argument = argument;
-  if (Result<bool> r = commands_out_->Write(c); !r) service::Log("vfleet-shore", "command not sent: " + ToString(r.errors()));
+msgs::FleetCommand ShoreStation::NewCommand(const std::string& target, msgs::FleetCommandKind kind,
+                                            const std::string& argument) {
+  return msgs::FleetCommand{target, ++command_sequence_, kind, argument};
 }
 
-std::size_t ShoreStation::connected_writers() const { return static_cast<std::size_t>(status_in_->matched_writers()); }
-std::size_t ShoreStation::command_readers() const { return static_cast<std::size_t>(commands_out_->matched_readers()); }
+bool ShoreStation::Send(const msgs::FleetCommand& c) {
+  Result<bool> r = commands_out_->Write(c);
+  if (!r) service::Log("vfleet-shore", "command not sent: " + ToString(r.errors()));
+  return static_cast<bool>(r);
+}
+
+std::uint64_t ShoreStation::Command(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument) {
+  const msgs::FleetCommand c = NewCommand(target, kind, argument);
+  Send(c);
+  return c.sequence;
+}
+
+std::vector<std::string> ShoreStation::CommandAcknowledged(const std::string& target, msgs::FleetCommandKind kind,
+                                                           const std::string& argument,
+                                                           std::chrono::milliseconds timeout, std::ostream& out) {
+  const auto deadline = clock_.Now() + timeout;
+  const auto targets = [&] {
+    std::vector<std::string> ids;
+    if (target != "*") return std::vector<std::string>{target};
+    for (const auto& [id, seen] : fleet_) ids.push_back(id);
+    return ids;
+  };
+  const auto unacknowledged = [&](std::uint64_t sequence) {
+    std::vector<std::string> waiting;
+    for (const auto& id : targets()) {
+      auto it = fleet_.find(id);
+      if (it == fleet_.end() || it->second.status.command_sequence != sequence) waiting.push_back(id);
+    }
+    return waiting;
+  };
+  // The boats' statuses are transient local: the first one heard means discovery is under way,
+  // and the others follow within moments (a boat heard later still gets the resends).
+  Update(nullptr);
+  while ((target == "*" ? fleet_.empty() : !fleet_.count(target)) && clock_.Now() < deadline &&
+         !service::StopRequested()) {
+    Spin(std::chrono::milliseconds(50), nullptr);
+  }
+  const msgs::FleetCommand c = NewCommand(target, kind, argument);
+  const auto resend_every = std::chrono::milliseconds(500);
+  while (!service::StopRequested() && Send(c)) {
+    const auto resend_at = std::min(clock_.Now() + resend_every, deadline);
+    while (!unacknowledged(c.sequence).empty() && clock_.Now() < resend_at && !service::StopRequested()) {
+      Spin(std::chrono::milliseconds(20), nullptr);
+    }
+    if (unacknowledged(c.sequence).empty() || clock_.Now() >= deadline) break;
+  }
+  const std::vector<std::string> missing = unacknowledged(c.sequence);
+  for (const auto& id : targets()) {
+    const bool acked = std::find(missing.begin(), missing.end(), id) == missing.end();
+    out << id << ": " << (acked ? "acknowledged" : "no acknowledgement of") << " command '"
+        << msgs::CommandName(kind) << (argument.empty() ? "" : " " + argument) << "'\n";
+  }
+  if (targets().empty()) out << "no boat has reported: nobody to command\n";
+  out.flush();
+  return targets().empty() ? std::vector<std::string>{target} : missing;
+}
 
 void ShoreStation::PrintTable(std::ostream& out) const {
   char line[256];

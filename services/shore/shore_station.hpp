@@ -7,7 +7,8 @@
 // itself, it takes back the missions the boats still run (Adopt) instead of pushing them anew.
 //
 // The primitives (Update, Push, Unanswered, Command) never wait; the helpers built on them
-// (LearnFleet, AwaitAcks) wait on the bus up to a deadline of the station's clock.
+// (LearnFleet, AwaitAcks, CommandAcknowledged) wait on the bus up to a deadline of the station's
+// clock.
 
 #include <chrono>
 #include <map>
@@ -53,7 +54,16 @@ class ShoreStation {
   // What each boat answered: "m1: acknowledged mission 'x' revision 3", "... REJECTED ...", or
   // "no acknowledgement".
   void ReportAnswers(const Sent& sent, std::ostream& out) const;
-  void Command(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument);
+  // Sends one fleet command (once); returns its sequence number, which the boats that receive
+  // it report in their statuses.
+  std::uint64_t Command(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument);
+  // Sends a fleet command to `target` ("*": every boat heard) and resends it, under the same
+  // sequence, until every targeted boat's status reports it or timeout: fleet commands are
+  // volatile, and a boat whose reader had not matched this writer yet would miss a single send.
+  // Prints each boat's answer; returns the boats that did not acknowledge.
+  std::vector<std::string> CommandAcknowledged(const std::string& target, msgs::FleetCommandKind kind,
+                                               const std::string& argument, std::chrono::milliseconds timeout,
+                                               std::ostream& out);
 
   // Listens until every boat of `ids` has reported (statuses are transient local: a boat's
   // arrives shortly after discovery), for at most `window`, then a little longer for stragglers.
@@ -69,9 +79,6 @@ class ShoreStation {
   void PrintTable(std::ostream& out) const;
   const std::map<std::string, Seen>& fleet() const noexcept { return fleet_; }
   std::size_t connected_writers() const;
-  // Readers of the (volatile) fleet commands: a command sent before a boat's reader has matched
-  // is lost to it, so senders wait for these to cover the fleet.
-  std::size_t command_readers() const;
   bool finished() const noexcept { return finished_; }
 
  private:
@@ -82,12 +89,14 @@ class ShoreStation {
   service::HeartbeatSender heartbeat_;
   std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_in_;
   std::unique_ptr<transport::Reader<msgs::SimClock>> clock_in_;
+  msgs::FleetCommand NewCommand(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument);
+  bool Send(const msgs::FleetCommand& command);
   // A boat's status moved on in its mission: the kept mission sample says where it now stands.
   void KeepResume(const msgs::BoatStatus& status);
 
   std::map<std::string, Seen> fleet_;
   std::map<std::string, msgs::Mission> missions_;  // the last one sent to each boat
-  std::uint32_t command_sequence_ = 0;
+  std::uint64_t command_sequence_;  // drawn from the wall clock: unique across shore processes
   bool finished_ = false;
 };
 

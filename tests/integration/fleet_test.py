@@ -139,8 +139,12 @@ def test_push_and_reject():
         # Fleet commands: stop and resume one boat, send another home.
         for verb, boat, mode in (("stop", "m2", "stopped"), ("resume", "m2", "auto"), ("home", "m1", "home")):
             r = shore("command", verb, "--id", boat)
-            check(r.returncode == 0, f"'vfleet-shore command {verb} --id {boat}' exits 0 ({r.stdout.strip()})")
+            check(r.returncode == 0 and f"{boat}: acknowledged command '{verb}'" in r.stdout,
+                  f"'vfleet-shore command {verb} --id {boat}' is acknowledged ({r.stdout.strip()})")
             wait_for(lambda: (status_row(boat)[1] or [None] * 2)[1] == mode, 30, f"{boat} reports mode '{mode}'")
+        r = shore("command", "stop", "--id", "m9", "--ack-timeout", "2")
+        check(r.returncode == 1 and "m9: no acknowledgement of command 'stop'" in r.stdout,
+              f"a command to a boat that is not there is not acknowledged (exit {r.returncode})")
     finally:
         run.send_signal(signal.SIGINT)
         try:

@@ -8,7 +8,7 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 22);
+VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 23);
 VFLEET_ASSERT_MEMBERS(msgs::Heartbeat, 3);
 VFLEET_ASSERT_WIRE_STRING(BoatStatus, failsafe_name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Heartbeat, source, msgs::kMaxIdLength);
@@ -57,6 +57,7 @@ void PutStatus(const msgs::BoatStatus& in, vfleet_wire_BoatStatus& out, WireAren
   out.motor_stopped = in.motor_stopped;
   PutString(in.failsafe, out.failsafe_name, path.Field("failsafe"), errors);
   out.failsafe_since_ns = in.failsafe_since_ns;
+  out.command_sequence = in.command_sequence;
 }
 
 void GetStatus(const vfleet_wire_BoatStatus& in, msgs::BoatStatus& out, const FieldPath& path, Errors& errors) {
@@ -82,6 +83,7 @@ void GetStatus(const vfleet_wire_BoatStatus& in, msgs::BoatStatus& out, const Fi
   out.motor_stopped = in.motor_stopped;
   out.failsafe = GetString(in.failsafe_name);
   out.failsafe_since_ns = in.failsafe_since_ns;
+  out.command_sequence = in.command_sequence;
 }
 
 void PutHeartbeat(const msgs::Heartbeat& in, vfleet_wire_Heartbeat& out, WireArena& /*arena*/, const FieldPath& path,

@@ -8,7 +8,7 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 22);
+VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 23);
 VFLEET_ASSERT_MEMBERS(msgs::Heartbeat, 3);
 VFLEET_ASSERT_WIRE_STRING(BoatStatus, failsafe_name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Heartbeat, source, msgs::kMaxIdLength);
@@ -55,6 +55,7 @@ void PutStatus(const msgs::BoatStatus& in, wire::BoatStatus& out, const FieldPat
   out.motor_stopped(in.motor_stopped);
   PutString(in.failsafe, out.failsafe_name(), path.Field("failsafe"), errors);
   out.failsafe_since_ns(in.failsafe_since_ns);
+  out.command_sequence(in.command_sequence);
 }
 
 void GetStatus(const wire::BoatStatus& in, msgs::BoatStatus& out, const FieldPath& path, Errors& errors) {
@@ -80,6 +81,7 @@ void GetStatus(const wire::BoatStatus& in, msgs::BoatStatus& out, const FieldPat
   out.motor_stopped = in.motor_stopped();
   out.failsafe = GetString(in.failsafe_name());
   out.failsafe_since_ns = in.failsafe_since_ns();
+  out.command_sequence = in.command_sequence();
 }
 
 void PutHeartbeat(const msgs::Heartbeat& in, wire::Heartbeat& out, const FieldPath& path, Errors& errors) {

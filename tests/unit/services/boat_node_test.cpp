@@ -121,6 +121,29 @@ TEST_CASE("fleet commands stop, resume and send a boat home", "[services][boat]"
   CHECK(std::abs(WrapPi(fleet.boat("m1").status().desired_heading_rad - to_home)) < 0.2);
 }
 
+TEST_CASE("a boat acknowledges each fleet command in its status and applies a resent one once", "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("solo.yaml"));
+  auto commands_out = transport::MakeWriter(fleet.Join("second-shore"), transport::kFleetCommandTopic);
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 20; }));
+  const std::uint64_t stop = fleet.shore().Command("m1", msgs::FleetCommandKind::kStop, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().command_sequence == stop; }));
+  CHECK(fleet.boat("m1").status().mode == msgs::BoatMode::kStopped);
+  const std::uint64_t resume = fleet.shore().Command("m1", msgs::FleetCommandKind::kResume, "");
+  CHECK(resume != stop);
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().command_sequence == resume; }));
+  CHECK(fleet.boat("m1").status().mode == msgs::BoatMode::kAuto);
+
+  // The stop again under its old sequence, as a shore resending it would: acknowledged, not applied.
+  REQUIRE(commands_out->Write(msgs::FleetCommand{"m1", stop, msgs::FleetCommandKind::kStop, ""}));
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().command_sequence == stop; }));
+  fleet.Round();
+  CHECK(fleet.boat("m1").status().mode == msgs::BoatMode::kAuto);
+  // A new sequence acts.
+  REQUIRE(commands_out->Write(msgs::FleetCommand{"m1", stop + 100, msgs::FleetCommandKind::kStop, ""}));
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().mode == msgs::BoatMode::kStopped; }));
+  CHECK(fleet.boat("m1").status().command_sequence == stop + 100);
+}
+
 TEST_CASE("a phase with stop_motor stops the motor and reports the boat stopped", "[services][boat]") {
   InProcessFleet fleet(ServiceScenario("solo.yaml"));
   Probe probe(fleet.Join("probe"));
