@@ -29,10 +29,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# cpp-httplib (vfleet-view): Debian builds it as a library, found through pkg-config.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 if(VFLEET_DDS STREQUAL "fastdds")
   find_package(fastcdr REQUIRED)
@@ -55,7 +58,11 @@ add_subdirectory(services)
 
 # `cmake --install build` (default prefix /usr/local): the programs, the DDS profiles and the
 # systemd units of deploy/systemd/ (whose paths assume that prefix), for a boat computer.
-install(TARGETS vfleet-boat vfleet-physics vfleet-shore vfleet-ais vfleet-launch vfleet-field vfleet-keys vfleet-record vfleet-replay RUNTIME DESTINATION bin)
+install(TARGETS vfleet-boat vfleet-physics vfleet-shore vfleet-ais vfleet-launch vfleet-field vfleet-keys vfleet-record vfleet-replay vfleet-view RUNTIME DESTINATION bin)
+# vfleet-view's page, next to the programs (bin/../share/vfleet/web), d3 as npm installed it.
+install(FILES services/view/web/index.html services/view/web/view.js services/view/web/view.css
+        DESTINATION share/vfleet/web)
+install(FILES services/view/web/node_modules/d3/dist/d3.min.js DESTINATION share/vfleet/web/node_modules/d3/dist)
 install(DIRECTORY deploy/dds/ DESTINATION share/vfleet/dds FILES_MATCHING PATTERN "*.xml")
 install(FILES deploy/systemd/vfleet-boat@.service deploy/systemd/vfleet-shore.service deploy/systemd/vfleet-ais.service
         DESTINATION lib/systemd/system)

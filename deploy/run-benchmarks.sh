@@ -52,3 +52,7 @@ python3 tests/bench/security_cost.py out/bench/security "${VFLEET_BENCH_SIM_S:-1
 echo
 echo "== 6. what recording costs (run.mcap vs --no-record, 10 boats; both builds when the Cyclone build exists) =="
 python3 tests/bench/record_cost.py out/bench/record "${VFLEET_BENCH_SIM_S:-120}" "${VFLEET_BENCH_ROUNDS:-3}" "${bins[@]}"
+
+echo
+echo "== 7. what the live view costs (50 boats, 500 obstacles, a headless Chromium page; live and replayed) =="
+python3 tests/bench/view_cost.py build/bin . out/bench/view "${VFLEET_BENCH_VIEW_S:-90}" 50 500

@@ -25,4 +25,6 @@ status=0
 build/bin/vfleet-launch deploy/scenarios/fleet-demo.yaml --out out/fleet-demo || status=$?
 echo
 echo "Look at: out/fleet-demo/tracks.png (the run), out/fleet-demo/summary.json (the checks), out/figures/*.png"
+echo "Watch it again in a browser: build/bin/vfleet-view out/fleet-demo  (then open http://127.0.0.1:8080/)"
+echo "Watch a run live: build/bin/vfleet-launch deploy/scenarios/fleet-demo.yaml --clock scaled:2 --view"
 exit "$status"

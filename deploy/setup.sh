@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs, idempotently, every Debian package vfleet needs to build, run and test, and the npm
-# packages of tests/js/ (independent readers the tests check recordings with), exactly as
-# tests/js/package-lock.json pins them.
+# packages of services/view/web/ (d3, the live view's front-end library) and of tests/js/
+# (independent readers the tests check recordings with, puppeteer-core to drive Debian's
+# Chromium), exactly as their package-lock.json files pin them.
 # Usage: deploy/setup.sh   (as root on Debian 12; the only network access vfleet ever needs)
 # Both DDS backends' packages are installed: the test command builds and tests both.
 set -euo pipefail
@@ -14,6 +15,7 @@ packages=(
   libbenchmark-dev libcairo2-dev fonts-dejavu-core
   gpsd-clients clang libclang-rt-14-dev
   iproute2 tcpdump procps systemd libssl-dev openssl libzstd-dev zlib1g-dev
+  libcpp-httplib-dev chromium
 )
 # Node.js runs the test tools; a node and npm already on the PATH (another packaging of them)
 # will do, else Debian's.
@@ -28,16 +30,18 @@ for p in "${packages[@]}"; do
   fi
 done
 
-# The npm packages, installed again only when the lock file changed since the last install.
+# The npm packages, installed again only when a lock file changed since the last install.
 install_npm_tools() {
-  local js
-  js="$(cd "$(dirname "$0")/.." && pwd)/tests/js"
-  if [[ -f "$js/node_modules/.package-lock.json" && "$js/node_modules/.package-lock.json" -nt "$js/package-lock.json" ]]; then
-    echo "setup: npm packages of tests/js already installed"
-    return
-  fi
-  echo "setup: installing the npm packages of tests/js (package-lock.json)"
-  (cd "$js" && npm ci --no-audit --no-fund --loglevel=error)
+  local root dir
+  root="$(cd "$(dirname "$0")/.." && pwd)"
+  for dir in services/view/web tests/js; do
+    if [[ -f "$root/$dir/node_modules/.package-lock.json" && "$root/$dir/node_modules/.package-lock.json" -nt "$root/$dir/package-lock.json" ]]; then
+      echo "setup: npm packages of $dir already installed"
+      continue
+    fi
+    echo "setup: installing the npm packages of $dir (package-lock.json)"
+    (cd "$root/$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  done
 }
 
 if ((${#missing[@]} == 0)); then

@@ -366,4 +366,31 @@ Result<Scenario> LoadScenario(const std::string& path) {
   return s;
 }
 
+Result<bool> OverrideClock(ClockConfig& clock, const std::string& text) {
+  const Error wrong{"--clock", "expected lockstep, realtime or scaled:SPEED (e.g. scaled:4), got '" + text + "'"};
+  if (text == "lockstep") {
+    clock.mode = msgs::ClockMode::kLockStep;
+  } else if (text == "realtime") {
+    clock.mode = msgs::ClockMode::kRealTime;
+    clock.speed = 1;
+  } else if (text.rfind("scaled:", 0) == 0) {
+    const std::string number = text.substr(7);
+    double speed = 0;
+    std::size_t used = 0;
+    try {
+      speed = std::stod(number, &used);
+    } catch (const std::exception&) {
+      return wrong;
+    }
+    if (used != number.size() || !(speed > 0 && speed <= 1000)) {
+      return Error{"--clock", "the speed of '" + text + "' must be a number in ]0, 1000]"};
+    }
+    clock.mode = msgs::ClockMode::kScaled;
+    clock.speed = speed;
+  } else {
+    return wrong;
+  }
+  return true;
+}
+
 }  // namespace vfleet::scenario

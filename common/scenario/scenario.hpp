@@ -146,4 +146,8 @@ struct Scenario {
 
 Result<Scenario> LoadScenario(const std::string& path);
 
+// A command line's clock in place of the scenario's: "lockstep", "realtime" or "scaled:SPEED"
+// (simulated seconds per wall second, e.g. scaled:4). An error says what is wrong with `text`.
+Result<bool> OverrideClock(ClockConfig& clock, const std::string& text);
+
 }  // namespace vfleet::scenario

@@ -207,6 +207,15 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
                                           std::to_string(s.boats.size() - late_boats), "--topics", topics}),
                    logs + "/record.log"});
   }
+  // The live chart: a read-only participant like the recorder, not waited for by anyone.
+  const std::string view_url_file = logs + "/view.url";
+  if (!o.view.empty()) {
+    std::remove(view_url_file.c_str());
+    now.push_back({"view",
+                   with_common("view", {bin("view", "vfleet-view"), "--listen", o.view, "--scenario", s.path,
+                                        "--url-file", view_url_file}),
+                   logs + "/view.log"});
+  }
   if (broadcaster) now.push_back({"ais", with_common("ais", {bin("ais", "vfleet-ais"), "broadcast", s.path}), logs + "/ais.log"});
   for (const auto& b : s.boats) {
     ProcessSpec p{"boat-" + b.id,
@@ -219,6 +228,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   std::vector<std::string> physics_argv = with_common("physics", {bin("physics", "vfleet-physics"), s.path});
   if (broadcaster) physics_argv.push_back("--expect-contacts");
   if (o.duration_s) physics_argv.insert(physics_argv.end(), {"--duration", std::to_string(*o.duration_s)});
+  if (!o.clock.empty()) physics_argv.insert(physics_argv.end(), {"--clock", o.clock});
   // Readers of the states at the start: the boats due now, the broadcaster, the launcher's recorder
   // and vfleet-record.
   const std::size_t state_readers = s.boats.size() - later.size() + (broadcaster ? 1 : 0) + 1 + (o.record ? 1 : 0);
@@ -259,6 +269,18 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     recorder.Take(record, nullptr);
   }
   if (!heard_everyone()) out << "vfleet-launch: not every boat and broadcaster was discovered within 30 s; starting anyway\n";
+  if (!o.view.empty()) {
+    // By now the view has long been serving (or has said why not, in its log).
+    std::string url;
+    const auto view_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!(std::ifstream(view_url_file) >> url) && supervisor.Running("view") &&
+           std::chrono::steady_clock::now() < view_deadline) {
+      recorder.Wait(std::chrono::milliseconds(50));
+      recorder.Take(record, nullptr);
+    }
+    if (url.empty()) out << "vfleet-launch: the live view did not start; see " << logs << "/view.log\n";
+    else out << "  live view: " << url << (o.record ? "  (vfleet-view " + o.out_dir + " replays the run after)" : "") << "\n";
+  }
   if (!start(now.back())) return 1;
   out.flush();
 

@@ -22,6 +22,8 @@ struct LaunchOptions {
   double progress_every_s = 2.0;             // wall seconds between progress lines
   bool record = true;                        // vfleet-record writes run.mcap into the run folder
   std::optional<double> duration_s;
+  std::string clock;                         // "" or the physics' --clock (already applied to the scenario)
+  std::string view;                          // "" or where vfleet-view serves the live chart, HOST:PORT
   // Restart policies: the scenario's, with the command line's overrides (main.cpp).
   scenario::SupervisionConfig supervision;
 };

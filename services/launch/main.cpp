@@ -20,8 +20,13 @@ int main(int argc, char** argv) {
   app.add_option("--out", options.out_dir, "Run folder (default out/<scenario name>)");
   app.add_option("--bin-dir", options.bin_dir, "Folder of the service executables (default: next to vfleet-launch)");
   app.add_option("--bin", bins, "PROCESS=PATH: take one process's executable from elsewhere, e.g. "
-                                "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, boat-ID)");
+                                "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, record, view, boat-ID)");
   app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
+  app.add_option("--clock", options.clock, "lockstep, realtime or scaled:SPEED in place of the scenario's clock");
+  app.add_option("--view", options.view,
+                 "Serve the fleet's live chart (vfleet-view) at HOST:PORT, by default 127.0.0.1:8080; prints its URL")
+      ->expected(0, 1)
+      ->default_str("127.0.0.1:8080");
   app.add_flag("--quiet", options.quiet, "No progress lines");
   bool no_record = false;
   app.add_flag("--no-record", no_record, "Do not record the run's DDS traffic to run.mcap (vfleet-record)");
@@ -60,6 +65,20 @@ int main(int argc, char** argv) {
     std::cerr << vfleet::ToString(scenario.errors()) << '\n';
     return 2;
   }
+  if (!options.clock.empty()) {
+    if (auto ok = vfleet::scenario::OverrideClock(scenario.value().clock, options.clock); !ok) {
+      std::cerr << "vfleet-launch: " << vfleet::ToString(ok.errors()) << '\n';
+      return 2;
+    }
+  }
+  if (app.get_option("--view")->count() > 0 && options.view.empty()) options.view = "127.0.0.1:8080";
+  if (const auto colon = options.view.rfind(':');
+      !options.view.empty() && (colon == std::string::npos || colon == 0 || colon + 1 == options.view.size() ||
+                                options.view.find_first_not_of("0123456789", colon + 1) != std::string::npos)) {
+    std::cerr << "vfleet-launch: --view takes HOST:PORT (e.g. 127.0.0.1:8080), got '" << options.view
+              << "' (give the scenario before a bare --view)\n";
+    return 2;
+  }
   // The command line over the scenario's supervision: a policy for all, then per process.
   options.supervision = scenario->supervision;
   auto& sup = options.supervision;
@@ -86,11 +105,11 @@ int main(int argc, char** argv) {
       return 2;
     }
     const std::string process = r.substr(0, eq);
-    const bool known = process == "physics" || process == "ais" || process == "shore" ||
+    const bool known = process == "physics" || process == "ais" || process == "shore" || process == "view" ||
                        (process.rfind("boat-", 0) == 0 && scenario->FindBoat(process.substr(5)));
     if (!known) {
       std::cerr << "vfleet-launch: --restart-of " << r << ": scenario '" << scenario->name
-                << "' has no process of that name (physics, ais, shore, boat-ID)\n";
+                << "' has no process of that name (physics, ais, shore, view, boat-ID)\n";
       return 2;
     }
     auto it = sup.processes.emplace(process, sup.defaults).first;

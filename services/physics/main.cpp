@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
   app.add_option("--expect-readers", options.expect_readers,
                  "Wait (within --start-timeout) until this many processes read the states (default 0)");
+  std::string clock;
+  app.add_option("--clock", clock, "lockstep, realtime or scaled:SPEED in place of the scenario's clock");
   vfleet::service::AddDdsOptions(app, dds);
   try {
     app.parse(argc, argv);
@@ -31,6 +33,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (duration > 0) options.duration_s = duration;
+  if (!clock.empty()) {
+    if (auto ok = vfleet::scenario::OverrideClock(scenario.value().clock, clock); !ok) {
+      std::cerr << "vfleet-physics: " << vfleet::ToString(ok.errors()) << '\n';
+      return 2;
+    }
+  }
   vfleet::service::InstallStopHandlers();
   try {
     auto bus = vfleet::service::MakeBus(dds, "physics", "vfleet-physics");

@@ -16,13 +16,12 @@ import csv
 import json
 import math
 import os
-import random
 import re
 import subprocess
 import sys
 from collections import defaultdict
 
-from ring_fleet import ring_fleet, ring_radius
+from ring_fleet import ring_fleet, ring_obstacles
 
 BIN, WORK = sys.argv[1], sys.argv[2]
 SIM_S = float(sys.argv[3]) if len(sys.argv) > 3 else 60
@@ -31,18 +30,7 @@ OBSTACLES = int(sys.argv[5]) if len(sys.argv) > 5 else 500
 
 
 def scenario(name, boats, obstacles):
-    radius = ring_radius(boats)
-    lines = ring_fleet(name, boats, "realtime", SIM_S)
-    rng = random.Random(2013)
-    lines.append("obstacles:")
-    for k in range(obstacles):
-        # Spread over the ring's disc and beyond, each at its own speed (0.5-3 m/s) and course.
-        r = radius * 1.3 * math.sqrt(rng.random())
-        a = rng.uniform(0, 2 * math.pi)
-        speed, course = rng.uniform(0.5, 3.0), rng.uniform(0, 2 * math.pi)
-        lines.append(f"  - {{id: o{k}, radius_m: 2, start: [{r * math.cos(a):.2f}, {r * math.sin(a):.2f}], "
-                     f"velocity: {{x_mps: {speed * math.cos(course):.3f}, y_mps: {speed * math.sin(course):.3f}}}}}")
-    return "\n".join(lines) + "\n"
+    return "\n".join(ring_fleet(name, boats, "realtime", SIM_S) + ring_obstacles(boats, obstacles)) + "\n"
 
 
 def run(name, boats, obstacles, domain):

@@ -2,6 +2,7 @@
 max(60, 12 N) m, each crossing it through the centre with its contacts repelling, at a 10 Hz
 control rate. Scenario text up to its `obstacles:` list; the callers add their obstacles."""
 import math
+import random
 
 
 def ring_radius(boats):
@@ -21,4 +22,19 @@ def ring_fleet(name, boats, clock_mode, sim_s):
                 f"of: {{add: [attract_line, go_x]}}}}}}}}}}, {{repel_contacts: {{k: 50, range_m: 50}}}}]}}}}}}")
         lines.append(f"  - {{id: b{i}, kind: {kind}, start: {{x: {x:.3f}, y: {y:.3f}, heading_deg: {toward:.3f}}}, "
                      f"mission: {{name: cross, phases: [{{name: cross, field: {tree}}}]}}}}")
+    return lines
+
+
+def ring_obstacles(boats, obstacles, seed=2013):
+    """`obstacles:` lines: moving obstacles spread over the ring's disc and beyond, each at its own
+    speed (0.5-3 m/s) and course."""
+    radius = ring_radius(boats)
+    rng = random.Random(seed)
+    lines = ["obstacles:"]
+    for k in range(obstacles):
+        r = radius * 1.3 * math.sqrt(rng.random())
+        a = rng.uniform(0, 2 * math.pi)
+        speed, course = rng.uniform(0.5, 3.0), rng.uniform(0, 2 * math.pi)
+        lines.append(f"  - {{id: o{k}, radius_m: 2, start: [{r * math.cos(a):.2f}, {r * math.sin(a):.2f}], "
+                     f"velocity: {{x_mps: {speed * math.cos(course):.3f}, y_mps: {speed * math.sin(course):.3f}}}}}")
     return lines

@@ -41,6 +41,12 @@ foreach(case lockstep killed republish bad_input)
   set_tests_properties("${name}" PROPERTIES LABELS "integration;record" TIMEOUT 600 RUN_SERIAL TRUE)
 endforeach()
 
+# The live view: a real fleet, a real headless Chromium, the replay of the run (view_test.py).
+add_test(NAME "integration: view live and replay"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/view_test.py ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs/view)
+set_tests_properties("integration: view live and replay" PROPERTIES LABELS "integration;view" TIMEOUT 600 RUN_SERIAL TRUE)
+
 # A fleet whose processes come from both backends' builds (VFLEET_INTEROP_BUILD, tests/CMakeLists.txt).
 # lan_netns: the same across two network namespaces joined by a veth pair, on the LAN profiles.
 if(VFLEET_INTEROP_BUILD)

@@ -81,4 +81,25 @@ colour: blue
 }
 
 }  // namespace
+TEST_CASE("a command line's clock replaces the scenario's, and a malformed one is refused", "[scenario]") {
+  ClockConfig c;
+  REQUIRE(OverrideClock(c, "scaled:2.5"));
+  CHECK(c.mode == msgs::ClockMode::kScaled);
+  CHECK(c.speed == 2.5);
+  REQUIRE(OverrideClock(c, "realtime"));
+  CHECK(c.mode == msgs::ClockMode::kRealTime);
+  CHECK(c.speed == 1);
+  REQUIRE(OverrideClock(c, "lockstep"));
+  CHECK(c.mode == msgs::ClockMode::kLockStep);
+  for (const char* bad : {"", "scaled", "scaled:", "scaled:0", "scaled:-1", "scaled:2x", "scaled:5000", "fast"}) {
+    ClockConfig before;
+    before.speed = 3;
+    ClockConfig d = before;
+    auto r = OverrideClock(d, bad);
+    REQUIRE_FALSE(r);
+    CHECK(r.errors().front().where == "--clock");
+    CHECK(d.speed == 3);  // left as it was
+  }
+}
+
 }  // namespace vfleet::scenario

@@ -1,0 +1,183 @@
+#include "services/view/view_server.hpp"
+
+#include <httplib.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace vfleet::view {
+namespace {
+
+using nlohmann::json;
+
+std::optional<std::string> ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void Json(httplib::Response& res, const json& j, int status = 200) {
+  res.status = status;
+  res.set_header("Cache-Control", "no-store");
+  res.set_content(j.dump(), "application/json");
+}
+
+void JsonError(httplib::Response& res, int status, const std::string& message) { Json(res, {{"error", message}}, status); }
+
+// A query parameter as a number; nullopt (and a 400 answer) when it is not one.
+std::optional<double> Number(const httplib::Request& req, httplib::Response& res, const char* name, double fallback) {
+  if (!req.has_param(name)) return fallback;
+  const std::string text = req.get_param_value(name);
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  JsonError(res, 400, std::string("parameter '") + name + "' is not a number: '" + text + "'");
+  return std::nullopt;
+}
+
+std::string SseFrame(const char* event, const std::string& data) {
+  return std::string("event: ") + event + "\ndata: " + data + "\n\n";
+}
+
+}  // namespace
+
+Result<std::unique_ptr<ViewServer>> ViewServer::Create(SharedPicture& shared, const std::string& web_dir,
+                                                       std::chrono::milliseconds stream_period) {
+  struct Asset {
+    const char* url;
+    std::string file;
+    const char* type;
+  };
+  const Asset wanted[] = {
+      {"/", web_dir + "/index.html", "text/html; charset=utf-8"},
+      {"/view.js", web_dir + "/view.js", "text/javascript; charset=utf-8"},
+      {"/view.css", web_dir + "/view.css", "text/css; charset=utf-8"},
+      {"/vendor/d3.min.js", web_dir + "/node_modules/d3/dist/d3.min.js", "text/javascript; charset=utf-8"},
+  };
+  std::map<std::string, std::pair<std::string, std::string>> assets;
+  Errors missing;
+  for (const Asset& a : wanted) {
+    auto body = ReadFile(a.file);
+    if (!body) {
+      missing.push_back({a.file, "cannot be read (the page's files; d3 comes from `npm ci` in " + web_dir +
+                                     ", which deploy/setup.sh runs)"});
+      continue;
+    }
+    assets[a.url] = {a.type, std::move(*body)};
+  }
+  if (!missing.empty()) return missing;
+  return std::unique_ptr<ViewServer>(new ViewServer(shared, std::move(assets), stream_period));
+}
+
+ViewServer::ViewServer(SharedPicture& shared, std::map<std::string, std::pair<std::string, std::string>> assets,
+                       std::chrono::milliseconds stream_period)
+    : shared_(shared), assets_(std::move(assets)), stream_period_(stream_period), server_(std::make_unique<httplib::Server>()) {
+  // Every open page holds a thread for its stream: room for a few pages and the API besides.
+  server_->new_task_queue = [] { return new httplib::ThreadPool(16); };
+  Routes();
+}
+
+ViewServer::~ViewServer() { Stop(); }
+
+void ViewServer::Routes() {
+  for (const auto& [url, asset] : assets_) {
+    const auto* a = &asset;
+    server_->Get(url, [a](const httplib::Request&, httplib::Response& res) { res.set_content(a->second, a->first.c_str()); });
+  }
+  server_->Get("/api/scenario", [this](const httplib::Request&, httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(shared_.mutex);
+    Json(res, shared_.picture.Scenario());
+  });
+  server_->Get("/api/fleet", [this](const httplib::Request&, httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(shared_.mutex);
+    Json(res, shared_.picture.Fleet(SystemClock().Now()));
+  });
+  server_->Get("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
+    const auto since = Number(req, res, "since", 0);
+    if (!since) return;
+    std::lock_guard<std::mutex> lock(shared_.mutex);
+    Json(res, shared_.picture.Events(static_cast<std::uint64_t>(std::max(0.0, *since))));
+  });
+  server_->Get("/api/mission", [this](const httplib::Request& req, httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(shared_.mutex);
+    auto m = shared_.picture.Mission(req.get_param_value("boat"));
+    if (m) Json(res, *m); else JsonError(res, 404, ToString(m.errors()));
+  });
+  server_->Get("/api/field", [this](const httplib::Request& req, httplib::Response& res) {
+    const auto extent = Number(req, res, "extent", 200);
+    if (!extent) return;
+    const auto grid = Number(req, res, "grid", 21);
+    if (!grid) return;
+    if (!(*extent > 0 && *extent <= 1e6)) return JsonError(res, 400, "extent must be in (0, 1e6] metres");
+    if (!(*grid >= 2 && *grid <= 101 && std::floor(*grid) == *grid)) return JsonError(res, 400, "grid must be a whole 2 to 101");
+    std::lock_guard<std::mutex> lock(shared_.mutex);
+    auto f = shared_.picture.Field(req.get_param_value("boat"), *extent, static_cast<int>(*grid));
+    if (f) Json(res, *f); else JsonError(res, 404, ToString(f.errors()));
+  });
+  server_->Get("/api/stream", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    auto sent_events = std::make_shared<std::uint64_t>(0);
+    auto next_frame = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+    res.set_chunked_content_provider("text/event-stream", [this, sent_events, next_frame](std::size_t,
+                                                                                          httplib::DataSink& sink) {
+      std::string frames = FleetFrame();
+      {
+        std::lock_guard<std::mutex> lock(shared_.mutex);
+        FleetPicture& p = shared_.picture;
+        if (p.events_total() > *sent_events) {
+          json events = p.Events(*sent_events);
+          *sent_events = events["next"].get<std::uint64_t>();
+          frames += SseFrame("events", events["events"].dump());
+        }
+      }
+      if (!sink.write(frames.data(), frames.size())) return false;
+      streamed_bytes_ += frames.size();
+      // One frame a period, on a fixed beat (a slow write does not slow the beat down; a stalled
+      // page skips the beats it missed).
+      *next_frame = std::max(*next_frame + stream_period_, std::chrono::steady_clock::now() - stream_period_);
+      while (!stopping_ && std::chrono::steady_clock::now() < *next_frame) {
+        std::this_thread::sleep_for(std::min<std::chrono::nanoseconds>(*next_frame - std::chrono::steady_clock::now(),
+                                                                       std::chrono::milliseconds(20)));
+      }
+      return !stopping_;
+    });
+  });
+}
+
+std::string ViewServer::FleetFrame() {
+  // Every page's stream shares one rendering of the fleet per half period.
+  std::lock_guard<std::mutex> cache_lock(frame_mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (frame_.empty() || now - frame_built_ >= stream_period_ / 2) {
+    json fleet;
+    {
+      std::lock_guard<std::mutex> lock(shared_.mutex);
+      fleet = shared_.picture.Fleet(SystemClock().Now());
+    }
+    frame_ = SseFrame("fleet", fleet.dump());
+    frame_built_ = now;
+  }
+  return frame_;
+}
+
+Result<int> ViewServer::Bind(const std::string& host, int port) {
+  const int bound = port == 0 ? server_->bind_to_any_port(host.c_str()) : (server_->bind_to_port(host.c_str(), port) ? port : -1);
+  if (bound <= 0) return Error{host + ":" + std::to_string(port), "cannot listen there (in use, or not an address of this host)"};
+  return bound;
+}
+
+void ViewServer::Run() { server_->listen_after_bind(); }
+
+void ViewServer::Stop() {
+  stopping_ = true;
+  if (server_) server_->stop();
+}
+
+}  // namespace vfleet::view
