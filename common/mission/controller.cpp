@@ -120,6 +120,14 @@ bool MissionController::Holds(const Transition& t, const Polygon& polygon, const
         if (cmd == t.command) return true;
       }
       return false;
+    case ConditionKind::kClosestApproach:
+      for (const auto& c : s.contacts) {
+        if (!t.contact_id.empty() && c.id != t.contact_id) continue;
+        const Eigen::Vector2d v(c.speed_mps * std::cos(c.course_rad), c.speed_mps * std::sin(c.course_rad));
+        const Approach a = ClosestApproach(s.position, s.velocity, c.position, v);
+        if (a.distance_m <= t.radius_m && a.in_s <= t.seconds) return true;
+      }
+      return false;
   }
   return false;
 }

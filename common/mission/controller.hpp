@@ -32,6 +32,7 @@ struct ContactView {
 struct Situation {
   double t_s = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // over ground (for closest approaches)
   std::vector<ContactView> contacts;            // other vessels and obstacles (not the boat itself)
   std::vector<std::string> operator_commands;   // received since the previous tick
 };

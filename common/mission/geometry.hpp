@@ -1,5 +1,5 @@
 #pragma once
-// Plane geometry for mission conditions: polygons in the local frame.
+// Plane geometry for mission conditions: polygons in the local frame, closest approaches.
 
 #include <vector>
 
@@ -19,5 +19,14 @@ double DistanceToBoundary(const Polygon& polygon, const Eigen::Vector2d& p) noex
 inline double DistanceOutside(const Polygon& polygon, const Eigen::Vector2d& p) noexcept {
   return Inside(polygon, p) ? 0.0 : DistanceToBoundary(polygon, p);
 }
+
+// Where two vessels holding their velocities come closest: in `in_s` seconds from now (0 when
+// they are already drawing apart, or move alike), at `distance_m` apart.
+struct Approach {
+  double in_s = 0;
+  double distance_m = 0;
+};
+Approach ClosestApproach(const Eigen::Vector2d& own_position, const Eigen::Vector2d& own_velocity,
+                         const Eigen::Vector2d& other_position, const Eigen::Vector2d& other_velocity) noexcept;
 
 }  // namespace vfleet::mission

@@ -30,11 +30,16 @@ inline constexpr std::size_t kMaxFailsafes = 4;
 //  kOutsidePolygonBy polygon, distance_m: the boat is outside the polygon by more than distance_m
 //  kTimeInPhase      seconds
 //  kOperatorCommand  command name (see msgs::FleetCommand), e.g. "resume"
+//  kClosestApproach  contact_id (empty: any contact), radius_m, seconds: at the courses and speeds
+//                    of now, the contact will pass within radius_m of the boat in at most seconds
+//                    (or is within radius_m already); mission files write it
+//                    cpa {contact, within_m, before_s}
 // The values are the wire's: append, never renumber.
 enum class ConditionKind : std::uint8_t {
-  kWithinRadius = 0, kContactInPolygon = 1, kOutsidePolygonBy = 2, kTimeInPhase = 3, kOperatorCommand = 4
+  kWithinRadius = 0, kContactInPolygon = 1, kOutsidePolygonBy = 2, kTimeInPhase = 3, kOperatorCommand = 4,
+  kClosestApproach = 5
 };
-inline constexpr ConditionKind kLastConditionKind = ConditionKind::kOperatorCommand;
+inline constexpr ConditionKind kLastConditionKind = ConditionKind::kClosestApproach;
 
 struct Point2 {
   double x = 0, y = 0;

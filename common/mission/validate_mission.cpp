@@ -55,6 +55,10 @@ void CheckTransition(const MissionSpec& m, const Transition& t, const std::strin
     case ConditionKind::kOperatorCommand:
       if (t.command.empty()) out.push_back({when, "empty command name"});
       break;
+    case ConditionKind::kClosestApproach:
+      if (!(t.radius_m > 0)) out.push_back({when + ".within_m", "must be > 0"});
+      if (!(t.seconds > 0 && t.seconds <= 3600)) out.push_back({when + ".before_s", "must be in ]0, 3600] s"});
+      break;
   }
   CheckName(t.contact_id, when + ".contact", out);
   CheckName(t.command, when, out);
@@ -161,6 +165,7 @@ std::string_view ConditionName(ConditionKind kind) noexcept {
     case ConditionKind::kOutsidePolygonBy: return "outside_polygon_by";
     case ConditionKind::kTimeInPhase: return "time_in_phase_s";
     case ConditionKind::kOperatorCommand: return "operator";
+    case ConditionKind::kClosestApproach: return "cpa";
   }
   return "?";
 }

@@ -298,6 +298,7 @@ void BoatNode::Answer() {
   mission::Situation situation;
   situation.t_s = t_s;
   situation.position = position;
+  situation.velocity = {s.vx_mps, s.vy_mps};
   situation.operator_commands = std::move(operator_commands_);
   operator_commands_.clear();
   ContactPicture picture =

@@ -49,7 +49,11 @@ json NoGo(const field::FieldSpec& spec, const std::optional<msgs::Wind>& wind) {
 }  // namespace
 
 FleetPicture::FleetPicture(std::string source, std::optional<scenario::Scenario> scenario)
-    : source_(std::move(source)), scenario_(std::move(scenario)) {}
+    : source_(std::move(source)),
+      scenario_(std::move(scenario)),
+      epoch_ms_(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                               std::chrono::system_clock::now().time_since_epoch())
+                                               .count())) {}
 
 void FleetPicture::OnFleetState(const msgs::FleetState& fleet, Clock::TimePoint now) {
   // A restarted physics sends its history again: never go back in time.
@@ -189,7 +193,8 @@ json FleetPicture::Fleet(Clock::TimePoint now) const {
   }
   json wind = nullptr;
   if (wind_) wind = {{"from_deg", CentiDeg(wind_->from_rad)}, {"speed_mps", Milli(wind_->speed_mps)}};
-  return {{"t_s", fleet_ ? Seconds(fleet_->stamp_ns) : 0.0},
+  return {{"epoch", epoch_ms_},
+          {"t_s", fleet_ ? Seconds(fleet_->stamp_ns) : 0.0},
           {"step", fleet_ ? fleet_->step : 0},
           {"source", source_},
           {"finished", finished_},
@@ -215,7 +220,7 @@ json FleetPicture::Events(std::uint64_t since) const {
                     {"x_m", e.x_m == 0 && e.y_m == 0 ? json(nullptr) : json(e.x_m)},
                     {"y_m", e.x_m == 0 && e.y_m == 0 ? json(nullptr) : json(e.y_m)}});
   }
-  return {{"events", std::move(list)}, {"next", events_total_}};
+  return {{"events", std::move(list)}, {"next", events_total_}, {"epoch", epoch_ms_}};
 }
 
 Result<json> FleetPicture::Mission(const std::string& boat) const {
@@ -261,6 +266,7 @@ Result<json> FleetPicture::Field(const std::string& boat, double extent_m, int g
   mission::Situation situation;
   situation.t_s = Seconds(state->stamp_ns);
   situation.position = {state->x_m, state->y_m};
+  situation.velocity = {state->vx_mps, state->vy_mps};
   situation.contacts = picture.views;
   const mission::Decision d = controller.Step(situation);
   if (!d.field) return Error{"boat", "'" + boat + "' has no active field"};

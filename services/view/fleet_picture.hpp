@@ -83,6 +83,8 @@ class FleetPicture {
   std::uint64_t fleet_updates_ = 0;
   bool finished_ = false;
   std::optional<Clock::TimePoint> shore_at_;
+  // When this picture began (wall ms): event numbers start at 1 again in a new one.
+  std::uint64_t epoch_ms_;
 };
 
 }  // namespace vfleet::view

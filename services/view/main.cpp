@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -133,7 +134,11 @@ int main(int argc, char** argv) {
   if (!run.empty()) {
     const bool folder = IsDirectory(run);
     const std::string file = folder ? run + "/run.mcap" : run;
-    auto r = view::ReadRecording(file);
+    Result<view::Recording> r = Error{file, "cannot be held in memory whole (too large for this machine)"};
+    try {
+      r = view::ReadRecording(file);
+    } catch (const std::bad_alloc&) {
+    }
     if (!r) {
       std::cerr << kWho << ": " << ToString(r.errors())
                 << (folder ? "\n  (a run folder is replayed from its run.mcap: runs made with --no-record have none)" : "")
@@ -177,9 +182,15 @@ int main(int argc, char** argv) {
     service::Log(kWho, "watching DDS domain " + std::to_string(dds.domain_id) + " (" + bus->transport_description() + ")");
     source = view::StartLiveSource(std::move(bus), shared);
   }
+  (*server)->MarkRunning();
   std::thread serving([&] { (*server)->Run(); });
   service::Log(kWho, "serving " + url);
-  if (!url_file.empty()) std::ofstream(url_file) << url << "\n";
+  if (!url_file.empty()) {
+    // Whole or not at all: whoever waits for the file reads it as soon as it exists.
+    const std::string partial = url_file + ".partial";
+    std::ofstream(partial) << url << "\n";
+    std::rename(partial.c_str(), url_file.c_str());
+  }
 
   // A line every 30 s: where the run is and what the pages cost.
   auto last_report = std::chrono::steady_clock::now();

@@ -115,11 +115,13 @@ class ReplaySource final : public PictureSource {
   bool Pace(std::uint64_t stamp_ns) {
     if (speed_ <= 0) return !stop_;
     if (!first_stamp_) first_stamp_ = stamp_ns;
-    const double due_s = static_cast<double>(stamp_ns - std::min(stamp_ns, *first_stamp_)) * 1e-9 / speed_;
+    // A year at most: a corrupt stamp must not overflow the clock's arithmetic.
+    const double due_s =
+        std::min(static_cast<double>(stamp_ns - std::min(stamp_ns, *first_stamp_)) * 1e-9 / speed_, 86400.0 * 365);
     const auto due = started_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(due_s));
     std::unique_lock<std::mutex> lock(wake_mutex_);
-    return !wake_.wait_until(lock, due, [this] { return stop_; });
+    return !wake_.wait_until(lock, due, [this] { return stop_.load(); });
   }
 
   void Run() {
@@ -156,7 +158,7 @@ class ReplaySource final : public PictureSource {
   std::chrono::steady_clock::time_point started_;
   std::mutex wake_mutex_;
   std::condition_variable wake_;
-  bool stop_ = false;
+  std::atomic<bool> stop_{false};
   std::thread thread_;
 };
 

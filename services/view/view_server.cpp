@@ -2,10 +2,13 @@
 
 #include <httplib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <thread>
+
+#include "services/common/service_support.hpp"
 
 namespace vfleet::view {
 namespace {
@@ -20,10 +23,13 @@ std::optional<std::string> ReadFile(const std::string& path) {
   return s.str();
 }
 
+// Text from the wire or a recording need not be UTF-8: it is shown with U+FFFD, never thrown on.
+std::string Dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
 void Json(httplib::Response& res, const json& j, int status = 200) {
   res.status = status;
   res.set_header("Cache-Control", "no-store");
-  res.set_content(j.dump(), "application/json");
+  res.set_content(Dump(j), "application/json");
 }
 
 void JsonError(httplib::Response& res, int status, const std::string& message) { Json(res, {{"error", message}}, status); }
@@ -80,7 +86,11 @@ ViewServer::ViewServer(SharedPicture& shared, std::map<std::string, std::pair<st
                        std::chrono::milliseconds stream_period)
     : shared_(shared), assets_(std::move(assets)), stream_period_(stream_period), server_(std::make_unique<httplib::Server>()) {
   // Every open page holds a thread for its stream: room for a few pages and the API besides.
-  server_->new_task_queue = [] { return new httplib::ThreadPool(16); };
+  server_->new_task_queue = [] { return new httplib::ThreadPool(kMaxStreams + 8); };
+  // An idle page's connection lets its thread go soon, and a shutdown does not wait on it long.
+  server_->set_keep_alive_timeout(1);
+  server_->set_read_timeout(5, 0);
+  server_->set_write_timeout(5, 0);
   Routes();
 }
 
@@ -103,7 +113,7 @@ void ViewServer::Routes() {
     const auto since = Number(req, res, "since", 0);
     if (!since) return;
     std::lock_guard<std::mutex> lock(shared_.mutex);
-    Json(res, shared_.picture.Events(static_cast<std::uint64_t>(std::max(0.0, *since))));
+    Json(res, shared_.picture.Events(static_cast<std::uint64_t>(std::clamp(*since, 0.0, 1e18))));
   });
   server_->Get("/api/mission", [this](const httplib::Request& req, httplib::Response& res) {
     std::lock_guard<std::mutex> lock(shared_.mutex);
@@ -122,32 +132,42 @@ void ViewServer::Routes() {
     if (f) Json(res, *f); else JsonError(res, 404, ToString(f.errors()));
   });
   server_->Get("/api/stream", [this](const httplib::Request&, httplib::Response& res) {
+    // Each open stream holds one of the server's threads: a bounded number, the rest refused.
+    if (streams_.fetch_add(1) >= kMaxStreams) {
+      streams_.fetch_sub(1);
+      return JsonError(res, 503, "already " + std::to_string(kMaxStreams) + " pages streaming from this view");
+    }
     res.set_header("Cache-Control", "no-store");
     auto sent_events = std::make_shared<std::uint64_t>(0);
     auto next_frame = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-    res.set_chunked_content_provider("text/event-stream", [this, sent_events, next_frame](std::size_t,
-                                                                                          httplib::DataSink& sink) {
-      std::string frames = FleetFrame();
-      {
-        std::lock_guard<std::mutex> lock(shared_.mutex);
-        FleetPicture& p = shared_.picture;
-        if (p.events_total() > *sent_events) {
-          json events = p.Events(*sent_events);
-          *sent_events = events["next"].get<std::uint64_t>();
-          frames += SseFrame("events", events["events"].dump());
-        }
-      }
-      if (!sink.write(frames.data(), frames.size())) return false;
-      streamed_bytes_ += frames.size();
-      // One frame a period, on a fixed beat (a slow write does not slow the beat down; a stalled
-      // page skips the beats it missed).
-      *next_frame = std::max(*next_frame + stream_period_, std::chrono::steady_clock::now() - stream_period_);
-      while (!stopping_ && std::chrono::steady_clock::now() < *next_frame) {
-        std::this_thread::sleep_for(std::min<std::chrono::nanoseconds>(*next_frame - std::chrono::steady_clock::now(),
-                                                                       std::chrono::milliseconds(20)));
-      }
-      return !stopping_;
-    });
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [this, sent_events, next_frame](std::size_t, httplib::DataSink& sink) {
+          try {
+            std::string frames = FleetFrame();
+            {
+              std::lock_guard<std::mutex> lock(shared_.mutex);
+              FleetPicture& p = shared_.picture;
+              if (p.events_total() > *sent_events) {
+                json events = p.Events(*sent_events);
+                *sent_events = events["next"].get<std::uint64_t>();
+                frames += SseFrame("events", Dump(events["events"]));
+              }
+            }
+            if (!sink.write(frames.data(), frames.size())) return false;
+            streamed_bytes_ += frames.size();
+          } catch (const std::exception& e) {
+            service::Log("vfleet-view", std::string("a stream ended: ") + e.what());
+            return false;
+          }
+          // One frame a period, on a fixed beat (a slow write does not slow the beat down; a
+          // stalled page skips the beats it missed).
+          *next_frame = std::max(*next_frame + stream_period_, std::chrono::steady_clock::now() - stream_period_);
+          std::unique_lock<std::mutex> lock(stop_mutex_);
+          stop_wake_.wait_until(lock, *next_frame, [this] { return stopping_.load(); });
+          return !stopping_;
+        },
+        [this](bool) { streams_.fetch_sub(1); });
   });
 }
 
@@ -161,7 +181,7 @@ std::string ViewServer::FleetFrame() {
       std::lock_guard<std::mutex> lock(shared_.mutex);
       fleet = shared_.picture.Fleet(SystemClock().Now());
     }
-    frame_ = SseFrame("fleet", fleet.dump());
+    frame_ = SseFrame("fleet", Dump(fleet));
     frame_built_ = now;
   }
   return frame_;
@@ -173,11 +193,25 @@ Result<int> ViewServer::Bind(const std::string& host, int port) {
   return bound;
 }
 
-void ViewServer::Run() { server_->listen_after_bind(); }
+void ViewServer::Run() {
+  if (!stopping_) server_->listen_after_bind();
+  std::lock_guard<std::mutex> lock(stop_mutex_);
+  ran_out_ = true;
+  stop_wake_.notify_all();
+}
 
 void ViewServer::Stop() {
+  std::unique_lock<std::mutex> lock(stop_mutex_);
   stopping_ = true;
-  if (server_) server_->stop();
+  stop_wake_.notify_all();  // the streams' waits
+  // httplib's stop() does nothing before its listen loop has begun: ask until Run has returned
+  // (or never began).
+  while (running_ && !ran_out_) {
+    lock.unlock();
+    server_->stop();
+    lock.lock();
+    stop_wake_.wait_for(lock, std::chrono::milliseconds(10), [this] { return ran_out_; });
+  }
 }
 
 }  // namespace vfleet::view

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -32,7 +33,12 @@ class ViewServer {
   Result<int> Bind(const std::string& host, int port);
   // Serves until Stop (from another thread).
   void Run();
+  // Ends the streams and the server, and waits until Run has returned (when it was called: call
+  // MarkRunning first on the thread that will call Run).
   void Stop();
+  void MarkRunning() { running_ = true; }
+
+  static constexpr int kMaxStreams = 8;
 
   // Bytes sent on the streams so far (for the figures in the log).
   std::uint64_t streamed_bytes() const noexcept { return streamed_bytes_; }
@@ -49,6 +55,11 @@ class ViewServer {
   std::chrono::milliseconds stream_period_;
   std::unique_ptr<httplib::Server> server_;
   std::atomic<bool> stopping_{false};
+  std::atomic<bool> running_{false};
+  bool ran_out_ = false;  // Run has returned (under stop_mutex_)
+  std::mutex stop_mutex_;
+  std::condition_variable stop_wake_;
+  std::atomic<int> streams_{0};
   std::atomic<std::uint64_t> streamed_bytes_{0};
   std::mutex frame_mutex_;
   std::string frame_;

@@ -161,10 +161,24 @@ def test_replay(out):
         check(bool(first) and sorted(b["id"] for b in first["boats"]) == BOATS and first["source"] == "replay",
               "the replay shows the run's four boats, as a replay")
         check(bool(later), f"simulated time moves on in the replay ({first and first['t_s']} -> {later and later['t_s']})")
+        for query, code in (("api/mission?boat=%FF", 404), ("api/events?since=1e300", 200),
+                            ("api/field?boat=s1&extent=nan", 400), ("api/field?boat=s1&grid=2.5", 400)):
+            status, body = get(url + query)
+            check(status == code and isinstance(body, dict), f"GET /{query}: {status}")
+        # Eight pages may stream at once; a ninth is told so, and the server stops with them open.
+        streams = [urllib.request.urlopen(url + "api/stream", timeout=10) for _ in range(8)]
+        check(all(s.readline().startswith(b"event: fleet") for s in streams), "eight streams at once each get the fleet")
+        status, body = get(url + "api/stream")
+        check(status == 503 and "8 pages" in body.get("error", ""), f"a ninth stream is refused: {status} {body}")
     finally:
         p.send_signal(signal.SIGINT)
-        text = p.communicate(timeout=30)[0]
-    check(p.returncode == 0, f"the replay stops on Ctrl-C with exit 0 ({p.returncode})")
+        try:
+            text = p.communicate(timeout=30)[0]
+        except subprocess.TimeoutExpired:
+            p.kill()
+            text = p.communicate()[0]
+            check(False, "vfleet-view stops within 30 s of Ctrl-C with streams open")
+    check(p.returncode == 0, f"the replay stops on Ctrl-C with exit 0, eight streams open ({p.returncode})")
     print(text[-1500:])
 
 

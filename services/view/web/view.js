@@ -169,6 +169,12 @@
   // ---------------------------------------------------------------- data in
   function onFleet(f) {
     if (!f || !Array.isArray(f.boats)) return;
+    // A restarted vfleet-view numbers its events from 1 again: forget the old numbers.
+    if (st.epoch !== undefined && f.epoch !== st.epoch) {
+      st.events.length = 0; st.eventSeqs.clear(); st.maxSeq = 0;
+      loadEvents(0);
+    }
+    st.epoch = f.epoch;
     const prev = st.fleet;
     if (prev && finite(prev.t_s) && finite(f.t_s) && f.t_s + 1 < prev.t_s) st.tracks.clear(); // replay restarted
     st.fleet = f;

@@ -35,6 +35,50 @@ TEST_CASE("polygons: inside, and distance outside", "[mission][geometry]") {
   CHECK(DistanceOutside(square, {4, 5}) == Approx(5));  // to the corner (1, 1)
 }
 
+TEST_CASE("closest approach: when and how close two vessels holding their velocities pass", "[mission][geometry]") {
+  // Head-on along the x axis, 100 m apart, closing at 2 + 5 m/s, 3 m to one side.
+  Approach a = ClosestApproach({0, 0}, {2, 0}, {100, 3}, {-5, 0});
+  CHECK(a.in_s == Approx(100.0 / 7));
+  CHECK(a.distance_m == Approx(3));
+  // Drawing apart: closest now.
+  a = ClosestApproach({0, 0}, {-1, 0}, {10, 0}, {1, 0});
+  CHECK(a.in_s == 0);
+  CHECK(a.distance_m == Approx(10));
+  // Same velocity: the distance holds.
+  a = ClosestApproach({0, 0}, {1, 1}, {0, 8}, {1, 1});
+  CHECK(a.in_s == 0);
+  CHECK(a.distance_m == Approx(8));
+  // Crossing at right angles: the other, 50 m north of the crossing point, reaches it when the boat does.
+  a = ClosestApproach({-50, 0}, {5, 0}, {0, 50}, {0, -5});
+  CHECK(a.in_s == Approx(10));
+  CHECK(a.distance_m == Approx(0).margin(1e-9));
+}
+
+TEST_CASE("a cpa condition switches before a fast contact arrives, not for one passing wide or moving away",
+          "[mission][controller]") {
+  MissionController c = Make(R"(
+phases:
+  - {name: transit, field: go_x, transitions: [{when: {cpa: {contact: ferry, within_m: 20, before_s: 30}}, goto: clear}]}
+  - {name: clear, field: go_x}
+)");
+  const auto with = [](Situation s, ContactView v) {
+    s.velocity = {1.5, 0};
+    s.contacts.push_back(std::move(v));
+    return s;
+  };
+  const ContactView wide{"ferry", {300, 40}, kPi, 5.0};     // head-on but 40 m to the side
+  const ContactView away{"ferry", {-30, 0}, kPi, 5.0};      // behind, going the other way
+  const ContactView other{"dinghy", {150, 0}, kPi, 5.0};    // not the one the condition names
+  const ContactView far{"ferry", {400, 5}, kPi, 5.0};       // head-on, 400 m: 61.5 s away
+  const ContactView near{"ferry", {180, 5}, kPi, 5.0};      // head-on, 180 m: 27.7 s away
+  CHECK(c.Step(with(At(0, 0, 0), wide)).phase == "transit");
+  CHECK(c.Step(with(At(1, 0, 0), away)).phase == "transit");
+  CHECK(c.Step(with(At(2, 0, 0), other)).phase == "transit");
+  CHECK(c.Step(with(At(3, 0, 0), far)).phase == "transit");
+  // The contact is still 180 m off: `within: 20` of its position would not hold for half a minute.
+  CHECK(c.Step(with(At(4, 0, 0), near)).phase == "clear");
+}
+
 TEST_CASE("the first phase starts, and a waypoint reached moves to the next", "[mission][controller]") {
   MissionController c = Make(R"(
 phases:
