@@ -1,0 +1,48 @@
+# The WRSC 2013 obstacle task (paper-wrsc2013-obstacle.yaml, the paper's mission as printed) with
+# one more way out of 'hold': a predicted encounter. Besides the zodiac entering the square, the
+# boat leaves when the zodiac, at the courses and speeds of now, will pass within 80 m of it in
+# 30 s or less: a fast zodiac coming straight at the boat is met while still outside the square,
+# instead of at the border with the boat no more than 100 m ahead of it (the 5 m/s head-on runs
+# of the robustness grid, README "Robustness of the obstacle task").
+name: wrsc2013-obstacle-cpa
+phases:
+  # The paper's first field: the four borders as repulsive lines (magnitude 100/d; together
+  # they push the boat to the middle of the square) and the zodiac as a repulsive point.
+  - name: hold
+    field:
+      add:
+        - shift: {y: 100, of: {scale: {k: 100, of: repel_line}}}
+        - shift: {y: -100, of: {scale: {k: 100, of: repel_line}}}
+        - shift: {x: 100, of: {rotate: {deg: 90, of: {scale: {k: 100, of: repel_line}}}}}
+        - shift: {x: -100, of: {rotate: {deg: 90, of: {scale: {k: 100, of: repel_line}}}}}
+        - repel_contacts: {k: 100, range_m: 100}
+    transitions:
+      - when: {contact_in_polygon: {contact: zodiac, polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]]}}
+        goto: leave
+      - when: {cpa: {contact: zodiac, within_m: 80, before_s: 30}}
+        goto: leave
+  # The paper's second field: line following with the zodiac as a repulsive point. The line is
+  # fixed when the phase starts (bind): it runs through the zodiac and the boat, directed away
+  # from the zodiac (bearing to the zodiac + 180 deg). That line meets the zodiac's straight
+  # path only at the zodiac itself, so following it never crosses the path ahead of the zodiac.
+  # It does run along the path when the zodiac comes straight at the boat; for that case the
+  # zodiac's path at the switch (its position and course) is also a repulsive line, magnitude
+  # 1000/d, which sends the boat off to whichever side of the path it is on.
+  - name: leave
+    bind:
+      zx: {x_of: zodiac}
+      zy: {y_of: zodiac}
+      away: {bearing_to: zodiac, offset_deg: 180}
+      zcourse: {course_of: zodiac}
+    field:
+      add:
+        - shift: {x: $zx, y: $zy, of: {rotate: {deg: $away, of: {add: [attract_line, go_x]}}}}
+        - shift: {x: $zx, y: $zy, of: {rotate: {deg: $zcourse, of: {scale: {k: 1000, of: repel_line}}}}}
+        - repel_contacts: {k: 200, range_m: 200}
+    transitions:
+      - when: {outside_polygon_by: {polygon: [[-100, -100], [100, -100], [100, 100], [-100, 100]], distance_m: 100}}
+        goto: stopped
+  # 100 m beyond the borders: motor off, so that the boat is easy to pick up.
+  - name: stopped
+    stop_motor: true
+    field: go_x
