@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "common/mission/mission_yaml.hpp"
 #include "common/scenario/scenario.hpp"
 
 namespace vfleet::scenario {
@@ -33,6 +34,23 @@ TEST_CASE("every scenario in deploy/scenarios loads", "[scenario]") {
     const Result<Scenario> s = LoadScenario(dir + "/" + name);
     if (!s) FAIL(ToString(s.errors()));
     for (const auto& b : s->boats) CHECK(b.mission.has_value());
+    ++n;
+  }
+  closedir(d);
+  CHECK(n >= 1);
+}
+
+TEST_CASE("every mission in deploy/missions parses and passes the checks", "[scenario][mission]") {
+  const std::string dir = std::string(VFLEET_SOURCE_DIR) + "/deploy/missions";
+  DIR* d = opendir(dir.c_str());
+  REQUIRE(d != nullptr);
+  int n = 0;
+  while (dirent* e = readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.size() < 6 || name.substr(name.size() - 5) != ".yaml") continue;
+    INFO(name);
+    const auto m = mission::ParseMissionFile(dir + "/" + name);
+    if (!m) FAIL(ToString(m.errors()));
     ++n;
   }
   closedir(d);
