@@ -15,17 +15,10 @@
 namespace vfleet::boat {
 namespace {
 
-struct Recorded {
-  std::string topic;
-  std::uint64_t log_time_ns;
-  std::vector<std::uint8_t> cdr;
-};
-
 // What the boat reads, in file order; its own recorded commands are kept apart.
 struct Collect final : record::McapVisitor {
   std::map<std::uint16_t, std::string> topics;
-  std::vector<Recorded> inputs;
-  std::vector<Recorded> commands;
+  RecordedRun run;
   void OnChannel(const record::McapChannel& c) override { topics[c.id] = c.topic; }
   void OnMessage(const record::McapMessage& m) override {
     const std::string& topic = topics[m.channel_id];
@@ -33,12 +26,12 @@ struct Collect final : record::McapVisitor {
     static const char* const kInputs[] = {"vf_fleet_state", "vf_wind", "vf_contacts", "vf_mission", "vf_fleet_command",
                                           "vf_run_state", "vf_heartbeat", "vf_physics_heartbeat"};
     if (topic == transport::kActuatorCommandTopic.name) {
-      commands.push_back({topic, m.log_time_ns, m.data});
+      run.commands.push_back({topic, m.log_time_ns, m.data});
       return;
     }
     for (const char* t : kInputs) {
       if (topic == t) {
-        inputs.push_back({topic, m.log_time_ns, m.data});
+        run.inputs.push_back({topic, m.log_time_ns, m.data});
         return;
       }
     }
@@ -89,7 +82,7 @@ class Feeder {
     Add(bus, transport::kShoreHeartbeatTopic);
     Add(bus, transport::kPhysicsHeartbeatTopic);
   }
-  Result<bool> Feed(const Recorded& r) { return feed_.at(r.topic)(r.cdr); }
+  Result<bool> Feed(const RecordedSample& r) { return feed_.at(r.topic)(r.cdr); }
 
  private:
   template <typename T>
@@ -106,10 +99,17 @@ class Feeder {
 
 }  // namespace
 
-Result<vehicle::VesselKind> RecordedKind(const std::string& file, const std::string& id) {
-  Collect rec;
-  if (auto read = record::ReadMcap(file, rec); !read) return read.errors();
-  for (const auto& r : rec.inputs) {
+Result<RecordedRun> ReadRecordedRun(const std::string& file) {
+  Collect collect;
+  auto report = record::ReadMcap(file, collect);
+  if (!report) return report.errors();
+  collect.run.file = file;
+  collect.run.truncated = report->truncated;
+  return std::move(collect.run);
+}
+
+Result<vehicle::VesselKind> RecordedKind(const RecordedRun& run, const std::string& id) {
+  for (const auto& r : run.inputs) {
     if (r.topic != transport::kFleetStateTopic.name) continue;
     auto fleet = transport::DecodeCdr<msgs::FleetState>(r.cdr);
     if (!fleet) continue;  // ReplayBoat reports it when it feeds it
@@ -117,19 +117,14 @@ Result<vehicle::VesselKind> RecordedKind(const std::string& file, const std::str
       if (s.vehicle_id == id) return s.kind;
     }
   }
-  return Error{file, "holds no state of boat '" + id + "'"};
+  return Error{run.file, "holds no state of boat '" + id + "'"};
 }
 
-int ReplayBoat(const std::string& file, const BoatConfig& boat, std::ostream& out) {
+int ReplayBoat(const RecordedRun& rec, const BoatConfig& boat, std::ostream& out) {
   BoatConfig config = boat;
   const std::string who = "vfleet-boat --replay: ";
-  Collect rec;
-  auto report = record::ReadMcap(file, rec);
-  if (!report) {
-    out << who << ToString(report.errors()) << "\n";
-    return 2;
-  }
-  if (!report->truncated.empty()) out << who << file << ": " << report->truncated << "; replaying what it holds\n";
+  const std::string& file = rec.file;
+  if (!rec.truncated.empty()) out << who << file << ": " << rec.truncated << "; replaying what it holds\n";
 
   // The recorded answers of this boat, the first per step (a step asked again is answered alike).
   std::map<std::uint64_t, msgs::ActuatorCommand> recorded;
@@ -159,7 +154,7 @@ int ReplayBoat(const std::string& file, const BoatConfig& boat, std::ostream& ou
   std::uint64_t now = t0;
   bool running = true;
   std::string error;
-  const auto feed = [&](const Recorded& r) {
+  const auto feed = [&](const RecordedSample& r) {
     if (r.log_time_ns > now) {
       clock.Advance(std::chrono::nanoseconds(r.log_time_ns - now));
       now = r.log_time_ns;

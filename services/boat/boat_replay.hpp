@@ -7,18 +7,36 @@
 // how much, and how many do. The regression test for a guidance change.
 
 #include <ostream>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "services/boat/boat_node.hpp"
 
 namespace vfleet::boat {
 
-// Exit status: 0 identical, 1 differences, 2 the recording cannot be replayed (unreadable, no
-// such boat, a message that does not decode).
-int ReplayBoat(const std::string& file, const BoatConfig& config, std::ostream& out);
+struct RecordedSample {
+  std::string topic;
+  std::uint64_t log_time_ns;
+  std::vector<std::uint8_t> cdr;
+};
 
-// The kind of boat `id` as the recording's first fleet state holding it says; an error if the
-// file cannot be read or holds no state of that boat.
-Result<vehicle::VesselKind> RecordedKind(const std::string& file, const std::string& id);
+// What a boat reads from a recording, in file order, and the boats' recorded commands apart; read
+// once for both calls below.
+struct RecordedRun {
+  std::string file;
+  std::vector<RecordedSample> inputs;
+  std::vector<RecordedSample> commands;
+  std::string truncated;  // how the file ends early ("" when it does not)
+};
+Result<RecordedRun> ReadRecordedRun(const std::string& file);
+
+// Exit status: 0 identical, 1 differences, 2 the recording cannot be replayed (no such boat, a
+// message that does not decode).
+int ReplayBoat(const RecordedRun& run, const BoatConfig& config, std::ostream& out);
+
+// The kind of boat `id` as the recording's first fleet state holding it says; an error if it
+// holds no state of that boat.
+Result<vehicle::VesselKind> RecordedKind(const RecordedRun& run, const std::string& id);
 
 }  // namespace vfleet::boat

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include "common/vehicle/controller_tuning.hpp"
@@ -59,9 +60,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   config.kind = *vfleet::vehicle::ParseVesselKind(kind);
-  if (!replay.empty() && kind_option->count() == 0) {
-    // The recorded boat's kind, which ReplayBoat reads; tuning needs it first.
-    const auto recorded = vfleet::boat::RecordedKind(replay, config.id);
+  std::optional<vfleet::boat::RecordedRun> recording;
+  if (!replay.empty()) {
+    auto read = vfleet::boat::ReadRecordedRun(replay);
+    if (!read) {
+      std::cerr << "vfleet-boat --replay: " << vfleet::ToString(read.errors()) << "\n";
+      return 2;
+    }
+    recording = std::move(read).value();
+  }
+  if (recording && kind_option->count() == 0) {
+    // The recorded boat's kind; tuning needs it first.
+    const auto recorded = vfleet::boat::RecordedKind(*recording, config.id);
     if (!recorded) {
       std::cerr << "vfleet-boat --replay: " << vfleet::ToString(recorded.errors()) << "\n";
       return 2;
@@ -93,7 +103,7 @@ int main(int argc, char** argv) {
     config.home = Eigen::Vector2d(home[0], home[1]);
   }
   config.wait_for_step = std::chrono::milliseconds(wait_ms);
-  if (!replay.empty()) return vfleet::boat::ReplayBoat(replay, config, std::cout);
+  if (recording) return vfleet::boat::ReplayBoat(*recording, config, std::cout);
   vfleet::service::InstallStopHandlers();
   try {
     auto bus = vfleet::service::MakeBus(dds, "boat-" + config.id, "vfleet-boat");
