@@ -175,6 +175,7 @@ json FleetPicture::Fleet(Clock::TimePoint now) const {
   }
   json contacts = json::array();
   for (const msgs::ContactList* list : LatestLists()) {
+    const bool quiet = fleet_ && Seconds(fleet_->stamp_ns) - Seconds(list->stamp_ns) > kQuietListS;
     for (const auto& c : list->contacts) {
       // The fleet's own boats are drawn as boats.
       if (std::find(fleet_ids.begin(), fleet_ids.end(), c.contact_id) != fleet_ids.end()) continue;
@@ -188,7 +189,7 @@ json FleetPicture::Fleet(Clock::TimePoint now) const {
                           {"course_deg", CentiDeg(c.course_rad)},
                           {"speed_mps", Milli(c.speed_mps)},
                           {"radius_m", c.radius_m},
-                          {"stale", c.stale}});
+                          {"stale", c.stale || quiet}});
     }
   }
   json wind = nullptr;
@@ -245,9 +246,7 @@ Result<json> FleetPicture::Mission(const std::string& boat) const {
               {"tree", tree},          {"circles", circles},  {"polygons", polygons}};
 }
 
-Result<json> FleetPicture::Field(const std::string& boat, double extent_m, int grid) const {
-  if (!(extent_m > 0 && extent_m <= 1e6)) return Error{"extent", "must be in (0, 1e6] metres"};
-  if (grid < 2 || grid > 101) return Error{"grid", "must be 2 to 101 points a side"};
+Result<FieldInputs> FleetPicture::FieldInputsOf(const std::string& boat) const {
   const msgs::VehicleState* state = StateOf(boat);
   if (!state) return Error{"boat", "no state heard for '" + boat + "'"};
   auto m = missions_.find(boat);
@@ -255,14 +254,32 @@ Result<json> FleetPicture::Field(const std::string& boat, double extent_m, int g
   if (m == missions_.end() || st == statuses_.end() || st->second.status.mission_revision != m->second.revision) {
     return Error{"boat", "'" + boat + "' runs no mission the view has heard"};
   }
-  const msgs::BoatStatus& status = st->second.status;
+  FieldInputs in{boat, *state, *fleet_, {}, m->second.spec, st->second.status, wind_};
+  for (const msgs::ContactList* list : LatestLists()) in.lists.push_back(*list);
+  return in;
+}
+
+Result<json> FleetPicture::Field(const std::string& boat, double extent_m, int grid) const {
+  auto in = FieldInputsOf(boat);
+  if (!in) return in.errors();
+  return SampleField(*in, extent_m, grid);
+}
+
+Result<json> SampleField(const FieldInputs& in, double extent_m, int grid) {
+  if (!(extent_m > 0 && extent_m <= 1e6)) return Error{"extent", "must be in (0, 1e6] metres"};
+  if (grid < 2 || grid > 101) return Error{"grid", "must be 2 to 101 points a side"};
+  const std::string& boat = in.boat;
+  const msgs::VehicleState* state = &in.state;
+  const msgs::BoatStatus& status = in.status;
+  const std::optional<msgs::Wind>& wind = in.wind;
   // The controller where the boat's status says it stands, stepped once at the boat's state.
   mission::ResumePoint here{true, status.phase_index, status.phase_since_ns, status.bound, status.motor_stopped};
-  auto created = mission::MissionController::Create(m->second.spec, here);
+  auto created = mission::MissionController::Create(in.mission, here);
   if (!created) return created.errors();
   mission::MissionController controller = std::move(*created);
-  const boat::ContactPicture picture =
-      boat::PictureContacts(boat, *fleet_, LatestLists(), state->stamp_ns, boat::ContactPolicy{});
+  std::vector<const msgs::ContactList*> lists;
+  for (const auto& l : in.lists) lists.push_back(&l);
+  const boat::ContactPicture picture = boat::PictureContacts(boat, in.fleet, lists, state->stamp_ns, boat::ContactPolicy{});
   mission::Situation situation;
   situation.t_s = Seconds(state->stamp_ns);
   situation.position = {state->x_m, state->y_m};
@@ -273,9 +290,9 @@ Result<json> FleetPicture::Field(const std::string& boat, double extent_m, int g
   field::EvalContext ctx;
   ctx.contacts = picture.live.data();
   ctx.contact_count = picture.live.size();
-  if (wind_) {
+  if (wind) {
     ctx.has_wind = true;
-    ctx.wind_from_rad = wind_->from_rad;
+    ctx.wind_from_rad = wind->from_rad;
   }
   json samples = json::array();
   const double step = extent_m / (grid - 1);
@@ -306,7 +323,7 @@ Result<json> FleetPicture::Field(const std::string& boat, double extent_m, int g
               {"samples", std::move(samples)},
               {"streamline", std::move(streamline)},
               {"desired_heading_deg", Deg(status.desired_heading_rad)},
-              {"no_go", state->kind == vehicle::VesselKind::kSailboat ? NoGo(d.field->spec(), wind_) : json(nullptr)},
+              {"no_go", state->kind == vehicle::VesselKind::kSailboat ? NoGo(d.field->spec(), wind) : json(nullptr)},
               {"tree", field::PrintFieldYaml(d.field->spec())}};
 }
 

@@ -24,6 +24,21 @@
 
 namespace vfleet::view {
 
+// What the field of one boat is computed from: copies, so that the sampling runs outside the
+// picture's lock.
+struct FieldInputs {
+  std::string boat;
+  msgs::VehicleState state;
+  msgs::FleetState fleet;
+  std::vector<msgs::ContactList> lists;
+  mission::MissionSpec mission;
+  msgs::BoatStatus status;
+  std::optional<msgs::Wind> wind;
+};
+
+// GET /api/field's answer: N x N samples over a square of side extent_m centred on the boat.
+Result<nlohmann::json> SampleField(const FieldInputs& in, double extent_m, int grid);
+
 class FleetPicture {
  public:
   // `source` is "live" or "replay"; the scenario (if known) gives the origin, the areas and the
@@ -44,13 +59,17 @@ class FleetPicture {
   nlohmann::json Fleet(Clock::TimePoint now) const;
   nlohmann::json Events(std::uint64_t since) const;
   Result<nlohmann::json> Mission(const std::string& boat) const;
-  Result<nlohmann::json> Field(const std::string& boat, double extent_m, int grid) const;
+  Result<nlohmann::json> Field(const std::string& boat, double extent_m, int grid) const;  // FieldInputsOf + SampleField
+  Result<FieldInputs> FieldInputsOf(const std::string& boat) const;
 
   std::uint64_t events_total() const noexcept { return events_total_; }
   std::uint64_t fleet_updates() const noexcept { return fleet_updates_; }
 
   // The events kept for /api/events: older ones are dropped (events_total counts them all).
   static constexpr std::size_t kKeptEvents = 2000;
+  // A broadcaster's last list this much simulated time older than the fleet's state: its
+  // contacts are drawn stale (it has gone quiet).
+  static constexpr double kQuietListS = 10.0;
 
  private:
   struct Heard {

@@ -127,8 +127,14 @@ void ViewServer::Routes() {
     if (!grid) return;
     if (!(*extent > 0 && *extent <= 1e6)) return JsonError(res, 400, "extent must be in (0, 1e6] metres");
     if (!(*grid >= 2 && *grid <= 101 && std::floor(*grid) == *grid)) return JsonError(res, 400, "grid must be a whole 2 to 101");
-    std::lock_guard<std::mutex> lock(shared_.mutex);
-    auto f = shared_.picture.Field(req.get_param_value("boat"), *extent, static_cast<int>(*grid));
+    Result<FieldInputs> in = Error{"boat", "not looked up"};
+    {
+      std::lock_guard<std::mutex> lock(shared_.mutex);
+      in = shared_.picture.FieldInputsOf(req.get_param_value("boat"));
+    }
+    if (!in) return JsonError(res, 404, ToString(in.errors()));
+    // Outside the lock: a large grid must not hold up the DDS pump or the streams.
+    auto f = SampleField(*in, *extent, static_cast<int>(*grid));
     if (f) Json(res, *f); else JsonError(res, 404, ToString(f.errors()));
   });
   server_->Get("/api/stream", [this](const httplib::Request&, httplib::Response& res) {

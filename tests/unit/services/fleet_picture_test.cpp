@@ -120,9 +120,14 @@ TEST_CASE("the view's fleet: boats with their statuses, contacts of the latest s
   REQUIRE(f["contacts"].size() == 2);
   CHECK(f["contacts"][0]["x_m"].get<double>() == 11);
 
+  // A broadcaster gone quiet for more than kQuietListS of simulated time: its contacts are stale.
+  CHECK_FALSE(p.Fleet(kNow)["contacts"][0]["stale"].get<bool>());
+  p.OnFleetState(Fleet(12 + 101, {State("m1", 1, 2)}), kNow);
+  CHECK(p.Fleet(kNow)["contacts"][0]["stale"].get<bool>());
+
   // A restarted physics's history does not take the picture back in time.
   p.OnFleetState(Fleet(3, {State("m1", 0, 0)}), kNow);
-  CHECK(p.Fleet(kNow)["step"] == 10);
+  CHECK(p.Fleet(kNow)["step"] == 113);
 }
 
 TEST_CASE("the view's events: a sequence from 1, asked for after a given one", "[services][view]") {
