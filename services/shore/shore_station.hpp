@@ -78,7 +78,6 @@ class ShoreStation {
 
   void PrintTable(std::ostream& out) const;
   const std::map<std::string, Seen>& fleet() const noexcept { return fleet_; }
-  std::size_t connected_writers() const;
   bool finished() const noexcept { return finished_; }
 
  private:

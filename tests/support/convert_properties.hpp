@@ -196,9 +196,10 @@ void EnumeratorsOutOfRangeAreRefused() {
   CHECK_THAT(Problems(Adapter::SendErrors(status)), Equals("BoatStatus.mode: enumerator value 9 is out of range (0..4)"));
 
   msgs::Mission mission = SampleMission();
-  mission.spec.phases[3].transitions[1].condition = static_cast<mission::ConditionKind>(5);
+  mission.spec.phases[3].transitions[1].condition =
+      static_cast<mission::ConditionKind>(static_cast<int>(mission::kLastConditionKind) + 1);
   CHECK_THAT(Problems(Adapter::SendErrors(mission)),
-             Equals("Mission.phases[3].transitions[1].condition: enumerator value 5 is out of range (0..4)"));
+             Equals("Mission.phases[3].transitions[1].condition: enumerator value 6 is out of range (0..5)"));
 }
 
 }  // namespace vfleet::transport::test

@@ -90,7 +90,7 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     event.kind(static_cast<wire::EventKind>(10));
     CHECK_THAT(Problems(FromWire(event)), Contains("Event.kind"));
     wire::Mission mission = *ToWire(SampleMission());
-    mission.phases()[1].transitions()[0].condition(static_cast<wire::ConditionKind>(5));
+    mission.phases()[1].transitions()[0].condition(static_cast<wire::ConditionKind>(wire::CONDITION_CLOSEST_APPROACH + 1));
     mission.phases()[2].bindings()[1].kind(static_cast<wire::BindingKind>(4));
     const std::string all = Problems(FromWire(mission));
     CHECK_THAT(all, Contains("Mission.phases[1].transitions[0].condition"));
