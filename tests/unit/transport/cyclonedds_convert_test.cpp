@@ -154,7 +154,7 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     SetRaw(event.wire.kind, 10);
     CHECK_THAT(Problems(FromWire(event.wire)), Contains("Event.kind"));
     Sent<msgs::Mission> mission(SampleMission());
-    SetRaw(mission.wire.phases._buffer[1].transitions._buffer[0].condition, 5);
+    SetRaw(mission.wire.phases._buffer[1].transitions._buffer[0].condition, vfleet_wire_CONDITION_CLOSEST_APPROACH + 1);
     SetRaw(mission.wire.phases._buffer[2].bindings._buffer[1].kind, 4);
     const std::string all = Problems(FromWire(mission.wire));
     CHECK_THAT(all, Contains("Mission.phases[1].transitions[0].condition"));
