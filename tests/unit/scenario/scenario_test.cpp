@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <vector>
 
 #include "common/mission/mission_yaml.hpp"
 #include "common/scenario/scenario.hpp"
@@ -22,39 +23,39 @@ std::string Write(const std::string& text) {
   return name;
 }
 
-TEST_CASE("every scenario in deploy/scenarios loads", "[scenario]") {
-  const std::string dir = std::string(VFLEET_SOURCE_DIR) + "/deploy/scenarios";
+// The .yaml files of a folder of the source tree, by path.
+std::vector<std::string> YamlFiles(const std::string& folder) {
+  const std::string dir = std::string(VFLEET_SOURCE_DIR) + "/" + folder;
+  std::vector<std::string> files;
   DIR* d = opendir(dir.c_str());
   REQUIRE(d != nullptr);
-  int n = 0;
   while (dirent* e = readdir(d)) {
     const std::string name = e->d_name;
-    if (name.size() < 6 || name.substr(name.size() - 5) != ".yaml") continue;
-    INFO(name);
-    const Result<Scenario> s = LoadScenario(dir + "/" + name);
-    if (!s) FAIL(ToString(s.errors()));
-    for (const auto& b : s->boats) CHECK(b.mission.has_value());
-    ++n;
+    if (name.size() >= 6 && name.substr(name.size() - 5) == ".yaml") files.push_back(dir + "/" + name);
   }
   closedir(d);
-  CHECK(n >= 1);
+  return files;
+}
+
+TEST_CASE("every scenario in deploy/scenarios loads", "[scenario]") {
+  const auto files = YamlFiles("deploy/scenarios");
+  for (const auto& file : files) {
+    INFO(file);
+    const Result<Scenario> s = LoadScenario(file);
+    if (!s) FAIL(ToString(s.errors()));
+    for (const auto& b : s->boats) CHECK(b.mission.has_value());
+  }
+  CHECK(files.size() >= 1);
 }
 
 TEST_CASE("every mission in deploy/missions parses and passes the checks", "[scenario][mission]") {
-  const std::string dir = std::string(VFLEET_SOURCE_DIR) + "/deploy/missions";
-  DIR* d = opendir(dir.c_str());
-  REQUIRE(d != nullptr);
-  int n = 0;
-  while (dirent* e = readdir(d)) {
-    const std::string name = e->d_name;
-    if (name.size() < 6 || name.substr(name.size() - 5) != ".yaml") continue;
-    INFO(name);
-    const auto m = mission::ParseMissionFile(dir + "/" + name);
+  const auto files = YamlFiles("deploy/missions");
+  for (const auto& file : files) {
+    INFO(file);
+    const auto m = mission::ParseMissionFile(file);
     if (!m) FAIL(ToString(m.errors()));
-    ++n;
   }
-  closedir(d);
-  CHECK(n >= 1);
+  CHECK(files.size() >= 1);
 }
 
 TEST_CASE("obstacles move at constant velocity or along timed waypoints", "[scenario]") {
