@@ -7,6 +7,8 @@
 #   4. a busy sea in real time: 50 boats among 500 obstacles (paged contact lists) against the
 #      same fleet among 2, late steps and CPU per process;
 #   5. DDS Security: time to a matched fleet, lock-step throughput and CPU, secure vs plain.
+#   6.-7. recording and the live view (below);
+#   8. avoidance: the randomized encounter suite, reactive vs predictive on the same encounters.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
@@ -56,3 +58,7 @@ python3 tests/bench/record_cost.py out/bench/record "${VFLEET_BENCH_SIM_S:-120}"
 echo
 echo "== 7. what the live view costs (50 boats, 500 obstacles, a headless Chromium page; live and replayed) =="
 python3 tests/bench/view_cost.py build/bin . out/bench/view "${VFLEET_BENCH_VIEW_S:-90}" 50 500
+
+echo
+echo "== 8. avoidance: 1000 randomized encounters, the paper's reactive field vs the predictive one (in-process fleet) =="
+build/tests/bench/vfleet-bench-encounters --encounters "${VFLEET_BENCH_ENCOUNTERS:-1000}" --out out/bench/encounters

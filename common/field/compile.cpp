@@ -68,6 +68,12 @@ class Builder {
   NodePtr Make(const ProjectWind& op, const SpecNode& node) const {
     return std::make_unique<ProjectWindNode>(op.half_angle_deg, Build(node.children[0]));
   }
+  NodePtr Make(const PredictContacts& op, const SpecNode& node) const {
+    return std::make_unique<PredictContactsNode>(op.horizon_s, Build(node.children[0]));
+  }
+  NodePtr Make(const Colregs& op, const SpecNode& node) const {
+    return std::make_unique<ColregsNode>(op.deg, Build(node.children[0]));
+  }
 
   const FieldSpec& spec_;
 };

@@ -46,6 +46,12 @@ struct Interpreter {
   Vec2 Apply(const ProjectWind& op, const SpecNode& node, const Vec2& p) const {
     return ProjectOnMeasuredWind(op.half_angle_deg, At(node.children[0], p), ctx);
   }
+  Vec2 Apply(const PredictContacts& op, const SpecNode& node, const Vec2& p) const {
+    return Interpreter{spec, With(ctx, &EvalContext::horizon_s, op.horizon_s)}.At(node.children[0], p);
+  }
+  Vec2 Apply(const Colregs& op, const SpecNode& node, const Vec2& p) const {
+    return Interpreter{spec, With(ctx, &EvalContext::give_way_deg, op.deg)}.At(node.children[0], p);
+  }
 };
 
 }  // namespace

@@ -140,6 +140,23 @@ struct Describe<ProjectWind> {
   }};
 };
 
+template <>
+struct Describe<PredictContacts> {
+  static constexpr std::string_view name = "predict_contacts";
+  static constexpr Arity arity = Arity::kOne;
+  static constexpr std::array<Param<PredictContacts>, 1> params{{
+      {"horizon_s", &PredictContacts::horizon_s, 60.0, Range::kPositive},
+  }};
+};
+template <>
+struct Describe<Colregs> {
+  static constexpr std::string_view name = "colregs";
+  static constexpr Arity arity = Arity::kOne;
+  static constexpr std::array<Param<Colregs>, 1> params{{
+      {"deg", &Colregs::deg, 45.0, Range::kOpenRightAngle},
+  }};
+};
+
 // Arity of the kind held by `params`.
 Arity ArityOf(const NodeParams& params) noexcept;
 

@@ -36,12 +36,18 @@ struct Project { double wind_from_deg = 0.0; double half_angle_deg = 45.0; };
 struct RepelContacts { double k = 0.0; double range_m = 0.0; };
 // `project` with the measured wind's from-direction instead of a fixed one.
 struct ProjectWind { double half_angle_deg = 45.0; };
+// The repel_contacts below predict: each moving contact also repels from where it will be at its
+// closest approach, if that is within horizon_s.
+struct PredictContacts { double horizon_s = 60.0; };
+// The repel_contacts below follow the passing rules: a contact to keep clear of has its
+// repulsion turned by deg to the give-way side.
+struct Colregs { double deg = 45.0; };
 
 // The order is part of the wire format (FieldNode.kind is the index): append, never reorder.
 using NodeParams = std::variant<AttractCircle, Circular, AttractLine, GoX, AttractPointLong,
                                 AttractPointShort, RepelPoint, RepelLine,  //
                                 Add, Rotate, Scale, Gain, Shift, Project,  //
-                                RepelContacts, ProjectWind>;
+                                RepelContacts, ProjectWind, PredictContacts, Colregs>;
 
 struct SpecNode {
   NodeParams params;

@@ -128,6 +128,10 @@ bool MissionController::Holds(const Transition& t, const Polygon& polygon, const
         if (a.distance_m <= t.radius_m && a.in_s <= t.seconds) return true;
       }
       return false;
+    case ConditionKind::kDeadEnd:
+      return s.dead_end.kind != DeadEndKind::kNone &&
+             (t.command.empty() || t.command == DeadEndName(s.dead_end.kind)) &&
+             s.t_s - s.dead_end.since_s >= t.seconds;
   }
   return false;
 }

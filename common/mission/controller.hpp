@@ -16,6 +16,7 @@
 
 #include "common/core/result.hpp"
 #include "common/field/field.hpp"
+#include "common/mission/dead_end.hpp"
 #include "common/mission/geometry.hpp"
 #include "common/mission/mission_spec.hpp"
 
@@ -35,6 +36,7 @@ struct Situation {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // over ground (for closest approaches)
   std::vector<ContactView> contacts;            // other vessels and obstacles (not the boat itself)
   std::vector<std::string> operator_commands;   // received since the previous tick
+  DeadEnd dead_end;                              // what the boat's DeadEndDetector says of it
 };
 
 struct Decision {

@@ -29,13 +29,4 @@ double DistanceToBoundary(const Polygon& poly, const Eigen::Vector2d& p) noexcep
   return best;
 }
 
-Approach ClosestApproach(const Eigen::Vector2d& own_position, const Eigen::Vector2d& own_velocity,
-                         const Eigen::Vector2d& other_position, const Eigen::Vector2d& other_velocity) noexcept {
-  const Eigen::Vector2d r = other_position - own_position;  // where the other is, seen from the boat
-  const Eigen::Vector2d w = other_velocity - own_velocity;  // how it moves, seen from the boat
-  const double w2 = w.squaredNorm();
-  const double t = w2 > 1e-12 ? std::max(0.0, -r.dot(w) / w2) : 0.0;
-  return {t, (r + w * t).norm()};
-}
-
 }  // namespace vfleet::mission

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "common/field/encounter.hpp"
+
 namespace vfleet::mission {
 
 using Polygon = std::vector<Eigen::Vector2d>;
@@ -21,12 +23,9 @@ inline double DistanceOutside(const Polygon& polygon, const Eigen::Vector2d& p) 
 }
 
 // Where two vessels holding their velocities come closest: in `in_s` seconds from now (0 when
-// they are already drawing apart, or move alike), at `distance_m` apart.
-struct Approach {
-  double in_s = 0;
-  double distance_m = 0;
-};
-Approach ClosestApproach(const Eigen::Vector2d& own_position, const Eigen::Vector2d& own_velocity,
-                         const Eigen::Vector2d& other_position, const Eigen::Vector2d& other_velocity) noexcept;
+// they are already drawing apart, or move alike), at `distance_m` apart. One computation for
+// the `cpa` condition and the predictive fields.
+using field::Approach;
+using field::ClosestApproach;
 
 }  // namespace vfleet::mission

@@ -34,12 +34,15 @@ inline constexpr std::size_t kMaxFailsafes = 4;
 //                    of now, the contact will pass within radius_m of the boat in at most seconds
 //                    (or is within radius_m already); mission files write it
 //                    cpa {contact, within_m, before_s}
+//  kDeadEnd          command (the dead end's kind, empty: any), seconds: the boat has been in a
+//                    dead end (dead_end.hpp) for at least seconds; mission files write it
+//                    dead_end {kind, for_s}
 // The values are the wire's: append, never renumber.
 enum class ConditionKind : std::uint8_t {
   kWithinRadius = 0, kContactInPolygon = 1, kOutsidePolygonBy = 2, kTimeInPhase = 3, kOperatorCommand = 4,
-  kClosestApproach = 5
+  kClosestApproach = 5, kDeadEnd = 6
 };
-inline constexpr ConditionKind kLastConditionKind = ConditionKind::kClosestApproach;
+inline constexpr ConditionKind kLastConditionKind = ConditionKind::kDeadEnd;
 
 struct Point2 {
   double x = 0, y = 0;

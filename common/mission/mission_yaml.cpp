@@ -47,7 +47,7 @@ std::vector<Point2> ToPoints(const std::vector<Eigen::Vector2d>& points) {
 void ReadCondition(const YAML::Node& node, const std::string& path, Transition& t, Errors& errors) {
   if (!node.IsMap() || node.size() != 1) {
     errors.push_back({path, "expected one condition: within, contact_in_polygon, outside_polygon_by, "
-                            "time_in_phase_s, operator or cpa" + config::LineOf(node)});
+                            "time_in_phase_s, operator, cpa or dead_end" + config::LineOf(node)});
     return;
   }
   const std::string kind = node.begin()->first.Scalar();
@@ -91,9 +91,15 @@ void ReadCondition(const YAML::Node& node, const std::string& path, Transition& 
     t.radius_m = r.Number("within_m", config::Need::kRequired).value_or(0);
     t.seconds = r.Number("before_s", config::Need::kRequired).value_or(0);
     r.Finish();
+  } else if (kind == "dead_end") {
+    t.condition = ConditionKind::kDeadEnd;
+    MapReader r(body, sub, errors);
+    t.command = r.String("kind", "");
+    t.seconds = r.Number("for_s", config::Need::kOptional).value_or(0);
+    r.Finish();
   } else {
     errors.push_back({sub, "unknown condition '" + kind + "' (expected within, contact_in_polygon, "
-                           "outside_polygon_by, time_in_phase_s, operator or cpa)" + config::LineOf(node)});
+                           "outside_polygon_by, time_in_phase_s, operator, cpa or dead_end)" + config::LineOf(node)});
   }
 }
 

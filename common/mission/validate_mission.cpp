@@ -6,6 +6,7 @@
 
 #include "common/field/kinds.hpp"
 #include "common/field/validate.hpp"
+#include "common/mission/dead_end.hpp"
 
 namespace vfleet::mission {
 namespace {
@@ -58,6 +59,13 @@ void CheckTransition(const MissionSpec& m, const Transition& t, const std::strin
     case ConditionKind::kClosestApproach:
       if (!(t.radius_m > 0)) out.push_back({when + ".within_m", "must be > 0"});
       if (!(t.seconds > 0 && t.seconds <= 3600)) out.push_back({when + ".before_s", "must be in ]0, 3600] s"});
+      break;
+    case ConditionKind::kDeadEnd:
+      if (!t.command.empty() && !ParseDeadEnd(t.command)) {
+        out.push_back({when + ".kind", "unknown dead end '" + t.command + "' (expected " +
+                                           std::string(DeadEndNames()) + ", or none for any)"});
+      }
+      if (!(t.seconds >= 0 && t.seconds <= 3600)) out.push_back({when + ".for_s", "must be in [0, 3600] s"});
       break;
   }
   CheckName(t.contact_id, when + ".contact", out);
@@ -166,6 +174,7 @@ std::string_view ConditionName(ConditionKind kind) noexcept {
     case ConditionKind::kTimeInPhase: return "time_in_phase_s";
     case ConditionKind::kOperatorCommand: return "operator";
     case ConditionKind::kClosestApproach: return "cpa";
+    case ConditionKind::kDeadEnd: return "dead_end";
   }
   return "?";
 }

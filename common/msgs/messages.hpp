@@ -162,6 +162,7 @@ struct BoatStatus {
   std::string failsafe;  // the failsafe in force, e.g. "lost_shore" ("": none)
   std::uint64_t failsafe_since_ns = 0;
   std::uint64_t command_sequence = 0;  // the last fleet command received: the shore's acknowledgement (0: none)
+  std::string dead_end;                // the dead end it is in (common/mission/dead_end.hpp; "": none)
 };
 
 // "I am here", every second of wall time (the shore station's: a boat's lost-shore failsafe
@@ -192,8 +193,9 @@ enum class EventKind : std::uint8_t {
   kFailsafeEntered = 7,    // subject: the boat; other: the failsafe (lost_shore, stale_contacts, ...)
   kFailsafeExited = 8,
   kWatchdog = 9,           // physics took over a silent controller's hull (motor stopped, sheet eased)
+  kDeadEnd = 10,           // subject: the boat; other: the dead end (stalled, in_irons, ...); detail: why
 };
-inline constexpr EventKind kLastEventKind = EventKind::kWatchdog;
+inline constexpr EventKind kLastEventKind = EventKind::kDeadEnd;
 struct Event {
   std::uint64_t stamp_ns = 0;
   EventKind kind = EventKind::kInfo;

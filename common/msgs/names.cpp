@@ -54,6 +54,7 @@ std::string_view EventName(EventKind kind) noexcept {
     case EventKind::kFailsafeEntered: return "failsafe_entered";
     case EventKind::kFailsafeExited: return "failsafe_exited";
     case EventKind::kWatchdog: return "watchdog";
+    case EventKind::kDeadEnd: return "dead_end";
   }
   return "?";
 }

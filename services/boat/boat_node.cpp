@@ -304,7 +304,7 @@ void BoatNode::Answer() {
   ContactPicture picture =
       PictureContacts(config_.id, pending_fleet_, contact_lists_.At(s.step), s.stamp_ns, config_.contacts);
   situation.contacts = std::move(picture.views);
-  const std::vector<field::LiveContact>& live = picture.live;
+  situation.dead_end = dead_ends_.current();
   if (picture.too_old != reported_too_old_) {
     service::Log(who_, "t=" + Seconds(t_s) + " s: " + std::to_string(picture.too_old) +
                            " contact report(s) older than " + Seconds(config_.contacts.max_age_s) + " s left out");
@@ -327,6 +327,7 @@ void BoatNode::Answer() {
     field = d.field;
     stop_motor = d.stop_motor;
     if (d.phase_changed) {
+      dead_ends_.Forget();
       service::Log(who_, "t=" + Seconds(t_s) + " s: phase '" + d.phase + "'");
       PublishEvent(msgs::EventKind::kPhaseChange, s.stamp_ns, d.phase, mission_->mission().name, s.x_m, s.y_m);
       status_dirty_ = true;
@@ -349,13 +350,7 @@ void BoatNode::Answer() {
   const bool idle = field == nullptr;
 
   // Step 3: the field at the boat, live nodes reading the contacts and the wind.
-  field::EvalContext ctx;
-  ctx.contacts = live.data();
-  ctx.contact_count = live.size();
-  if (wind_) {
-    ctx.has_wind = true;
-    ctx.wind_from_rad = wind_->from_rad;
-  }
+  const field::EvalContext ctx = LiveContext(picture, s, wind_);
   const field::Vec2 v = idle ? field::Vec2::Zero() : field->Evaluate(position, ctx);
 
   // Step 4: low-level control.
@@ -364,6 +359,7 @@ void BoatNode::Answer() {
                       mode_ == msgs::BoatMode::kAborted;
   const vehicle::Wind wind{wind_ ? wind_->from_rad : 0.0, wind_ ? wind_->speed_mps : 0.0};
   const vehicle::HelmOutput out = halted ? helm_->Halt(hull) : helm_->Steer(v, hull, wind, t_s);
+  WatchDeadEnds(s, situation, ctx, v, !halted);
   const double desired = out.desired_heading_rad;
   msgs::ActuatorCommand cmd = msgs::CommandOf(config_.id, s.stamp_ns, s.step, out.actuation);
   msgs::EchoState(s, cmd);
@@ -392,6 +388,40 @@ void BoatNode::Answer() {
   if (status_dirty_ || s.stamp_ns >= last_status_ns_ + static_cast<std::uint64_t>(config_.status_period_s * 1e9)) {
     PublishStatus(s.stamp_ns);
   }
+}
+
+// The dead-end detector sees what the boat steered by this step; a mission's dead_end
+// condition reads its verdict at the next one.
+void BoatNode::WatchDeadEnds(const msgs::VehicleState& s, const mission::Situation& situation,
+                             const field::EvalContext& ctx, const field::Vec2& v, bool steering) {
+  mission::DeadEndInput in;
+  in.t_s = situation.t_s;
+  in.position = situation.position;
+  in.velocity = situation.velocity;
+  in.heading_rad = s.heading_rad;
+  in.field = v;
+  in.steering = steering;
+  in.sailboat = s.kind == vehicle::VesselKind::kSailboat;
+  in.has_wind = ctx.has_wind;
+  in.wind_from_rad = ctx.wind_from_rad;
+  in.own_radius_m = s.length_m / 2;
+  for (std::size_t i = 0; i < ctx.contact_count && i < situation.contacts.size(); ++i) {
+    const field::LiveContact& c = ctx.contacts[i];
+    in.contacts.push_back({situation.contacts[i].id, c.position, c.velocity, c.radius_m});
+  }
+  const mission::DeadEndDetector::Result r = dead_ends_.Update(in);
+  if (!r.changed) return;
+  const std::string name(mission::DeadEndName(r.now.kind));
+  if (r.now.kind == mission::DeadEndKind::kNone) {
+    service::Log(who_, "t=" + Seconds(in.t_s) + " s: out of the dead end '" + status_.dead_end + "'");
+  } else {
+    const std::string detail = r.now.detail + (r.now.kind == mission::DeadEndKind::kUnavoidable
+                                                   ? ": a collision can no longer be avoided" : "");
+    service::Log(who_, "t=" + Seconds(in.t_s) + " s: DEAD END '" + name + "': " + detail);
+    PublishEvent(msgs::EventKind::kDeadEnd, s.stamp_ns, name, detail, s.x_m, s.y_m);
+  }
+  status_.dead_end = name;
+  status_dirty_ = true;
 }
 
 void BoatNode::PublishStatus(std::uint64_t stamp_ns) {

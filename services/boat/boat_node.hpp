@@ -24,6 +24,7 @@
 #include "common/core/clock.hpp"
 #include "common/field/field.hpp"
 #include "common/mission/controller.hpp"
+#include "common/mission/dead_end.hpp"
 #include "common/msgs/contact_lists_by_step.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/transport/bus.hpp"
@@ -78,6 +79,8 @@ class BoatNode {
   void OnMission(const msgs::Mission& mission);
   void OnCommand(const msgs::FleetCommand& command);
   void OnStatus(const msgs::BoatStatus& status);
+  void WatchDeadEnds(const msgs::VehicleState& s, const mission::Situation& situation, const field::EvalContext& ctx,
+                     const field::Vec2& v, bool steering);
   bool StepReady() const;
   void Answer();
   // The failsafes at the boat's time stamp_ns (of the state in hand, or the last one answered).
@@ -131,6 +134,7 @@ class BoatNode {
   msgs::BoatMode reported_mode_ = msgs::BoatMode::kIdle;  // as reported (a mission may stop the motor)
   std::unique_ptr<vehicle::Helm> helm_;
   FailsafeMonitor monitor_;
+  mission::DeadEndDetector dead_ends_;
   bool failsafe_phase_ = false;  // the mission runs a failsafe's phase
   bool failsafe_resume_ = true;  // and goes back to the interrupted phase when it ends
 

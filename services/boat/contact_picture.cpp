@@ -12,7 +12,8 @@ ContactPicture PictureContacts(const std::string& self_id, const msgs::FleetStat
     if (other.vehicle_id == self_id) continue;
     out.views.push_back({other.vehicle_id, {other.x_m, other.y_m}, std::atan2(other.vy_mps, other.vx_mps),
                          std::hypot(other.vx_mps, other.vy_mps)});
-    out.live.push_back({{other.x_m, other.y_m}, 0.0});
+    out.live.push_back({{other.x_m, other.y_m}, 0.0, {other.vx_mps, other.vy_mps}, other.length_m / 2,
+                        other.kind == vehicle::VesselKind::kSailboat});
   }
   const std::size_t fleet_size = out.views.size();
   std::vector<const msgs::Contact*> best;
@@ -38,9 +39,26 @@ ContactPicture PictureContacts(const std::string& self_id, const msgs::FleetStat
     Eigen::Vector2d p(c->x_m, c->y_m);
     if (age > 0) p += age * c->speed_mps * Eigen::Vector2d(std::cos(c->course_rad), std::sin(c->course_rad));
     out.views.push_back({c->contact_id, p, c->course_rad, c->speed_mps});
-    out.live.push_back({p, age * policy.uncertainty_mps});
+    const Eigen::Vector2d v = c->speed_mps * Eigen::Vector2d(std::cos(c->course_rad), std::sin(c->course_rad));
+    out.live.push_back({p, age * policy.uncertainty_mps, v, c->radius_m, false});
   }
   return out;
+}
+
+field::EvalContext LiveContext(const ContactPicture& picture, const msgs::VehicleState& own,
+                               const std::optional<msgs::Wind>& wind) {
+  field::EvalContext ctx;
+  ctx.contacts = picture.live.data();
+  ctx.contact_count = picture.live.size();
+  if (wind) {
+    ctx.has_wind = true;
+    ctx.wind_from_rad = wind->from_rad;
+  }
+  ctx.has_own_motion = true;
+  ctx.own_velocity = {own.vx_mps, own.vy_mps};
+  ctx.own_heading_rad = own.heading_rad;
+  ctx.own_sailboat = own.kind == vehicle::VesselKind::kSailboat;
+  return ctx;
 }
 
 }  // namespace vfleet::boat

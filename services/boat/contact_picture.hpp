@@ -12,6 +12,7 @@
 //    nothing about where the vessel is (the broadcaster flags its own stale targets earlier).
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,11 @@ struct ContactPicture {
 ContactPicture PictureContacts(const std::string& self_id, const msgs::FleetState& fleet,
                                const std::vector<const msgs::ContactList*>& lists, std::uint64_t state_stamp_ns,
                                const ContactPolicy& policy);
+
+// What the boat's live nodes read (field::EvalContext) at its own state: the picture's contacts
+// (a view: the picture must outlive it), the measured wind if any, the boat's own motion. The
+// boat and the live view's field build it here, so the view shows what the boat computes.
+field::EvalContext LiveContext(const ContactPicture& picture, const msgs::VehicleState& own,
+                               const std::optional<msgs::Wind>& wind);
 
 }  // namespace vfleet::boat

@@ -35,6 +35,7 @@ struct StatusRow {
   std::string failsafe;
   std::string nearest_contact;
   double nearest_contact_m;
+  std::string dead_end;  // "" none
 };
 
 struct Record {

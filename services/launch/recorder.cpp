@@ -45,7 +45,7 @@ void Recorder::Take(Record& r, std::ostream* log) {
   }
   for (auto& s : status_->Take()) {
     r.statuses.push_back({static_cast<double>(s.stamp_ns) * 1e-9, s.vehicle_id, s.mode, s.phase, s.mission_revision,
-                          s.failsafe, s.nearest_contact, s.nearest_contact_m});
+                          s.failsafe, s.nearest_contact, s.nearest_contact_m, s.dead_end});
     const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
     r.status[id] = std::move(s);
   }

@@ -35,12 +35,12 @@ void WriteCsvAndEvents(const Record& r, const std::string& dir) {
   }
   std::fclose(contacts);
   std::FILE* statuses = std::fopen((dir + "/statuses.csv").c_str(), "w");
-  std::fprintf(statuses, "t_s,vehicle,mode,phase,revision,failsafe,nearest_contact,nearest_m\n");
+  std::fprintf(statuses, "t_s,vehicle,mode,phase,revision,failsafe,nearest_contact,nearest_m,dead_end\n");
   for (const auto& s : r.statuses) {
     // failsafe may name two ("stale_contacts,lost_shore"): quoted.
-    std::fprintf(statuses, "%.3f,%s,%s,%s,%u,\"%s\",%s,%.4f\n", s.t_s, s.vehicle.c_str(),
+    std::fprintf(statuses, "%.3f,%s,%s,%s,%u,\"%s\",%s,%.4f,%s\n", s.t_s, s.vehicle.c_str(),
                  std::string(msgs::ModeName(s.mode)).c_str(), s.phase.c_str(), s.revision, s.failsafe.c_str(),
-                 s.nearest_contact.c_str(), s.nearest_contact_m);
+                 s.nearest_contact.c_str(), s.nearest_contact_m, s.dead_end.c_str());
   }
   std::fclose(statuses);
   std::ofstream events(dir + "/events.jsonl");

@@ -88,14 +88,14 @@ void Csv<msgs::Mission>::Rows(const msgs::Mission& m, std::ostream& out) {
 
 const char* Csv<msgs::BoatStatus>::Header() {
   return "t_s,vehicle,mode,mission,revision,phase,phase_since_s,desired_heading_deg,field_x,field_y,nearest_contact,"
-         "nearest_contact_m,rejected_revision,rejection,failsafe,command_sequence";
+         "nearest_contact_m,rejected_revision,rejection,failsafe,command_sequence,dead_end";
 }
 void Csv<msgs::BoatStatus>::Rows(const msgs::BoatStatus& s, std::ostream& out) {
   out << Sec(s.stamp_ns) << ',' << s.vehicle_id << ',' << msgs::ModeName(s.mode) << ',' << Text(s.mission_name) << ','
       << s.mission_revision << ',' << Text(s.phase) << ',' << Sec(s.phase_since_ns) << ',' << Deg(s.desired_heading_rad)
       << ',' << Num(s.field_x) << ',' << Num(s.field_y) << ',' << Text(s.nearest_contact) << ','
       << Num(s.nearest_contact_m) << ',' << s.rejected_revision << ',' << Text(s.rejection) << ',' << Text(s.failsafe)
-      << ',' << s.command_sequence << '\n';
+      << ',' << s.command_sequence << ',' << Text(s.dead_end) << '\n';
 }
 
 const char* Csv<msgs::FleetCommand>::Header() { return "target,sequence,kind,argument"; }

@@ -154,6 +154,7 @@ json FleetPicture::Fleet(Clock::TimePoint now) const {
                 {"mission", ""},
                 {"phase_since_s", nullptr},
                 {"failsafe", ""},
+                {"dead_end", ""},
                 {"desired_heading_deg", nullptr},
                 {"rejection", ""},
                 {"state_age_s", Age(fleet_at_, now)},
@@ -166,6 +167,7 @@ json FleetPicture::Fleet(Clock::TimePoint now) const {
         b["mission"] = st.mission_name;
         if (st.mission_revision) b["phase_since_s"] = Seconds(st.phase_since_ns);
         b["failsafe"] = st.failsafe;
+        b["dead_end"] = st.dead_end;
         b["desired_heading_deg"] = CentiDeg(st.desired_heading_rad);
         if (st.rejected_revision) b["rejection"] = "revision " + std::to_string(st.rejected_revision) + ": " + st.rejection;
         b["status_age_s"] = Age(it->second.at, now);
@@ -287,13 +289,7 @@ Result<json> SampleField(const FieldInputs& in, double extent_m, int grid) {
   situation.contacts = picture.views;
   const mission::Decision d = controller.Step(situation);
   if (!d.field) return Error{"boat", "'" + boat + "' has no active field"};
-  field::EvalContext ctx;
-  ctx.contacts = picture.live.data();
-  ctx.contact_count = picture.live.size();
-  if (wind) {
-    ctx.has_wind = true;
-    ctx.wind_from_rad = wind->from_rad;
-  }
+  const field::EvalContext ctx = boat::LiveContext(picture, *state, wind);
   json samples = json::array();
   const double step = extent_m / (grid - 1);
   for (int j = 0; j < grid; ++j) {

@@ -72,6 +72,16 @@ foreach(case circle obstacle sailboats)
   set_tests_properties("${name}" PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 endforeach()
 
+# Predictive avoidance under the passing rules, one encounter per rule, and a dead end escaped
+# (tests/integration/encounter_test.py).
+foreach(case head_on crossing overtaking obstacle_5mps in_irons)
+  set(name "integration: encounter ${case}")
+  add_test(NAME "${name}"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/encounter_test.py ${CMAKE_BINARY_DIR}/bin
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-runs ${case})
+  set_tests_properties("${name}" PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
+endforeach()
+
 # The systemd units as installed (tests/integration/systemd_units_test.py).
 add_test(NAME "integration: systemd units"
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/systemd_units_test.py ${CMAKE_BINARY_DIR}

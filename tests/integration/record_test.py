@@ -134,6 +134,7 @@ def test_killed():
     recorder = subprocess.Popen([os.path.join(BIN, "vfleet-record"), "--domain", domain, "-o", mcap,
                                  "--progress-every", "0"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     out = os.path.join(WORK, "killed-run")
+    shutil.rmtree(out, ignore_errors=True)  # a run.mcap left from an older run must not pass for this one's
     launcher = subprocess.Popen([os.path.join(BIN, "vfleet-launch"), DEMO, "--out", out, "--domain", domain,
                                  "--no-record", "--progress-every", "0.2"], stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, text=True)

@@ -196,10 +196,11 @@ void EnumeratorsOutOfRangeAreRefused() {
   CHECK_THAT(Problems(Adapter::SendErrors(status)), Equals("BoatStatus.mode: enumerator value 9 is out of range (0..4)"));
 
   msgs::Mission mission = SampleMission();
-  mission.spec.phases[3].transitions[1].condition =
-      static_cast<mission::ConditionKind>(static_cast<int>(mission::kLastConditionKind) + 1);
+  const int last = static_cast<int>(mission::kLastConditionKind);
+  mission.spec.phases[3].transitions[1].condition = static_cast<mission::ConditionKind>(last + 1);
   CHECK_THAT(Problems(Adapter::SendErrors(mission)),
-             Equals("Mission.phases[3].transitions[1].condition: enumerator value 6 is out of range (0..5)"));
+             Equals("Mission.phases[3].transitions[1].condition: enumerator value " + std::to_string(last + 1) +
+                    " is out of range (0.." + std::to_string(last) + ")"));
 }
 
 }  // namespace vfleet::transport::test

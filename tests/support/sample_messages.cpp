@@ -207,6 +207,7 @@ msgs::BoatStatus SampleBoatStatus() {
   s.failsafe = "stale_contacts";
   s.failsafe_since_ns = 30;
   s.command_sequence = 0x8000000000000001ULL;
+  s.dead_end = "in_irons";
   return s;
 }
 
@@ -317,11 +318,11 @@ bool Same(const msgs::BoatStatus& a, const msgs::BoatStatus& b) {
   return std::tie(a.vehicle_id, a.stamp_ns, a.mission_revision, a.mission_name, a.phase, a.mode,
                   a.desired_heading_rad, a.field_x, a.field_y, a.nearest_contact, a.nearest_contact_m,
                   a.rejected_revision, a.rejection, a.instance, a.id_claimed, a.mission_digest, a.phase_index, a.phase_since_ns,
-                  a.bound, a.motor_stopped, a.failsafe, a.failsafe_since_ns, a.command_sequence) ==
+                  a.bound, a.motor_stopped, a.failsafe, a.failsafe_since_ns, a.command_sequence, a.dead_end) ==
          std::tie(b.vehicle_id, b.stamp_ns, b.mission_revision, b.mission_name, b.phase, b.mode,
                   b.desired_heading_rad, b.field_x, b.field_y, b.nearest_contact, b.nearest_contact_m,
                   b.rejected_revision, b.rejection, b.instance, b.id_claimed, b.mission_digest, b.phase_index, b.phase_since_ns,
-                  b.bound, b.motor_stopped, b.failsafe, b.failsafe_since_ns, b.command_sequence);
+                  b.bound, b.motor_stopped, b.failsafe, b.failsafe_since_ns, b.command_sequence, b.dead_end);
 }
 
 bool Same(const msgs::FleetCommand& a, const msgs::FleetCommand& b) {

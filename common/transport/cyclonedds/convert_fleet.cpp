@@ -8,9 +8,10 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 23);
+VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 24);
 VFLEET_ASSERT_MEMBERS(msgs::Heartbeat, 3);
 VFLEET_ASSERT_WIRE_STRING(BoatStatus, failsafe_name, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(BoatStatus, dead_end, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Heartbeat, source, msgs::kMaxIdLength);
 VFLEET_ASSERT_MEMBERS(msgs::FleetCommand, 4);
 VFLEET_ASSERT_MEMBERS(msgs::Event, 8);
@@ -27,7 +28,7 @@ VFLEET_ASSERT_WIRE_STRING(Event, other, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Event, detail, msgs::kMaxTextLength);
 static_assert(static_cast<std::uint32_t>(msgs::BoatMode::kAborted) == vfleet_wire_BOAT_ABORTED);
 static_assert(static_cast<std::uint32_t>(msgs::FleetCommandKind::kOperator) == vfleet_wire_FLEET_OPERATOR);
-static_assert(static_cast<std::uint32_t>(msgs::kLastEventKind) == vfleet_wire_EVENT_WATCHDOG);
+static_assert(static_cast<std::uint32_t>(msgs::kLastEventKind) == vfleet_wire_EVENT_DEAD_END);
 static_assert(msgs::kMaxTextLength == vfleet_wire_MAX_TEXT);
 
 void PutNumber(double in, double& out, WireArena& /*arena*/, const FieldPath& /*path*/, Errors& /*errors*/) { out = in; }
@@ -58,6 +59,7 @@ void PutStatus(const msgs::BoatStatus& in, vfleet_wire_BoatStatus& out, WireAren
   PutString(in.failsafe, out.failsafe_name, path.Field("failsafe"), errors);
   out.failsafe_since_ns = in.failsafe_since_ns;
   out.command_sequence = in.command_sequence;
+  PutString(in.dead_end, out.dead_end, path.Field("dead_end"), errors);
 }
 
 void GetStatus(const vfleet_wire_BoatStatus& in, msgs::BoatStatus& out, const FieldPath& path, Errors& errors) {
@@ -84,6 +86,7 @@ void GetStatus(const vfleet_wire_BoatStatus& in, msgs::BoatStatus& out, const Fi
   out.failsafe = GetString(in.failsafe_name);
   out.failsafe_since_ns = in.failsafe_since_ns;
   out.command_sequence = in.command_sequence;
+  out.dead_end = GetString(in.dead_end);
 }
 
 void PutHeartbeat(const msgs::Heartbeat& in, vfleet_wire_Heartbeat& out, WireArena& /*arena*/, const FieldPath& path,
@@ -128,7 +131,7 @@ void PutEvent(const msgs::Event& in, vfleet_wire_Event& out, WireArena& /*arena*
 
 void GetEvent(const vfleet_wire_Event& in, msgs::Event& out, const FieldPath& path, Errors& errors) {
   out.stamp_ns = in.stamp_ns;
-  ConvertEnum(in.kind, vfleet_wire_EVENT_WATCHDOG, out.kind, path.Field("kind"), errors);
+  ConvertEnum(in.kind, vfleet_wire_EVENT_DEAD_END, out.kind, path.Field("kind"), errors);
   out.source = GetString(in.source);
   out.subject = GetString(in.subject);
   out.other = GetString(in.other);

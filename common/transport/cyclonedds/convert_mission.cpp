@@ -31,7 +31,7 @@ VFLEET_ASSERT_WIRE_STRING(Transition, command, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Transition, target_phase, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Binding, name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Binding, contact_id, msgs::kMaxNameLength);
-static_assert(static_cast<std::uint32_t>(mission::kLastConditionKind) == vfleet_wire_CONDITION_CLOSEST_APPROACH);
+static_assert(static_cast<std::uint32_t>(mission::kLastConditionKind) == vfleet_wire_CONDITION_DEAD_END);
 static_assert(static_cast<std::uint32_t>(mission::kLastBindingKind) == vfleet_wire_BINDING_CONTACT_Y);
 static_assert(msgs::kMaxFieldNodes == vfleet_wire_MAX_FIELD_NODES);
 static_assert(msgs::kMaxNodeChildren == vfleet_wire_MAX_NODE_CHILDREN);
@@ -88,7 +88,7 @@ void PutTransition(const mission::Transition& in, vfleet_wire_Transition& out, W
 }
 
 void GetTransition(const vfleet_wire_Transition& in, mission::Transition& out, const FieldPath& path, Errors& errors) {
-  ConvertEnum(in.condition, vfleet_wire_CONDITION_CLOSEST_APPROACH, out.condition, path.Field("condition"), errors);
+  ConvertEnum(in.condition, vfleet_wire_CONDITION_DEAD_END, out.condition, path.Field("condition"), errors);
   out.x = in.x;
   out.y = in.y;
   out.radius_m = in.radius_m;

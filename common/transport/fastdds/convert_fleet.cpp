@@ -8,9 +8,10 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 23);
+VFLEET_ASSERT_MEMBERS(msgs::BoatStatus, 24);
 VFLEET_ASSERT_MEMBERS(msgs::Heartbeat, 3);
 VFLEET_ASSERT_WIRE_STRING(BoatStatus, failsafe_name, msgs::kMaxNameLength);
+VFLEET_ASSERT_WIRE_STRING(BoatStatus, dead_end, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Heartbeat, source, msgs::kMaxIdLength);
 VFLEET_ASSERT_MEMBERS(msgs::FleetCommand, 4);
 VFLEET_ASSERT_MEMBERS(msgs::Event, 8);
@@ -27,7 +28,7 @@ VFLEET_ASSERT_WIRE_STRING(Event, other, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Event, detail, msgs::kMaxTextLength);
 static_assert(static_cast<std::uint32_t>(msgs::BoatMode::kAborted) == wire::BOAT_ABORTED);
 static_assert(static_cast<std::uint32_t>(msgs::FleetCommandKind::kOperator) == wire::FLEET_OPERATOR);
-static_assert(static_cast<std::uint32_t>(msgs::kLastEventKind) == wire::EVENT_WATCHDOG);
+static_assert(static_cast<std::uint32_t>(msgs::kLastEventKind) == wire::EVENT_DEAD_END);
 static_assert(msgs::kMaxTextLength == wire::MAX_TEXT);
 
 void CopyNumber(double in, double& out, const FieldPath& /*path*/, Errors& /*errors*/) { out = in; }
@@ -56,6 +57,7 @@ void PutStatus(const msgs::BoatStatus& in, wire::BoatStatus& out, const FieldPat
   PutString(in.failsafe, out.failsafe_name(), path.Field("failsafe"), errors);
   out.failsafe_since_ns(in.failsafe_since_ns);
   out.command_sequence(in.command_sequence);
+  PutString(in.dead_end, out.dead_end(), path.Field("dead_end"), errors);
 }
 
 void GetStatus(const wire::BoatStatus& in, msgs::BoatStatus& out, const FieldPath& path, Errors& errors) {
@@ -82,6 +84,7 @@ void GetStatus(const wire::BoatStatus& in, msgs::BoatStatus& out, const FieldPat
   out.failsafe = GetString(in.failsafe_name());
   out.failsafe_since_ns = in.failsafe_since_ns();
   out.command_sequence = in.command_sequence();
+  out.dead_end = GetString(in.dead_end());
 }
 
 void PutHeartbeat(const msgs::Heartbeat& in, wire::Heartbeat& out, const FieldPath& path, Errors& errors) {
@@ -125,7 +128,7 @@ void PutEvent(const msgs::Event& in, wire::Event& out, const FieldPath& path, Er
 
 void GetEvent(const wire::Event& in, msgs::Event& out, const FieldPath& path, Errors& errors) {
   out.stamp_ns = in.stamp_ns();
-  ConvertEnum(in.kind(), wire::EVENT_WATCHDOG, out.kind, path.Field("kind"), errors);
+  ConvertEnum(in.kind(), wire::EVENT_DEAD_END, out.kind, path.Field("kind"), errors);
   out.source = GetString(in.source());
   out.subject = GetString(in.subject());
   out.other = GetString(in.other());

@@ -31,7 +31,7 @@ VFLEET_ASSERT_WIRE_STRING(Transition, command, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Transition, target_phase, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Binding, name, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Binding, contact_id, msgs::kMaxNameLength);
-static_assert(static_cast<std::uint32_t>(mission::kLastConditionKind) == wire::CONDITION_CLOSEST_APPROACH);
+static_assert(static_cast<std::uint32_t>(mission::kLastConditionKind) == wire::CONDITION_DEAD_END);
 static_assert(static_cast<std::uint32_t>(mission::kLastBindingKind) == wire::BINDING_CONTACT_Y);
 static_assert(msgs::kMaxFieldNodes == wire::MAX_FIELD_NODES);
 static_assert(msgs::kMaxNodeChildren == wire::MAX_NODE_CHILDREN);
@@ -91,7 +91,7 @@ void PutTransition(const mission::Transition& in, wire::Transition& out, const F
 }
 
 void GetTransition(const wire::Transition& in, mission::Transition& out, const FieldPath& path, Errors& errors) {
-  ConvertEnum(in.condition(), wire::CONDITION_CLOSEST_APPROACH, out.condition, path.Field("condition"),
+  ConvertEnum(in.condition(), wire::CONDITION_DEAD_END, out.condition, path.Field("condition"),
               errors);
   out.x = in.x();
   out.y = in.y();

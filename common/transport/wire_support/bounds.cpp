@@ -140,6 +140,7 @@ Errors WireBoundErrors(const msgs::BoatStatus& value) {
     String(s.rejection, msgs::kMaxTextLength, path.Field("rejection"), errors);
     CheckCount(s.bound.size(), msgs::kMaxBindings, "values", path.Field("bound"), errors);
     String(s.failsafe, msgs::kMaxNameLength, path.Field("failsafe"), errors);
+    String(s.dead_end, msgs::kMaxNameLength, path.Field("dead_end"), errors);
   });
 }
 

@@ -31,6 +31,7 @@
     failsafe_entered: { color: '#ff6e40', lane: 0, label: 'failsafe in' },
     failsafe_exited: { color: '#a5d6a7', lane: 0, label: 'failsafe out' },
     watchdog: { color: '#f48fb1', lane: 0, label: 'watchdog' },
+    dead_end: { color: '#ffd54f', lane: 0, label: 'dead end' },
     process_fault: { color: '#ff9800', lane: 1, label: 'fault' },
     process_restarted: { color: '#ffe082', lane: 1, label: 'restart' },
     mission_rejected: { color: '#e040fb', lane: 2, label: 'rejected' },
@@ -759,7 +760,7 @@
         c.beginPath(); c.rect(-0.2, -0.1, 0.25, 0.2); c.fillStyle = 'rgba(13,27,42,0.55)'; c.fill();
       }
       c.restore();
-      const bad = b.mode === 'stopped' || b.mode === 'aborted' || (b.failsafe && b.failsafe !== '');
+      const bad = b.mode === 'stopped' || b.mode === 'aborted' || (b.failsafe && b.failsafe !== '') || !!b.dead_end;
       const lbl = `${b.id} · ${b.phase || b.mode || '?'} · r${b.revision ?? '?'}`;
       addLabel(d.id === st.selected ? 0 : 1, X + size * 0.5 + 4, Y - size * 0.45, bad ? '#ff8080' : '#e8f0f8', FONT_BOLD, [[lbl]], [[b.id]]);
     }
@@ -996,7 +997,8 @@
       setText(c.mission, `${b.mission || '—'} · rev ${b.revision ?? '—'}`);
       setText(c.motion, `${finite(b.speed_mps) ? b.speed_mps.toFixed(1) : '—'} m/s · hdg ${finite(b.heading_deg) ? fmt3(compass(b.heading_deg)) : '—'}°T` +
         (finite(b.desired_heading_deg) ? ` → ${fmt3(compass(b.desired_heading_deg))}°` : ''));
-      setText(c.fs, b.failsafe ? 'FAILSAFE ' + b.failsafe : ''); setClass(c.fs, 'on', !!b.failsafe);
+      const alarm = [b.failsafe ? 'FAILSAFE ' + b.failsafe : '', b.dead_end ? 'DEAD END ' + b.dead_end : ''].filter(Boolean).join(' · ');
+      setText(c.fs, alarm); setClass(c.fs, 'on', !!alarm);
       setText(c.rej, b.rejection ? 'rejected: ' + b.rejection : ''); setClass(c.rej, 'on', !!b.rejection);
       ageCell(c.sa, b.state_age_s); ageCell(c.ta, b.status_age_s); ageCell(c.sh, links.shore_s);
       c.el.style.opacity = '';

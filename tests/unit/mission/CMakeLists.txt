@@ -1,1 +1,1 @@
-vfleet_catch_test(mission_tests SOURCES mission_yaml_test.cpp controller_test.cpp DEPS vfleet_mission)
+vfleet_catch_test(mission_tests SOURCES mission_yaml_test.cpp controller_test.cpp dead_end_test.cpp DEPS vfleet_mission)

@@ -79,6 +79,26 @@ phases:
   CHECK(c.Step(with(At(4, 0, 0), near)).phase == "clear");
 }
 
+TEST_CASE("a dead_end condition fires for its kind once it has lasted for_s", "[mission][controller]") {
+  MissionController c = Make(R"(
+phases:
+  - {name: go, field: go_x, transitions: [{when: {dead_end: {kind: stalled, for_s: 5}}, goto: around},
+                                          {when: {dead_end: {kind: unavoidable}}, goto: all-stop}]}
+  - {name: around, field: go_x, transitions: [{when: {dead_end: {}}, goto: all-stop}]}
+  - {name: all-stop, field: go_x, stop_motor: true}
+)");
+  auto in = [](double t, DeadEndKind kind, double since) {
+    Situation s = At(t, 0, 0);
+    s.dead_end = {kind, since, "", ""};
+    return s;
+  };
+  CHECK(c.Step(in(0, DeadEndKind::kNone, 0)).phase == "go");
+  CHECK(c.Step(in(10, DeadEndKind::kStalled, 7)).phase == "go");         // 3 s of the 5
+  CHECK(c.Step(in(11, DeadEndKind::kInIrons, 0)).phase == "go");         // another kind
+  CHECK(c.Step(in(12, DeadEndKind::kStalled, 7)).phase == "around");     // 5 s
+  CHECK(c.Step(in(13, DeadEndKind::kCircling, 13)).phase == "all-stop"); // any kind, at once
+}
+
 TEST_CASE("the first phase starts, and a waypoint reached moves to the next", "[mission][controller]") {
   MissionController c = Make(R"(
 phases:

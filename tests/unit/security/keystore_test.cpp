@@ -33,12 +33,17 @@ Keystore Make(const std::string& dir, std::time_t from, std::time_t to) {
 
 std::string Joined(const Errors& errors) { return ToString(errors); }
 
+// A moment to check a keystore made at `now` at: the CA's notBefore is the time at which
+// `openssl req -x509` ran, which on a loaded machine is the second after `now` (a check at `now`
+// itself then finds the CA not yet valid).
+std::time_t Soon(std::time_t now) { return now + 120; }
+
 TEST_CASE("a fresh keystore passes its checks, with the subject and dates of each identity", "[security]") {
   Scratch s;
   const std::time_t now = std::time(nullptr);
   const Keystore k = Make(s.dir + "/a", now, now + 30 * kDay);
-  CHECK(CheckGovernance(k, now).empty());
-  auto report = CheckIdentity(k, "boat-m1", now);
+  CHECK(CheckGovernance(k, Soon(now)).empty());
+  auto report = CheckIdentity(k, "boat-m1", Soon(now));
   REQUIRE(report.ok());
   // An opaque name: the handshake sends certificates in the clear.
   CHECK_THAT(report->subject, Catch::Matches("CN=vf-[0-9a-f]{16},O=vfleet"));
@@ -51,13 +56,13 @@ TEST_CASE("expired and not yet valid certificates are refused, naming the file a
   Scratch s;
   const std::time_t now = std::time(nullptr);
   const Keystore old = Make(s.dir + "/old", now - 60 * kDay, now - 30 * kDay);
-  auto expired = CheckIdentity(old, "shore", now);
+  auto expired = CheckIdentity(old, "shore", Soon(now));
   REQUIRE_FALSE(expired.ok());
   CHECK_THAT(Joined(expired.errors()), Catch::Contains(old.Identity("shore").certificate + ": expired on "));
   CHECK_THAT(Joined(expired.errors()), Catch::Contains("its grant expired on"));
 
   const Keystore early = Make(s.dir + "/early", now + 30 * kDay, now + 60 * kDay);
-  auto not_yet = CheckIdentity(early, "shore", now);
+  auto not_yet = CheckIdentity(early, "shore", Soon(now));
   REQUIRE_FALSE(not_yet.ok());
   CHECK_THAT(Joined(not_yet.errors()), Catch::Contains(early.Identity("shore").certificate + ": not valid before "));
 }
@@ -68,19 +73,19 @@ TEST_CASE("an identity of another keystore, or another identity's key, is told a
   const Keystore a = Make(s.dir + "/a", now, now + kDay * 30);
   const Keystore b = Make(s.dir + "/b", now, now + kDay * 30);
   fs::copy_file(b.Identity("shore").certificate, a.Identity("shore").certificate, fs::copy_options::overwrite_existing);
-  auto foreign = CheckIdentity(a, "shore", now);
+  auto foreign = CheckIdentity(a, "shore", Soon(now));
   REQUIRE_FALSE(foreign.ok());
   CHECK_THAT(Joined(foreign.errors()), Catch::Contains("not signed by this keystore's CA"));
 
   fs::copy_file(a.Identity("shore").private_key, a.Identity("boat-m1").private_key, fs::copy_options::overwrite_existing);
-  auto wrong_key = CheckIdentity(a, "boat-m1", now);
+  auto wrong_key = CheckIdentity(a, "boat-m1", Soon(now));
   REQUIRE_FALSE(wrong_key.ok());
   CHECK_THAT(Joined(wrong_key.errors()), Catch::Contains("is not the key of"));
 
   // Another keystore's permissions: signed, but not by this CA.
   fs::copy_file(b.Identity("shore").permissions, a.Identity("shore").permissions, fs::copy_options::overwrite_existing);
   fs::copy_file(b.Identity("shore").certificate, a.Identity("shore").certificate, fs::copy_options::overwrite_existing);
-  auto permissions = CheckIdentity(a, "shore", now);
+  auto permissions = CheckIdentity(a, "shore", Soon(now));
   REQUIRE_FALSE(permissions.ok());
   CHECK_THAT(Joined(permissions.errors()), Catch::Contains("does not verify against this keystore's CA"));
 }
@@ -90,7 +95,7 @@ TEST_CASE("a permissions document granting another subject, or edited after sign
   const std::time_t now = std::time(nullptr);
   const Keystore k = Make(s.dir + "/k", now, now + kDay * 30);
   fs::copy_file(k.Identity("shore").permissions, k.Identity("boat-m1").permissions, fs::copy_options::overwrite_existing);
-  auto other = CheckIdentity(k, "boat-m1", now);
+  auto other = CheckIdentity(k, "boat-m1", Soon(now));
   REQUIRE_FALSE(other.ok());
   CHECK_THAT(Joined(other.errors()), Catch::Contains("grants 'CN=vf-"));
 
@@ -104,7 +109,7 @@ TEST_CASE("a permissions document granting another subject, or edited after sign
   REQUIRE(at != std::string::npos);
   text.replace(at, 10, "vf_missiox");
   std::ofstream(p7s, std::ios::trunc) << text;
-  auto tampered = CheckIdentity(k, "shore", now);
+  auto tampered = CheckIdentity(k, "shore", Soon(now));
   REQUIRE_FALSE(tampered.ok());
   CHECK_THAT(Joined(tampered.errors()), Catch::Contains("does not verify"));
 }
@@ -114,14 +119,14 @@ TEST_CASE("a revoked role is refused, and an identity missing altogether says ho
   const std::time_t now = std::time(nullptr);
   const Keystore k = Make(s.dir + "/k", now, now + kDay * 30);
   REQUIRE(keys::RevokeIdentity(k, "boat-m1").ok());
-  auto revoked = CheckIdentity(k, "boat-m1", now);
+  auto revoked = CheckIdentity(k, "boat-m1", Soon(now));
   REQUIRE_FALSE(revoked.ok());
   CHECK_THAT(Joined(revoked.errors()), Catch::Contains("'boat-m1' was revoked"));
-  CHECK_THAT(Joined(CheckIdentity(k, "boat-m9", now).errors()), Catch::Contains("add-boat makes one"));
+  CHECK_THAT(Joined(CheckIdentity(k, "boat-m9", Soon(now)).errors()), Catch::Contains("add-boat makes one"));
   CHECK(k.Revoked() == std::vector<std::string>{"boat-m1"});
   // Issued again, the role is no longer revoked.
   REQUIRE(keys::IssueIdentity(k, "boat-m1", {now, now + kDay}).ok());
-  CHECK(CheckIdentity(k, "boat-m1", now).ok());
+  CHECK(CheckIdentity(k, "boat-m1", Soon(now)).ok());
   CHECK(k.Revoked().empty());
 }
 

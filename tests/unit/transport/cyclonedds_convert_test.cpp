@@ -13,6 +13,7 @@
 #include <dds/ddsi/q_protocol.h>
 
 #include "common/transport/cyclonedds/wire_types.hpp"
+#include "common/field/spec.hpp"
 #include "tests/support/convert_properties.hpp"
 
 namespace vfleet::transport::test {
@@ -129,7 +130,8 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     Sent<msgs::Mission> mission(SampleMission());
     mission.wire.phases._buffer[2].field.nodes._buffer[9].kind = 200;
     CHECK_THAT(Problems(FromWire(mission.wire)),
-               Equals("Mission.phases[2].field.nodes[9].kind: unknown field node kind 200 (0..15)"));
+               Equals("Mission.phases[2].field.nodes[9].kind: unknown field node kind 200 (0.." +
+                      std::to_string(field::kKindCount - 1) + ")"));
   }
   SECTION("more states than a fleet may have") {
     Sent<msgs::FleetState> fleet(SampleFleetState(3));
@@ -151,10 +153,10 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     SetRaw(command.wire.kind, 5);
     CHECK_THAT(Problems(FromWire(command.wire)), Contains("FleetCommand.kind"));
     Sent<msgs::Event> event(SampleEvent());
-    SetRaw(event.wire.kind, 10);
+    SetRaw(event.wire.kind, static_cast<std::uint32_t>(msgs::kLastEventKind) + 1);
     CHECK_THAT(Problems(FromWire(event.wire)), Contains("Event.kind"));
     Sent<msgs::Mission> mission(SampleMission());
-    SetRaw(mission.wire.phases._buffer[1].transitions._buffer[0].condition, vfleet_wire_CONDITION_CLOSEST_APPROACH + 1);
+    SetRaw(mission.wire.phases._buffer[1].transitions._buffer[0].condition, vfleet_wire_CONDITION_DEAD_END + 1);
     SetRaw(mission.wire.phases._buffer[2].bindings._buffer[1].kind, 4);
     const std::string all = Problems(FromWire(mission.wire));
     CHECK_THAT(all, Contains("Mission.phases[1].transitions[0].condition"));

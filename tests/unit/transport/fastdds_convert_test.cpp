@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/transport/fastdds/wire_types.hpp"
+#include "common/field/spec.hpp"
 #include "tests/support/convert_properties.hpp"
 
 namespace vfleet::transport::test {
@@ -74,7 +75,8 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     wire::Mission mission = *ToWire(SampleMission());
     mission.phases()[2].field().nodes()[9].kind(200);
     CHECK_THAT(Problems(FromWire(mission)),
-               Equals("Mission.phases[2].field.nodes[9].kind: unknown field node kind 200 (0..15)"));
+               Equals("Mission.phases[2].field.nodes[9].kind: unknown field node kind 200 (0.." +
+                      std::to_string(field::kKindCount - 1) + ")"));
   }
   SECTION("every enum of every message") {
     wire::VehicleState state = *ToWire(SampleVehicleState());
@@ -87,10 +89,10 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     command.kind(static_cast<wire::FleetCommandKind>(5));
     CHECK_THAT(Problems(FromWire(command)), Contains("FleetCommand.kind"));
     wire::Event event = *ToWire(SampleEvent());
-    event.kind(static_cast<wire::EventKind>(10));
+    event.kind(static_cast<wire::EventKind>(static_cast<int>(msgs::kLastEventKind) + 1));
     CHECK_THAT(Problems(FromWire(event)), Contains("Event.kind"));
     wire::Mission mission = *ToWire(SampleMission());
-    mission.phases()[1].transitions()[0].condition(static_cast<wire::ConditionKind>(wire::CONDITION_CLOSEST_APPROACH + 1));
+    mission.phases()[1].transitions()[0].condition(static_cast<wire::ConditionKind>(wire::CONDITION_DEAD_END + 1));
     mission.phases()[2].bindings()[1].kind(static_cast<wire::BindingKind>(4));
     const std::string all = Problems(FromWire(mission));
     CHECK_THAT(all, Contains("Mission.phases[1].transitions[0].condition"));
