@@ -13,9 +13,10 @@ namespace vfleet::bench {
 namespace {
 
 constexpr double kCruiseMotor = 1.2;  // the motorboat's cruise through the water (a fleet boat's line)
-// The boat's stopping distance plus its turning diameter, measured on the models from cruise
-// (vfleet-field sim): a motorboat with its motor off drifts ~6 m; its tightest turn is ~8 m
-// across; a sailboat cannot stop, and turns in ~14 m. 30 m covers either with margin.
+// More than the boat's stopping distance plus its turning diameter: the motorboat coasts to rest
+// from 1.2 m/s in 0.9 m (m11 u / X_u) and circles in 7.1 m at the tightest (vfleet-field sim on
+// a 1 m circle field); a sailboat cannot stop, and its tightest circle in 5 m/s of wind wanders
+// over 18 x 21 m (README, "Predictive avoidance").
 constexpr double kEscapeRoom = 30.0;
 
 std::string Num(double v) {
