@@ -104,11 +104,15 @@ std::string FormatNumber(double v) {
 
 void CheckNode(const SpecNode& node, const std::string& path, Errors& out) {
   const Arity arity = ArityOf(node.params);
-  const std::string_view kind = KindName(node.params);
   if (!ArityAccepts(arity, node.children.size())) {
-    out.push_back({path, std::string(kind) + " takes " + ArityText(arity) + ", got " +
+    out.push_back({path, std::string(KindName(node.params)) + " takes " + ArityText(arity) + ", got " +
                              std::to_string(node.children.size())});
   }
+  CheckParams(node, path, out);
+}
+
+void CheckParams(const SpecNode& node, const std::string& path, Errors& out) {
+  const std::string_view kind = KindName(node.params);
   VisitKind(node.params, [&](const auto& params, auto desc) {
     for (const auto& param : decltype(desc)::params) {
       const double v = params.*param.member;

@@ -19,6 +19,8 @@ Errors Validate(const FieldSpec& spec);
 // The checks on one node (arity, parameter ranges) given its path. Shared by Validate() and the
 // YAML parser, so that both say the same thing about the same mistake.
 void CheckNode(const SpecNode& node, const std::string& path, Errors& out);
+// The parameter ranges alone (CheckNode without the arity): for a node whose child is in error.
+void CheckParams(const SpecNode& node, const std::string& path, Errors& out);
 
 // Paths as the text format spells them. The root is "(root)"; the child i of an add at P is
 // "P.add[i]"; the child of an operation `op` at P is "P.op.of"; a parameter is "P.kind.name"

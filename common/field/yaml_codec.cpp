@@ -120,10 +120,21 @@ class Parser {
     }
     spec_.nodes[static_cast<std::size_t>(index)].params = *params;
     spec_.nodes[static_cast<std::size_t>(index)].children = children;
+    // A node whose subtree is in error still has its own parameters checked, unless they are in
+    // error themselves (a missing or unreadable one would be reported twice); its arity is not
+    // (a child that failed to parse is no child).
+    bool own_errors = false;
+    const std::string child_prefix = ChildPath(path, name, 0, false);
+    for (std::size_t i = errors_before; i < errors_.size(); ++i) {
+      own_errors = own_errors || errors_[i].where.rfind(child_prefix, 0) != 0;
+    }
+    const std::size_t checked_from = errors_.size();
     if (errors_.size() == errors_before) {
       CheckNode(spec_.nodes[static_cast<std::size_t>(index)], path, errors_);
-      for (std::size_t i = errors_before; i < errors_.size(); ++i) errors_[i].message += LineOf(node);
+    } else if (!own_errors && ArityOf(*params) == Arity::kOne) {
+      CheckParams(spec_.nodes[static_cast<std::size_t>(index)], path, errors_);
     }
+    for (std::size_t i = checked_from; i < errors_.size(); ++i) errors_[i].message += LineOf(node);
     return index;
   }
 

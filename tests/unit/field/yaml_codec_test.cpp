@@ -160,6 +160,24 @@ TEST_CASE("every problem of a tree is reported, not only the first", "[field][ya
   CHECK_THAT(r.errors()[0].message, Catch::Contains("line 1"));
 }
 
+TEST_CASE("a node's own parameters are checked even when its child is in error", "[field][yaml][errors]") {
+  const Result<FieldSpec> r =
+      ParseFieldYaml("{project: {wind_from_deg: 0, half_angle_deg: 95, of: {scale: {k: -2, of: go_x}}}}");
+  REQUIRE_FALSE(r.ok());
+  REQUIRE(r.errors().size() == 2);
+  CHECK(r.errors()[0].where == "project.of.scale.k");
+  CHECK(r.errors()[1].where == "project.half_angle_deg");
+  CHECK_THAT(r.errors()[1].message, Catch::Contains("line 1"));
+  // A parameter that is in error itself is reported once, and a child that failed to parse
+  // brings no arity error on its parent.
+  const Result<FieldSpec> once = ParseFieldYaml("{rotate: {deg: x, of: wobble}}");
+  REQUIRE_FALSE(once.ok());
+  CHECK(once.errors().size() == 2);
+  const Result<FieldSpec> bad_child = ParseFieldYaml("{rotate: {deg: 30, of: wobble}}");
+  REQUIRE_FALSE(bad_child.ok());
+  CHECK(bad_child.errors().size() == 1);
+}
+
 TEST_CASE("oversized and over-deep trees are refused, not evaluated", "[field][yaml][errors]") {
   std::string deep = "go_x";
   for (int i = 0; i < 100; ++i) deep = "{gain: {g: 1, of: " + deep + "}}";
