@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "common/core/angles.hpp"
 #include "common/field/vec2.hpp"
 
 namespace vfleet::field {
@@ -45,12 +46,10 @@ struct Vessel {
 };
 
 struct PassingRules {
-  double head_on_rad = 20.0 * M_PI / 180.0;  // "ahead or nearly ahead", "reciprocal or nearly"
-  double abaft_beam_rad = 112.5 * M_PI / 180.0;  // rule 13: 22.5 deg abaft the beam
+  double head_on_rad = DegToRad(20.0);       // "ahead or nearly ahead", "reciprocal or nearly"
+  double abaft_beam_rad = DegToRad(112.5);   // rule 13: 22.5 deg abaft the beam
   double under_way_mps = 0.25;  // slower than this, a contact is an obstacle, not a vessel
 };
-
-inline double WrapPi(double a) noexcept { return std::remainder(a, 2.0 * M_PI); }
 
 inline double CourseOf(const Vessel& v, const PassingRules& rules) noexcept {
   return v.velocity.norm() >= rules.under_way_mps ? std::atan2(v.velocity.y(), v.velocity.x()) : v.heading_rad;
@@ -67,7 +66,7 @@ inline Encounter Classify(const Vessel& own, const Vessel& other, const PassingR
   const double back_bearing = WrapPi(std::atan2(-r.y(), -r.x()) - other_course);     // of own, from the other
   if (std::abs(back_bearing) > rules.abaft_beam_rad) return Encounter::kOvertaking;
   if (std::abs(bearing) > rules.abaft_beam_rad) return Encounter::kOvertaken;
-  if (std::abs(bearing) <= rules.head_on_rad && std::abs(WrapPi(other_course - own_course + M_PI)) <= rules.head_on_rad) {
+  if (std::abs(bearing) <= rules.head_on_rad && std::abs(WrapPi(other_course - own_course + kPi)) <= rules.head_on_rad) {
     return Encounter::kHeadOn;
   }
   return bearing < 0.0 ? Encounter::kCrossingGiveWay : Encounter::kCrossingStandOn;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/core/angles.hpp"
 #include "common/field/encounter.hpp"
 
 namespace vfleet::mission {
@@ -17,8 +18,8 @@ constexpr double kStalledMps = 0.2;
 constexpr double kStalledForS = 10;
 constexpr double kIronsMps = 0.3;
 constexpr double kIronsForS = 10;
-constexpr double kNoGoHalfAngleRad = 45.0 * M_PI / 180.0;
-constexpr double kCirclingTurnsRad = 2 * 2 * M_PI;
+constexpr double kNoGoHalfAngleRad = DegToRad(45.0);
+constexpr double kCirclingTurnsRad = 2 * 2 * kPi;
 constexpr double kCirclingRadiusM = 40;
 constexpr double kUnavoidableWithinS = 3;
 
@@ -61,13 +62,15 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
   window_.push_back({in.t_s, in.position, in.velocity.norm(), forward, in.heading_rad, in.field.norm()});
   while (!window_.empty() && window_.front().t_s < in.t_s - kWindowS) window_.pop_front();
 
-  for (const auto& c : in.contacts) {
+  for (std::size_t i = 0; i < in.contact_count; ++i) {
+    const field::LiveContact& c = in.contacts[i];
     const field::Approach a = field::ClosestApproach(in.position, in.velocity, c.position, c.velocity);
     if (a.in_s <= kUnavoidableWithinS && a.distance_m < in.own_radius_m + c.radius_m) {
+      const std::string id = in.contact_name ? in.contact_name(i) : "contact " + std::to_string(i);
       return {DeadEndKind::kUnavoidable, in.t_s,
-              "closest approach " + Printf("%.1f m in %.1f s", a.distance_m, a.in_s) + " to " + c.id +
+              "closest approach " + Printf("%.1f m in %.1f s", a.distance_m, a.in_s) + " to " + id +
                   ", under the hulls' sizes",
-              c.id};
+              id};
     }
   }
   // The earliest time from which every sample up to now satisfies `holds` (now + 1 if the
@@ -79,7 +82,7 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
   };
   if (in.sailboat && in.has_wind) {
     const double since = run_since([&](const Sample& s) {
-      return s.forward < kIronsMps && std::abs(field::WrapPi(s.heading_rad - in.wind_from_rad)) < kNoGoHalfAngleRad;
+      return s.forward < kIronsMps && std::abs(WrapPi(s.heading_rad - in.wind_from_rad)) < kNoGoHalfAngleRad;
     });
     if (in.t_s - since >= kIronsForS) {
       return {DeadEndKind::kInIrons, since,
@@ -92,20 +95,20 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
     const Sample* prev = nullptr;
     for (const auto& s : window_) {
       if (s.t_s < stalled) continue;
-      if (prev) unwrapped += field::WrapPi(s.heading_rad - prev->heading_rad);
+      if (prev) unwrapped += WrapPi(s.heading_rad - prev->heading_rad);
       lo = std::min(lo, unwrapped);
       hi = std::max(hi, unwrapped);
       prev = &s;
     }
     return {DeadEndKind::kStalled, stalled,
             Printf("under %.1f m/s for %.1f s, heading swinging over %.0f deg", kStalledMps, in.t_s - stalled,
-                   (hi - lo) * 180 / M_PI),
+                   RadToDeg(hi - lo)),
             ""};
   }
   // Turned twice round one way from some sample j, without getting 40 m from where it was then.
   double turned = 0, farthest = 0;
   for (std::size_t i = window_.size(); i-- > 1;) {
-    turned += field::WrapPi(window_[i].heading_rad - window_[i - 1].heading_rad);
+    turned += WrapPi(window_[i].heading_rad - window_[i - 1].heading_rad);
     const Sample& j = window_[i - 1];
     if (std::abs(turned) >= kCirclingTurnsRad) {
       for (std::size_t k = i - 1; k < window_.size(); ++k) farthest = std::max(farthest, (window_[k].position - j.position).norm());

@@ -22,12 +22,14 @@
 // Judged only while the boat steers by a field (not halted, not stopped by its mission).
 
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include <Eigen/Core>
+
+#include "common/field/node.hpp"
 
 namespace vfleet::mission {
 
@@ -50,13 +52,11 @@ struct DeadEndInput {
   bool has_wind = false;
   double wind_from_rad = 0;
   double own_radius_m = 1;
-  struct Contact {
-    std::string id;
-    Eigen::Vector2d position;
-    Eigen::Vector2d velocity;
-    double radius_m;
-  };
-  std::vector<Contact> contacts;
+  // The contacts as the field sees them (a view, as field::EvalContext's: no copy per step), and
+  // their names, asked for only when one is reported.
+  const field::LiveContact* contacts = nullptr;
+  std::size_t contact_count = 0;
+  std::function<std::string(std::size_t)> contact_name;
 };
 
 struct DeadEnd {

@@ -1,5 +1,6 @@
 #include "services/boat/boat_node.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -405,10 +406,9 @@ void BoatNode::WatchDeadEnds(const msgs::VehicleState& s, const mission::Situati
   in.has_wind = ctx.has_wind;
   in.wind_from_rad = ctx.wind_from_rad;
   in.own_radius_m = s.length_m / 2;
-  for (std::size_t i = 0; i < ctx.contact_count && i < situation.contacts.size(); ++i) {
-    const field::LiveContact& c = ctx.contacts[i];
-    in.contacts.push_back({situation.contacts[i].id, c.position, c.velocity, c.radius_m});
-  }
+  in.contacts = ctx.contacts;  // PictureContacts builds the views and the live contacts in one order
+  in.contact_count = std::min(ctx.contact_count, situation.contacts.size());
+  in.contact_name = [&situation](std::size_t i) { return situation.contacts[i].id; };
   const mission::DeadEndDetector::Result r = dead_ends_.Update(in);
   if (!r.changed) return;
   const std::string name(mission::DeadEndName(r.now.kind));

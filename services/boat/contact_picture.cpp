@@ -36,10 +36,11 @@ ContactPicture PictureContacts(const std::string& self_id, const msgs::FleetStat
       ++out.too_old;
       continue;
     }
+    const Eigen::Vector2d course(std::cos(c->course_rad), std::sin(c->course_rad));
+    const Eigen::Vector2d v = c->speed_mps * course;
     Eigen::Vector2d p(c->x_m, c->y_m);
-    if (age > 0) p += age * c->speed_mps * Eigen::Vector2d(std::cos(c->course_rad), std::sin(c->course_rad));
+    if (age > 0) p += age * c->speed_mps * course;
     out.views.push_back({c->contact_id, p, c->course_rad, c->speed_mps});
-    const Eigen::Vector2d v = c->speed_mps * Eigen::Vector2d(std::cos(c->course_rad), std::sin(c->course_rad));
     out.live.push_back({p, age * policy.uncertainty_mps, v, c->radius_m, false});
   }
   return out;

@@ -109,16 +109,19 @@ TEST_CASE("circling: two tight turns without getting anywhere", "[mission][dead_
 TEST_CASE("unavoidable: a contact passing nearer than the hulls within 3 s", "[mission][dead_end]") {
   DeadEndDetector d;
   DeadEndInput in = Step(0, {0, 0}, {1.2, 0}, 0, {1, 0});
-  in.contacts.push_back({"ferry", {20, 0.5}, {-3, 0}, 1.5});  // meets in 4.8 s: not yet
+  field::LiveContact ferry{{20, 0.5}, 0.0, {-3, 0}, 1.5, false};  // meets in 4.8 s: not yet
+  in.contacts = &ferry;
+  in.contact_count = 1;
+  in.contact_name = [](std::size_t) { return std::string("ferry"); };
   CHECK(d.Update(in).now.kind == DeadEndKind::kNone);
   in.t_s = 0.1;
-  in.contacts[0].position = {10, 0.5};  // 2.4 s
+  ferry.position = {10, 0.5};  // 2.4 s
   const auto r = d.Update(in);
   CHECK(r.changed);
   CHECK(r.now.kind == DeadEndKind::kUnavoidable);
   CHECK(r.now.other == "ferry");
   in.t_s = 0.2;
-  in.contacts[0].position = {10, 5};  // passing 5 m off: clear
+  ferry.position = {10, 5};  // passing 5 m off: clear
   CHECK(d.Update(in).now.kind == DeadEndKind::kNone);
 }
 
