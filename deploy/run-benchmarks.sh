@@ -8,7 +8,8 @@
 #      same fleet among 2, late steps and CPU per process;
 #   5. DDS Security: time to a matched fleet, lock-step throughput and CPU, secure vs plain.
 #   6.-7. recording and the live view (below);
-#   8. avoidance: the randomized encounter suite, reactive vs predictive on the same encounters.
+#   8. avoidance: the randomized encounter suite, reactive vs predictive on the same encounters;
+#   9. cost as the work grows: 1 to 100 boats among 0 to 1000 contacts, both builds, per step.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
@@ -38,8 +39,14 @@ print(f"  control loop / raw (listener): p50 {loop[0]/raw[0]:.2f}x, p99 {loop[1]
 PY
 
 echo
-echo "== 3. lock-step fleet throughput =="
-python3 tests/bench/fleet_throughput.py build/bin out/bench/throughput "${VFLEET_BENCH_SIM_S:-120}" 1 10 30
+bins=(build/bin)
+[[ -x build-cyclone/bin/vfleet-launch ]] && bins+=(build-cyclone/bin)
+
+echo "== 3. lock-step fleet throughput (without recording: step 6 measures the recorder), every build =="
+for bin in "${bins[@]}"; do
+  echo "-- $bin"
+  python3 tests/bench/fleet_throughput.py "$bin" "out/bench/throughput-$(basename "$(dirname "$bin")")" "${VFLEET_BENCH_SIM_S:-120}" 1 10 30
+done
 
 echo
 echo "== 4. a busy sea in real time (50 boats, 500 obstacles vs 2) =="
@@ -47,8 +54,6 @@ python3 tests/bench/busy_sea.py build/bin out/bench/busy-sea "${VFLEET_BENCH_BUS
 
 echo
 echo "== 5. what DDS Security costs (plain vs secure, both builds when the Cyclone build exists) =="
-bins=(build/bin)
-[[ -x build-cyclone/bin/vfleet-launch ]] && bins+=(build-cyclone/bin)
 python3 tests/bench/security_cost.py out/bench/security "${VFLEET_BENCH_SIM_S:-120}" "${bins[@]}"
 
 echo
@@ -62,3 +67,8 @@ python3 tests/bench/view_cost.py build/bin . out/bench/view "${VFLEET_BENCH_VIEW
 echo
 echo "== 8. avoidance: 1000 randomized encounters, the paper's reactive field vs the predictive one (in-process fleet) =="
 build/tests/bench/vfleet-bench-encounters --encounters "${VFLEET_BENCH_ENCOUNTERS:-1000}" --out out/bench/encounters
+
+echo
+echo "== 9. cost as the work grows (lock-step, 1 to 100 boats among 0 to 1000 contacts; per step, start-up excluded) =="
+python3 tests/bench/growth.py out/bench/growth "${VFLEET_BENCH_GROWTH_S:-30}" "${VFLEET_BENCH_GROWTH_BOATS:-1,10,30,50,100}" \
+  "${VFLEET_BENCH_GROWTH_CONTACTS:-0,100,1000}" "${bins[@]}"

@@ -59,7 +59,8 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
     return {};
   }
   const double forward = in.velocity.dot(Eigen::Vector2d(std::cos(in.heading_rad), std::sin(in.heading_rad)));
-  window_.push_back({in.t_s, in.position, in.velocity.norm(), forward, in.heading_rad, in.field.norm()});
+  const double turn = window_.empty() ? 0.0 : WrapPi(in.heading_rad - window_.back().heading_rad);
+  window_.push_back({in.t_s, in.position, in.velocity.norm(), forward, in.heading_rad, in.field.norm(), turn});
   while (!window_.empty() && window_.front().t_s < in.t_s - kWindowS) window_.pop_front();
 
   for (std::size_t i = 0; i < in.contact_count; ++i) {
@@ -92,13 +93,13 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
   const double stalled = run_since([](const Sample& s) { return s.speed < kStalledMps && s.field_norm >= kVanishingField; });
   if (in.t_s - stalled >= kStalledForS) {
     double lo = 0, hi = 0, unwrapped = 0;
-    const Sample* prev = nullptr;
+    bool first = true;
     for (const auto& s : window_) {
       if (s.t_s < stalled) continue;
-      if (prev) unwrapped += WrapPi(s.heading_rad - prev->heading_rad);
+      if (!first) unwrapped += s.turn_rad;
+      first = false;
       lo = std::min(lo, unwrapped);
       hi = std::max(hi, unwrapped);
-      prev = &s;
     }
     return {DeadEndKind::kStalled, stalled,
             Printf("under %.1f m/s for %.1f s, heading swinging over %.0f deg", kStalledMps, in.t_s - stalled,
@@ -108,7 +109,7 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
   // Turned twice round one way from some sample j, without getting 40 m from where it was then.
   double turned = 0, farthest = 0;
   for (std::size_t i = window_.size(); i-- > 1;) {
-    turned += WrapPi(window_[i].heading_rad - window_[i - 1].heading_rad);
+    turned += window_[i].turn_rad;
     const Sample& j = window_[i - 1];
     if (std::abs(turned) >= kCirclingTurnsRad) {
       for (std::size_t k = i - 1; k < window_.size(); ++k) farthest = std::max(farthest, (window_[k].position - j.position).norm());

@@ -89,6 +89,9 @@ class DeadEndDetector {
     double forward;  // along the heading (negative: going astern)
     double heading_rad;
     double field_norm;
+    // The heading change from the sample before it (0 for the first): computed once, since the
+    // circling test sums them over the whole window at every step.
+    double turn_rad;
   };
   std::deque<Sample> window_;  // the last 120 s of steering
   DeadEnd current_;

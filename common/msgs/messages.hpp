@@ -25,7 +25,7 @@ inline constexpr std::size_t kMaxPolygon = mission::kMaxPolygon;          // ver
 inline constexpr std::size_t kMaxContacts = 256;    // per ContactList
 inline constexpr std::size_t kMaxBindings = mission::kMaxBindings;        // per phase
 inline constexpr std::size_t kMaxFailsafes = mission::kMaxFailsafes;
-inline constexpr std::size_t kMaxFleet = 64;        // boats in one FleetState
+inline constexpr std::size_t kMaxFleet = 256;       // boats in one FleetState
 inline constexpr std::size_t kMaxContactSources = 16;  // contact sources one FleetState names
 
 // physics -> everyone. One sample per vehicle per step; keyed by vehicle_id.

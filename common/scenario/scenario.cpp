@@ -303,6 +303,11 @@ Result<Scenario> LoadScenario(const std::string& path) {
     if (r.ok()) r.Fail("boats", "expected a list of one or more boats");
   } else {
     for (std::size_t i = 0; i < boats.size(); ++i) ReadBoat(boats[i], Index("boats", i), folder, s, errors);
+    // One fleet state carries every boat; what one host can run is less (docs/dds.md: 120
+    // participants per domain and host, the services included).
+    if (boats.size() > msgs::kMaxFleet) {
+      r.Fail("boats", std::to_string(boats.size()) + " boats: a fleet has at most " + std::to_string(msgs::kMaxFleet));
+    }
   }
   if (auto obs = r.Node("obstacles"); obs.IsDefined()) {
     if (!obs.IsSequence()) r.Fail("obstacles", "expected a list");

@@ -28,6 +28,9 @@ class ParticipantBus final : public Bus {
   explicit ParticipantBus(std::shared_ptr<Participant> participant) : participant_(std::move(participant)) {}
 
   bool Wait(std::chrono::nanoseconds timeout) override { return participant_->notifier().Wait(timeout); }
+  bool WaitForSamples(std::size_t samples, std::chrono::nanoseconds timeout) override {
+    return participant_->notifier().Wait(timeout, samples);
+  }
   std::string transport_description() const override { return participant_->transport_description(); }
 
   VFLEET_FOR_EACH_TOPIC_MESSAGE(VFLEET_OVERRIDE_ENDPOINTS)

@@ -10,6 +10,7 @@
 // the service's own loop, so service logic is single-threaded and deterministic.
 
 #include <chrono>
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -76,6 +77,13 @@ class Reader {
   // whose process died or froze drops out within the lease; elsewhere the matched writers.
   virtual int alive_writers() const = 0;
   virtual std::uint64_t rejected() const = 0;
+  // Whether a sample arriving on this reader ends the bus's Wait() (the default). A service
+  // turns it off for samples it only needs at its next step (a boat's contact lists between
+  // two states): they are buffered as ever and taken at the next wake-up, but each no longer
+  // costs a context switch. Unread samples wake it again once kWakeBatch have piled up, and
+  // turning it on with samples unread wakes Wait() at once, so nothing is left waiting.
+  virtual void SetWakes(bool wakes) = 0;
+  static constexpr std::size_t kWakeBatch = 256;
 };
 
 // X(Message) for every message type that has a topic in topics.hpp: Bus declares a writer and a
@@ -109,6 +117,10 @@ class Bus {
   // Blocks until any reader of this bus has received a sample since the last call returned,
   // or until timeout; true if woken by data.
   virtual bool Wait(std::chrono::nanoseconds timeout) = 0;
+  // The same, but woken only once `samples` samples of waking readers have arrived: for a
+  // service that knows how many answers it awaits (physics, the boats' commands of a step). One
+  // wake-up instead of one per answer; false at the timeout with fewer.
+  virtual bool WaitForSamples(std::size_t samples, std::chrono::nanoseconds timeout) = 0;
   // Human-readable description of the verified transport, e.g. "UDPv4 127.0.0.1, unicast only".
   virtual std::string transport_description() const = 0;
 };

@@ -33,7 +33,9 @@ Broadcaster::Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::
       contacts_out_(transport::MakeWriter(bus, transport::kContactListTopic)),
       table_(LocalFrame(scenario_.origin),
              ais::ContactTableOptions{static_cast<std::uint64_t>(scenario_.ais.stale_after_s * 1e9),
-                                      static_cast<std::uint64_t>(std::max(scenario_.ais.stale_after_s, 900.0) * 1e9)}) {}
+                                      static_cast<std::uint64_t>(std::max(scenario_.ais.stale_after_s, 900.0) * 1e9)}) {
+  fleet_in_->SetWakes(false);  // the fleet's positions are needed at the next clock tick, not before
+}
 
 Broadcaster::~Broadcaster() {
   if (udp_fd_ >= 0) close(udp_fd_);

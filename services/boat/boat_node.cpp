@@ -58,6 +58,11 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
       events_out_(transport::MakeWriter(bus, transport::kEventTopic)),
       helm_(vehicle::MakeHelm(config_.setup ? *config_.setup : vehicle::DefaultBoatSetup(config_.kind))) {
   if (config_.instance == 0) config_.instance = DrawInstance();
+  // Taken at every pass: their writers' liveliness, and a claim's rival, need no wake-up of
+  // their own (docs/dds.md §7).
+  heartbeat_in_->SetWakes(false);
+  physics_heartbeat_in_->SetWakes(false);
+  status_in_->SetWakes(false);
   (void)monitor_.Configure(mission::EffectiveFailsafes(mission::MissionSpec{}));
   status_.vehicle_id = config_.id;
   status_.instance = config_.instance;
@@ -78,6 +83,14 @@ bool BoatNode::Spin(std::chrono::nanoseconds max_wait) {
   CheckFailsafes(LastStamp());
   if (status_dirty_) PublishStatus(pending_ ? pending_->stamp_ns : last_status_ns_);
   if (finished_) return false;
+  // A state's other inputs (contact lists, the wind) wake the boat only while a state waits for
+  // them: between states they arrive ahead (lock-step publishes the next step's lists early)
+  // and are taken with the state, one wake-up per step instead of one per sample.
+  if (inputs_wake_ != pending_.has_value()) {
+    inputs_wake_ = pending_.has_value();
+    contacts_in_->SetWakes(inputs_wake_);
+    wind_in_->SetWakes(inputs_wake_);
+  }
   // With a state pending, wake up soon to re-check the wait deadline.
   bus_.Wait(pending_ ? std::min<std::chrono::nanoseconds>(max_wait, std::chrono::milliseconds(5)) : max_wait);
   Receive();

@@ -99,6 +99,7 @@ class BoatNode {
   std::unique_ptr<transport::Reader<msgs::FleetState>> fleet_in_;
   std::unique_ptr<transport::Reader<msgs::Wind>> wind_in_;
   std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_in_;
+  bool inputs_wake_ = true;  // contacts_in_ and wind_in_ wake Wait() (only while a state is pending)
   std::unique_ptr<transport::Reader<msgs::Mission>> missions_in_;
   std::unique_ptr<transport::Reader<msgs::FleetCommand>> commands_in_;
   std::unique_ptr<transport::Reader<msgs::SimClock>> run_in_;

@@ -69,6 +69,9 @@ bool ProcessGroup::Start(const ProcessSpec& spec, std::string& error) {
 // rusage's ru_maxrss of a spawned child can report the parent's image from before exec, so the
 // peak is read from /proc while the child runs.
 void ProcessGroup::SampleMemory() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - sampled_ < std::chrono::milliseconds(200)) return;
+  sampled_ = now;
   for (auto& c : children_) {
     if (!c.alive) continue;
     std::FILE* f = std::fopen(("/proc/" + std::to_string(c.pid) + "/status").c_str(), "r");

@@ -50,7 +50,10 @@ class ProcessGroup {
     bool alive;
     long peak_rss_kb = 0;  // VmHWM, sampled while it runs
   };
+  // VmHWM is a high-water mark: sampled at most every 200 ms (Poll() runs once per loop of the
+  // launcher), it still catches the peak of all but the last 200 ms of a process.
   void SampleMemory();
+  std::chrono::steady_clock::time_point sampled_{};
   std::vector<Child> children_;
   std::vector<ExitInfo> reaped_;  // every child that ended, with its resource use
 

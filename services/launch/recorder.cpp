@@ -12,7 +12,14 @@ Recorder::Recorder(transport::Bus& bus)
       contacts_(transport::MakeReader(bus, transport::kContactListTopic)),
       events_(transport::MakeReader(bus, transport::kEventTopic)),
       status_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
-      clock_(transport::MakeReader(bus, transport::kRunStateTopic)) {}
+      clock_(transport::MakeReader(bus, transport::kRunStateTopic)) {
+  // The run's record is written in batches (the launcher's loop wakes at least every 100 ms):
+  // a sample per step each waking the launcher would cost the fleet a context switch per step.
+  // Events (faults, collisions) and the end of the run still wake it.
+  states_->SetWakes(false);
+  contacts_->SetWakes(false);
+  status_->SetWakes(false);
+}
 
 void Recorder::Take(Record& r, std::ostream* log) {
   for (auto& fleet : states_->Take()) {

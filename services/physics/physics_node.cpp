@@ -110,6 +110,9 @@ bool PhysicsNode::FleetReady() {
 }
 
 void PhysicsNode::ReportStart() {
+  // Statuses matter for the start (the mission acks FleetReady waits for); from now on they are
+  // taken with each step's commands and need no wake-up of their own.
+  status_in_->SetWakes(false);
   msgs::SimClock start;
   start.period_ns = period_ns_;
   start.mode = scenario_.clock.mode;
@@ -322,6 +325,7 @@ void PhysicsNode::BeginStep() {
   clock.period_ns = period_ns_;
   clock.mode = scenario_.clock.mode;
   (void)clock_out_->Write(clock);
+  contacts_in_->SetWakes(true);  // what this stage waits for
   stage_ = Stage::kAwaitingContacts;
   deadline_ = clock_.Now() + Span(scenario_.clock.step_timeout_s);
 }
@@ -395,6 +399,8 @@ bool PhysicsNode::PollContacts() {
   }
   PublishStates();
   DetectCollisions();
+  // The next step's lists (published ahead) wait in their buffer while the boats answer.
+  contacts_in_->SetWakes(false);
   stage_ = Stage::kAwaitingCommands;
   deadline_ = clock_.Now() + Span(scenario_.clock.step_timeout_s);
   return true;
@@ -452,8 +458,17 @@ bool PhysicsNode::Spin(std::chrono::nanoseconds max_wait) {
   if (finished()) return false;
   Clock::TimePoint until = deadline_;
   if (stage_ == Stage::kAwaitingCommands && !lock_step()) until = std::min(until, DueTime());
-  const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(until - clock_.Now());
-  bus_.Wait(std::clamp(left, std::chrono::nanoseconds(0), max_wait));
+  const auto left = std::clamp(std::chrono::duration_cast<std::chrono::nanoseconds>(until - clock_.Now()),
+                               std::chrono::nanoseconds(0), max_wait);
+  if (stage_ == Stage::kAwaitingCommands && lock_step()) {
+    // Woken by the last answer of the step, not by each (a late or restarted boat's extra
+    // commands only wake it early).
+    std::size_t owed = 0;
+    for (const auto& b : boats_) owed += b.up && b.command.step != step_ ? 1 : 0;
+    bus_.WaitForSamples(owed, left);
+  } else {
+    bus_.Wait(left);
+  }
   Poll();
   return !finished();
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Lock-step throughput of the whole fleet over DDS: 1, 10 and 30 boats (half motorboats, half
-sailboats) crossing a ring, with two moving obstacles, at a 10 Hz control rate. For each fleet:
+sailboats) crossing a ring, with two moving obstacles, at a 10 Hz control rate, without recording
+(record_cost.py measures what the recorder adds). For each fleet:
 simulated seconds per wall second of stepping (from vfleet-physics' own count, start-up and
 shut-down excluded), and CPU time and peak resident memory per process (from vfleet-launch's
 summary.json).
@@ -45,7 +46,8 @@ def main():
             mix = ["--bin", f"physics={os.path.join(MIX_BIN, 'vfleet-physics')}"]
             for i in range(1, n, 2):
                 mix += ["--bin", f"boat-b{i}={os.path.join(MIX_BIN, 'vfleet-boat')}"]
-        run = subprocess.run([os.path.join(BIN, "vfleet-launch"), path, "--out", out, "--quiet",
+        # The fleet alone: what recording adds is measured by record_cost.py.
+        run = subprocess.run([os.path.join(BIN, "vfleet-launch"), path, "--out", out, "--quiet", "--no-record",
                               "--domain", str(100 + n), *mix], capture_output=True, text=True, timeout=1800)
         summary = json.load(open(os.path.join(out, "summary.json")))
         log = open(os.path.join(out, "logs", "physics.log")).read()

@@ -130,7 +130,8 @@ void LongSequencesAreRefused() {
   }
   SECTION("states of a fleet") {
     CHECK_THAT(Problems(Adapter::SendErrors(SampleFleetState(msgs::kMaxFleet + 1))),
-               Equals("FleetState.states: 65 states exceed the wire bound of 64"));
+               Equals("FleetState.states: " + std::to_string(msgs::kMaxFleet + 1) +
+                      " states exceed the wire bound of " + std::to_string(msgs::kMaxFleet)));
   }
   SECTION("contact sources of a fleet state") {
     msgs::FleetState fleet = SampleFleetState(2);

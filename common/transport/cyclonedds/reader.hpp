@@ -96,6 +96,16 @@ class CycloneReader final : public Reader<T> {
 
   std::uint64_t rejected() const override { return rejected_.load(); }
 
+  void SetWakes(bool wakes) override {
+    bool unread = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      wakes_ = wakes;
+      unread = !unread_.empty();
+    }
+    if (wakes && unread) participant_->notifier().Notify();
+  }
+
  private:
   static void OnDataAvailable(dds_entity_t reader, void* self) {
     static_cast<CycloneReader*>(self)->Receive(reader);
@@ -113,7 +123,7 @@ class CycloneReader final : public Reader<T> {
 
   void Receive(dds_entity_t reader) noexcept {
     constexpr std::size_t kBatch = 16;
-    bool received = false;
+    std::size_t waking = 0;  // samples that wake Wait() (the notifier counts them)
     try {
       for (;;) {
         void* samples[kBatch] = {};
@@ -129,7 +139,7 @@ class CycloneReader final : public Reader<T> {
             ++rejected_;
           }
           unread_.push_back(std::move(value));
-          received = true;
+          if (wakes_ || unread_.size() >= Reader<T>::kWakeBatch) ++waking;
         }
         if (static_cast<std::size_t>(loan.count) < kBatch) break;
       }
@@ -137,7 +147,7 @@ class CycloneReader final : public Reader<T> {
       // Only allocation can fail here; the sample is lost and counted.
       ++rejected_;
     }
-    if (received) participant_->notifier().Notify();
+    if (waking > 0) participant_->notifier().Notify(waking);
   }
 
   // The first rejection of each reader is printed: later ones only count, so a misbehaving
@@ -153,6 +163,7 @@ class CycloneReader final : public Reader<T> {
   bool has_lease_;
   std::mutex mutex_;
   std::vector<Result<T>> unread_;
+  bool wakes_ = true;  // under mutex_, so that SetWakes(true) cannot miss a sample
   std::atomic<std::uint64_t> rejected_{0};
   dds_entity_t reader_ = 0;
 };

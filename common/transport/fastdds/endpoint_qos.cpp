@@ -66,6 +66,11 @@ dds::DataWriterQos MakeWriterQos(const Qos& qos, std::uint32_t max_serialized_si
   // Fast DDS's default is 3 s: a late joiner (or a lost sample's repair) would wait that long for
   // the next heartbeat (docs/dds.md §2).
   out.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  // A heartbeat on every sample makes each reader schedule an ACKNACK on its event thread (two
+  // wake-ups and a packet per sample); a nack suppression of 0 fires a timer per reader at each
+  // write. Repairs come from the periodic heartbeat instead (docs/dds.md §7).
+  out.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  out.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0, 20'000'000);
   // An idle writer asserts its liveliness twice per lease (a writer needs it below the lease).
   if (qos.liveliness_lease_ms > 0) out.liveliness().announcement_period = Millis(qos.liveliness_lease_ms / 2);
   return out;

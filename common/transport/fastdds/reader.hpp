@@ -89,6 +89,16 @@ class FastReader final : public Reader<T> {
 
   std::uint64_t rejected() const override { return rejected_.load(); }
 
+  void SetWakes(bool wakes) override {
+    bool unread = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      wakes_ = wakes;
+      unread = !unread_.empty();
+    }
+    if (wakes && unread) participant_->notifier().Notify();
+  }
+
  private:
   class Listener final : public dds::DataReaderListener {
    public:
@@ -100,7 +110,7 @@ class FastReader final : public Reader<T> {
   };
 
   void Receive(dds::DataReader& reader) noexcept {
-    bool received = false;
+    std::size_t waking = 0;  // samples that wake Wait() (the notifier counts them)
     try {
       Wire sample;
       dds::SampleInfo info;
@@ -112,13 +122,13 @@ class FastReader final : public Reader<T> {
           ++rejected_;
         }
         unread_.push_back(std::move(sample));
-        received = true;
+        if (wakes_ || unread_.size() >= Reader<T>::kWakeBatch) ++waking;
       }
     } catch (...) {
       // A sample Fast DDS could not deserialize (e.g. a bad boolean) throws out of take; drop it.
       ++rejected_;
     }
-    if (received) participant_->notifier().Notify();
+    if (waking > 0) participant_->notifier().Notify(waking);
   }
 
   // The first rejection of each reader is printed: later ones only count, so a misbehaving
@@ -137,6 +147,7 @@ class FastReader final : public Reader<T> {
   dds::DataReader* reader_ = nullptr;
   std::mutex mutex_;
   std::vector<Wire> unread_;
+  bool wakes_ = true;  // under mutex_, so that SetWakes(true) cannot miss a sample
   std::atomic<std::uint64_t> rejected_{0};
 };
 

@@ -96,6 +96,15 @@ class MemoryReader final : public Reader<T> {
     std::lock_guard<std::mutex> lock(domain_->mutex);
     return rejected_;
   }
+  void SetWakes(bool wakes) override {
+    bool unread = false;
+    {
+      std::lock_guard<std::mutex> lock(domain_->mutex);
+      wakes_ = wakes;
+      unread = !unread_.empty();
+    }
+    if (wakes && unread) notifier_->Notify();
+  }
 
   // With the domain's mutex held.
   void Deliver(const T& value) {
@@ -105,7 +114,7 @@ class MemoryReader final : public Reader<T> {
       ++rejected_;
     }
     unread_.push_back(value);
-    notifier_->Notify();
+    if (wakes_ || unread_.size() >= Reader<T>::kWakeBatch) notifier_->Notify();
   }
 
  private:
@@ -114,6 +123,7 @@ class MemoryReader final : public Reader<T> {
   std::string partition_;
   TopicState<T>* topic_ = nullptr;
   std::deque<T> unread_;
+  bool wakes_ = true;  // under the domain's mutex
   std::uint64_t rejected_ = 0;
 };
 
@@ -192,6 +202,9 @@ class MemoryBus final : public Bus {
       : domain_(std::move(domain)), notifier_(std::make_shared<DataNotifier>()), name_(std::move(name)) {}
 
   bool Wait(std::chrono::nanoseconds timeout) override { return notifier_->Wait(timeout); }
+  bool WaitForSamples(std::size_t samples, std::chrono::nanoseconds timeout) override {
+    return notifier_->Wait(timeout, samples);
+  }
   std::string transport_description() const override { return "in-process memory bus (participant " + name_ + ")"; }
 
   VFLEET_FOR_EACH_TOPIC_MESSAGE(VFLEET_MEMORY_ENDPOINTS)

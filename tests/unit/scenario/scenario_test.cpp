@@ -99,6 +99,25 @@ colour: blue
   }
 }
 
+TEST_CASE("a fleet larger than one fleet state carries is refused, the largest is accepted", "[scenario][errors]") {
+  auto fleet = [](std::size_t n) {
+    std::string text = "name: big\nclock: {mode: lockstep, period_s: 0.1, duration_s: 1}\nboats:\n";
+    for (std::size_t i = 0; i < n; ++i) {
+      text += "  - {id: b" + std::to_string(i) + ", kind: motorboat, start: {x: " + std::to_string(10.0 * i) + ", y: 0}}\n";
+    }
+    return text;
+  };
+  const std::string largest = Write(fleet(msgs::kMaxFleet));
+  const Result<Scenario> ok = LoadScenario(largest);
+  std::remove(largest.c_str());
+  CHECK(ok.ok());
+  const std::string over = Write(fleet(msgs::kMaxFleet + 1));
+  const Result<Scenario> refused = LoadScenario(over);
+  std::remove(over.c_str());
+  REQUIRE_FALSE(refused.ok());
+  CHECK_THAT(ToString(refused.errors()), Catch::Contains("boats: " + std::to_string(msgs::kMaxFleet + 1) + " boats"));
+}
+
 }  // namespace
 TEST_CASE("a command line's clock replaces the scenario's, and a malformed one is refused", "[scenario]") {
   ClockConfig c;

@@ -68,6 +68,51 @@ TEST_CASE("Wait() times out without data and wakes when a sample arrives", "[tra
   CHECK(reader->Take().empty());
 }
 
+TEST_CASE("a reader that does not wake loses no sample and no wake-up when turned back on",
+          "[transport][bus][integration]") {
+  auto bus = MakeBus("set-wakes");
+  auto reader = MakeReader(*bus, kVehicleStateTopic);
+  auto writer = MakeWriter(*bus, kVehicleStateTopic);
+  REQUIRE(WaitUntil(
+      *bus, [&] { return writer->matched_readers() > 0 && reader->matched_writers() > 0; },
+      Clock::now() + kPatience));
+  reader->Take();
+  while (bus->Wait(std::chrono::milliseconds(0))) {
+  }
+  reader->SetWakes(false);
+  REQUIRE(writer->Write(SampleVehicleState()).ok());
+  // The sample may be on its way or already buffered: either way turning wakes on must end the
+  // wait, long before the patience runs out.
+  reader->SetWakes(true);
+  CHECK(bus->Wait(kPatience));
+  std::vector<msgs::VehicleState> taken = reader->Take();
+  for (auto until = Clock::now() + kPatience; taken.empty() && Clock::now() < until;) {
+    bus->Wait(std::chrono::milliseconds(50));
+    taken = reader->Take();
+  }
+  REQUIRE(taken.size() == 1);
+  CHECK(Same(taken.front(), SampleVehicleState()));
+}
+
+TEST_CASE("WaitForSamples returns once that many samples arrived", "[transport][bus][integration]") {
+  auto bus = MakeBus("wait-samples");
+  auto reader = MakeReader(*bus, kVehicleStateTopic);
+  auto writer = MakeWriter(*bus, kVehicleStateTopic);
+  REQUIRE(WaitUntil(
+      *bus, [&] { return writer->matched_readers() > 0 && reader->matched_writers() > 0; },
+      Clock::now() + kPatience));
+  reader->Take();
+  while (bus->Wait(std::chrono::milliseconds(0))) {
+  }
+  for (std::uint64_t step = 0; step < 3; ++step) {
+    msgs::VehicleState s = SampleVehicleState();
+    s.step = step;
+    REQUIRE(writer->Write(s).ok());
+  }
+  CHECK(bus->WaitForSamples(3, kPatience));
+  CHECK(reader->Take().size() == 3);  // all three came before it returned
+}
+
 TEST_CASE("a writer refuses a value beyond a wire bound and sends nothing", "[transport][bus][integration]") {
   auto bus = MakeBus("bounds");
   auto reader = MakeReader(*bus, kEventTopic);

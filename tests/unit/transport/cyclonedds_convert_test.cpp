@@ -137,7 +137,9 @@ TEST_CASE("a received sample with an impossible value is rejected, naming the fi
     Sent<msgs::FleetState> fleet(SampleFleetState(3));
     fleet.wire.states._buffer = fleet.arena.Allocate<vfleet_wire_VehicleState>(msgs::kMaxFleet + 1);
     fleet.wire.states._maximum = fleet.wire.states._length = msgs::kMaxFleet + 1;
-    CHECK_THAT(Problems(FromWire(fleet.wire)), Equals("FleetState.states: 65 states exceed the wire bound of 64"));
+    CHECK_THAT(Problems(FromWire(fleet.wire)), Equals("FleetState.states: " + std::to_string(msgs::kMaxFleet + 1) +
+                                                      " states exceed the wire bound of " +
+                                                      std::to_string(msgs::kMaxFleet)));
   }
   SECTION("every enum of every message") {
     Sent<msgs::VehicleState> state(SampleVehicleState());

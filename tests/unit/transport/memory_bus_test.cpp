@@ -184,6 +184,44 @@ TEST_CASE("memory bus: Wait returns at once with data pending and wakes another 
   CHECK(r->Take().size() == 2);
 }
 
+TEST_CASE("memory bus: a reader that does not wake keeps its samples, wakes once turned on or after a batch",
+          "[transport][memory]") {
+  MemoryDomain domain;
+  auto bus = domain.Join("one");
+  auto quiet = MakeReader(*bus, kVehicleStateTopic);
+  auto w = MakeWriter(*bus, kVehicleStateTopic);
+  quiet->SetWakes(false);
+  msgs::VehicleState s;
+  REQUIRE(w->Write(s).ok());
+  CHECK_FALSE(bus->Wait(std::chrono::milliseconds(0)));  // buffered, but no wake-up
+  quiet->SetWakes(true);                                  // samples unread: Wait returns at once
+  CHECK(bus->Wait(std::chrono::milliseconds(0)));
+  CHECK(quiet->Take().size() == 1);
+  quiet->SetWakes(false);
+  for (std::size_t i = 0; i + 1 < Reader<msgs::VehicleState>::kWakeBatch; ++i) REQUIRE(w->Write(s).ok());
+  CHECK_FALSE(bus->Wait(std::chrono::milliseconds(0)));
+  REQUIRE(w->Write(s).ok());  // the batch is full: it wakes
+  CHECK(bus->Wait(std::chrono::milliseconds(0)));
+  CHECK(quiet->Take().size() == Reader<msgs::VehicleState>::kWakeBatch);
+}
+
+TEST_CASE("memory bus: WaitForSamples wakes once that many samples came, not before", "[transport][memory]") {
+  MemoryDomain domain;
+  auto a = domain.Join("a");
+  auto b = domain.Join("b");
+  auto r = MakeReader(*b, kWindTopic);
+  auto w = MakeWriter(*a, kWindTopic);
+  REQUIRE(w->Write(msgs::Wind{}).ok());
+  REQUIRE(w->Write(msgs::Wind{}).ok());
+  CHECK_FALSE(b->WaitForSamples(3, std::chrono::milliseconds(0)));  // two of three: not woken
+  REQUIRE(w->Write(msgs::Wind{}).ok());
+  REQUIRE(w->Write(msgs::Wind{}).ok());
+  std::thread writer([&] { (void)w->Write(msgs::Wind{}); });
+  CHECK(b->WaitForSamples(3, std::chrono::seconds(30)));  // the count starts again at each Wait
+  writer.join();
+  CHECK(r->Take().size() == 5);
+}
+
 TEST_CASE("memory bus: endpoints outlive the domain object: unmatched when the other side goes", "[transport][memory]") {
   auto domain = std::make_unique<MemoryDomain>();
   auto bus = domain->Join("one");
