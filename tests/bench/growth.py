@@ -118,20 +118,33 @@ def run_one(bin_dir, work, boats, contacts, sim_s, domain):
     proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     sampler = Sampler(proc.pid)
     sampler.start()
-    proc.communicate(timeout=3600)
+    # A fleet whose boats were not discovered in time steps without them (and, with a broadcaster
+    # that was not found either, waits out every step's timeout): not a figure, so it is stopped.
+    physics_log = os.path.join(out, "logs", "physics.log")
+    while proc.poll() is None:
+        try:
+            text = open(physics_log).read()
+            if "(not up)" in text or "timed out after" in text:
+                proc.terminate()
+                break
+        except OSError:
+            pass
+        time.sleep(0.5)
+    proc.communicate(timeout=600)
     sampler.done = True
     sampler.join()
-    log = open(os.path.join(out, "logs", "physics.log")).read()
+    log = open(physics_log).read()
     m = re.search(r"^(\d\d:\d\d:\d\d\.\d+) \[vfleet-physics\] (\d+) steps in ([0-9.]+) s wall", log, re.M)
     late = re.search(r"(\d+) late steps", log)
-    if not m:
-        return {"build": build_name(bin_dir), "boats": boats, "contacts": contacts,
-                "error": "physics did not finish: see " + out}
     not_up = re.search(r"starting without: (.*?) \d+ state reader", log)
     if not_up and "(not up)" in not_up.group(1):
         missing = not_up.group(1).count("(not up)")
         return {"build": build_name(bin_dir), "boats": boats, "contacts": contacts,
                 "error": f"{missing} of {boats} boats were not up when physics started (discovery): see {out}"}
+    if not m or "timed out after" in log:
+        return {"build": build_name(bin_dir), "boats": boats, "contacts": contacts,
+                "error": ("steps timed out waiting for boats or contacts" if "timed out after" in log
+                          else "physics did not finish") + ": see " + out}
     steps, wall = int(m.group(2)), float(m.group(3))
     lt = time.localtime(sampler.samples[0][0])
     day = time.mktime((lt.tm_year, lt.tm_mon, lt.tm_mday, 0, 0, 0, 0, 0, lt.tm_isdst))
