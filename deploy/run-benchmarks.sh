@@ -2,46 +2,58 @@
 # Builds and runs every benchmark (not part of the test run); prints figures and ratios against
 # baselines measured in the same run:
 #   1. field evaluation: compiled trees vs a naive spec interpreter (same process);
-#   2. control-loop latency through a real vfleet-boat vs a raw Fast DDS ping-pong, same QoS;
+#   2. control-loop latency through a real vfleet-boat vs the vendor's raw ping-pong, same QoS, every build;
 #   3. lock-step throughput of fleets of 1, 10 and 30 boats, CPU and memory per process;
 #   4. a busy sea in real time: 50 boats among 500 obstacles (paged contact lists) against the
 #      same fleet among 2, late steps and CPU per process;
 #   5. DDS Security: time to a matched fleet, lock-step throughput and CPU, secure vs plain.
 #   6.-7. recording and the live view (below);
 #   8. avoidance: the randomized encounter suite, reactive vs predictive on the same encounters;
-#   9. cost as the work grows: 1 to 100 boats among 0 to 1000 contacts, both builds, per step.
+#   9. cost as the work grows: 1 to 100 boats among 0 to 1000 contacts, both builds, per step;
+#  10. a thousand AIS targets: 50 boats in real time among 1000 vessels heard over UDP, both builds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
 bash deploy/build.sh
+bash deploy/build.sh --cyclonedds  # every comparison between the vendors runs in this one run
 mkdir -p out/bench
 
 echo "== 1. field evaluation =="
 build/tests/bench/vfleet-bench-field --benchmark_min_time="${VFLEET_BENCH_MIN_TIME:-0.5}"
 
 echo
-echo "== 2. control-loop latency (20000 round trips each) =="
-build/tests/bench/vfleet-bench-ddsping --rounds 20000 --domain 190 | tee out/bench/ddsping.txt
-build/tests/bench/vfleet-bench-ddsping --rounds 20000 --domain 191 --pong-thread | tee out/bench/ddsping-thread.txt
-build/tests/bench/vfleet-bench-loop --boat build/bin/vfleet-boat --round-trips 20000 --domain 192 2>/dev/null | tee out/bench/loop.txt
-python3 - <<'PY'
-import re
+bins=(build/bin build-cyclone/bin)
+
+echo "== 2. control-loop latency (20000 round trips each), every build: a real vfleet-boat vs the vendor's raw ping-pong =="
+domain=190
+for bin in "${bins[@]}"; do
+  build=$(dirname "$bin")
+  tag=$(basename "$build")
+  echo "-- $build"
+  "$build/tests/bench/vfleet-bench-ddsping" --rounds 20000 --domain $domain | tee "out/bench/ddsping-$tag.txt"
+  "$build/tests/bench/vfleet-bench-ddsping" --rounds 20000 --domain $((domain + 1)) --pong-thread | tee "out/bench/ddsping-thread-$tag.txt"
+  "$build/tests/bench/vfleet-bench-loop" --boat "$bin/vfleet-boat" --round-trips 20000 --domain $((domain + 2)) 2>/dev/null | tee "out/bench/loop-$tag.txt"
+  domain=$((domain + 3))
+done
+python3 - "${bins[@]}" <<'PY'
+import os, re, sys
 def pct(path):
-    m = re.search(r"p50 ([0-9.]+) +p90 ([0-9.]+) +p99 ([0-9.]+)", open(path).read())
+    text = open(path).read()
+    m = re.search(r"p50 ([0-9.]+) +p90 ([0-9.]+) +p99 ([0-9.]+)", text)
     return float(m.group(1)), float(m.group(3))
-raw, thread, loop = pct("out/bench/ddsping.txt"), pct("out/bench/ddsping-thread.txt"), pct("out/bench/loop.txt")
-print(f"\n  {'path':<46} {'p50 us':>8} {'p99 us':>8}")
-print(f"  {'raw Fast DDS ping-pong (pong in its listener)':<46} {raw[0]:>8.1f} {raw[1]:>8.1f}")
-print(f"  {'raw Fast DDS ping-pong (pong in its main loop)':<46} {thread[0]:>8.1f} {thread[1]:>8.1f}")
-print(f"  {'physics -> vfleet-boat -> physics':<46} {loop[0]:>8.1f} {loop[1]:>8.1f}")
-print(f"  control loop / raw (listener): p50 {loop[0]/raw[0]:.2f}x, p99 {loop[1]/raw[1]:.2f}x;"
-      f" / raw (main loop): p50 {loop[0]/thread[0]:.2f}x  (target p50 <= 1.5x, p99 <= 1000 us)")
+print(f"\n  {'build':<16} {'path':<44} {'p50 us':>8} {'p99 us':>8}")
+for bin_dir in sys.argv[1:]:
+    tag = os.path.basename(os.path.dirname(bin_dir))
+    vendor = re.search(r"raw (.+?) round trip", open(f"out/bench/ddsping-{tag}.txt").read()).group(1)
+    raw, thread, loop = (pct(f"out/bench/{name}-{tag}.txt") for name in ("ddsping", "ddsping-thread", "loop"))
+    for label, (p50, p99) in ((f"raw {vendor}, pong in its listener", raw), (f"raw {vendor}, pong in its main loop", thread),
+                              ("physics -> vfleet-boat -> physics", loop)):
+        print(f"  {tag:<16} {label:<44} {p50:>8.1f} {p99:>8.1f}")
+    print(f"  {tag:<16} control loop / raw (listener): p50 {loop[0]/raw[0]:.2f}x, p99 {loop[1]/raw[1]:.2f}x;"
+          f" / raw (main loop): p50 {loop[0]/thread[0]:.2f}x  (target p50 <= 1.5x, p99 <= 1000 us)")
 PY
 
 echo
-bins=(build/bin)
-[[ -x build-cyclone/bin/vfleet-launch ]] && bins+=(build-cyclone/bin)
-
 echo "== 3. lock-step fleet throughput (without recording: step 6 measures the recorder), every build =="
 for bin in "${bins[@]}"; do
   echo "-- $bin"
@@ -72,3 +84,10 @@ echo
 echo "== 9. cost as the work grows (lock-step, 1 to 100 boats among 0 to 1000 contacts; per step, start-up excluded) =="
 python3 tests/bench/growth.py out/bench/growth "${VFLEET_BENCH_GROWTH_S:-30}" "${VFLEET_BENCH_GROWTH_BOATS:-1,10,30,50,100}" \
   "${VFLEET_BENCH_GROWTH_CONTACTS:-0,100,1000}" "${bins[@]}"
+
+echo
+echo "== 10. a thousand AIS targets in real time (50 boats, 1000 vessels from a real-rate NMEA feed over UDP), every build =="
+for bin in "${bins[@]}"; do
+  echo "-- $bin"
+  python3 tests/bench/ais_sea.py "$bin" "out/bench/ais-sea-$(basename "$(dirname "$bin")")" "${VFLEET_BENCH_BUSY_S:-60}" 50 1000
+done

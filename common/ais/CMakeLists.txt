@@ -4,5 +4,5 @@ vfleet_library(vfleet_ais
           messages/codes.cpp messages/fields.cpp messages/class_a_position.cpp
           messages/static_voyage.cpp messages/class_b_position.cpp messages/aid_to_navigation.cpp
           messages/class_b_static.cpp messages/long_range.cpp
-          message.cpp decoder.cpp contacts.cpp
+          message.cpp decoder.cpp contacts.cpp encoder.cpp traffic.cpp
   DEPS vfleet_core Eigen3::Eigen)

@@ -66,7 +66,7 @@ class Builder {
     return std::make_unique<RepelContactsNode>(atom);
   }
   NodePtr Make(const ProjectWind& op, const SpecNode& node) const {
-    return std::make_unique<ProjectWindNode>(op.half_angle_deg, Build(node.children[0]));
+    return std::make_unique<ProjectWindNode>(op.half_angle_deg, op.open_tack_s, Build(node.children[0]));
   }
   NodePtr Make(const PredictContacts& op, const SpecNode& node) const {
     return std::make_unique<PredictContactsNode>(op.horizon_s, Build(node.children[0]));

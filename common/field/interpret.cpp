@@ -44,7 +44,7 @@ struct Interpreter {
     return RepelFromContacts(op.k, op.range_m, p, ctx);
   }
   Vec2 Apply(const ProjectWind& op, const SpecNode& node, const Vec2& p) const {
-    return ProjectOnMeasuredWind(op.half_angle_deg, At(node.children[0], p), ctx);
+    return ProjectOnMeasuredWind(op.half_angle_deg, op.open_tack_s, p, At(node.children[0], p), ctx);
   }
   Vec2 Apply(const PredictContacts& op, const SpecNode& node, const Vec2& p) const {
     return Interpreter{spec, With(ctx, &EvalContext::horizon_s, op.horizon_s)}.At(node.children[0], p);

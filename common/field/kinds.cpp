@@ -100,6 +100,7 @@ double PlaceholderValue(const NodeParams& params, std::size_t index) noexcept {
       case Range::kPositive: return 1.0;
       case Range::kUnitInterval: return 1.0;
       case Range::kOpenRightAngle: return 45.0;
+      case Range::kNonNegative: return 0.0;
     }
     return 0.0;
   });
@@ -111,6 +112,7 @@ std::string_view RangeText(Range range) noexcept {
     case Range::kPositive: return "finite and > 0";
     case Range::kUnitInterval: return "in ]0, 1]";
     case Range::kOpenRightAngle: return "in ]0, 90[ degrees";
+    case Range::kNonNegative: return "finite and >= 0";
   }
   return "?";
 }
@@ -122,6 +124,7 @@ bool InRange(Range range, double v) noexcept {
     case Range::kPositive: return v > 0.0;
     case Range::kUnitInterval: return v > 0.0 && v <= 1.0;
     case Range::kOpenRightAngle: return v > 0.0 && v < 90.0;
+    case Range::kNonNegative: return v >= 0.0;
   }
   return false;
 }

@@ -18,7 +18,8 @@ enum class Range {
   kAny,
   kPositive,       // > 0
   kUnitInterval,   // ]0, 1]
-  kOpenRightAngle  // ]0, 90[ degrees: a no-go half angle
+  kOpenRightAngle,  // ]0, 90[ degrees: a no-go half angle
+  kNonNegative      // >= 0 (0: off)
 };
 
 template <typename K>
@@ -135,8 +136,9 @@ template <>
 struct Describe<ProjectWind> {
   static constexpr std::string_view name = "project_wind";
   static constexpr Arity arity = Arity::kOne;
-  static constexpr std::array<Param<ProjectWind>, 1> params{{
+  static constexpr std::array<Param<ProjectWind>, 2> params{{
       {"half_angle_deg", &ProjectWind::half_angle_deg, 45.0, Range::kOpenRightAngle},
+      {"open_tack_s", &ProjectWind::open_tack_s, 0.0, Range::kNonNegative},
   }};
 };
 

@@ -34,8 +34,11 @@ struct Project { double wind_from_deg = 0.0; double half_angle_deg = 45.0; };
 // Live nodes (beyond the paper): they read run-time data from the EvalContext.
 // Every current contact within range_m as a repulsive point enlarged k times (magnitude k/d).
 struct RepelContacts { double k = 0.0; double range_m = 0.0; };
-// `project` with the measured wind's from-direction instead of a fixed one.
-struct ProjectWind { double half_angle_deg = 45.0; };
+// `project` with the measured wind's from-direction instead of a fixed one. With open_tack_s > 0,
+// a vector inside the no-go zone goes to the tack whose course opens the closest approach to the
+// contacts over the next open_tack_s seconds, not to the nearer edge; when both tacks meet a
+// contact, to a beam reach (bearing away) on the better side. 0: the nearer edge, as `project`.
+struct ProjectWind { double half_angle_deg = 45.0; double open_tack_s = 0.0; };
 // The repel_contacts below predict: each moving contact also repels from where it will be at its
 // closest approach, if that is within horizon_s.
 struct PredictContacts { double horizon_s = 60.0; };

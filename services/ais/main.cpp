@@ -2,6 +2,7 @@
 // input), and broadcasts a scenario's contacts over DDS (`broadcast`).
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -9,6 +10,8 @@
 #include "common/transport/bus.hpp"
 #include "services/ais/contacts_command.hpp"
 #include "services/ais/decode_command.hpp"
+#include "services/ais/simulate_command.hpp"
+#include "common/scenario/scenario.hpp"
 #include "services/ais_broadcast/broadcast_command.hpp"
 
 namespace {
@@ -94,6 +97,36 @@ int main(int argc, char** argv) {
   contacts_cmd->add_flag("-q,--quiet", contacts.quiet, "Do not list rejected lines, only the summary");
   AddReassemblyOptions(contacts_cmd, contacts_timeout_s, contacts.reassembly);
 
+  vfleet::ais_cli::SimulateOptions simulate;
+  std::string simulate_origin, simulate_centre, simulate_scenario;
+  bool no_pace = false;
+  auto* simulate_cmd = app.add_subcommand(
+      "simulate", "Send simulated AIS traffic (a seeded crowd of class A and B vessels) as NMEA over UDP at real rate");
+  simulate_cmd->footer(
+      "\nEach vessel reports at ITU-R M.1371's rates for a vessel under way and turning: class A\n"
+      "every 3 1/3 s (2 s at 14 knots or more) with type 5 every 6 min, class B every 30 s with\n"
+      "type 24 A and B every 6 min: about 300 sentences a second for 1000 vessels. Vessels start\n"
+      "inside the circle (--centre, --radius-m) and turn back to it. The same seed sends the same\n"
+      "sentences at the same times. One sentence per datagram, to 127.0.0.1 unless --udp says\n"
+      "otherwise; a scenario takes it with `ais: {udp_port: PORT}`.");
+  simulate_cmd->add_option("--vessels", simulate.traffic.vessels, "How many vessels (default 1000)")
+      ->check(CLI::Range(1, 1000000));
+  simulate_cmd->add_option("--seed", simulate.traffic.seed, "Seed of the traffic (default 1)");
+  simulate_cmd->add_option("--class-b", simulate.traffic.class_b_share, "Share of class B vessels, 0 to 1 (default 0.3)")
+      ->check(CLI::Range(0.0, 1.0));
+  simulate_cmd->add_option("--radius-m", simulate.traffic.radius_m, "Radius of the traffic's circle (default 2000)")
+      ->check(CLI::PositiveNumber);
+  simulate_cmd->add_option("--centre", simulate_centre, "Centre of the circle in the local frame: X,Y in metres (default 0,0)");
+  simulate_cmd->add_option("--max-speed", simulate.traffic.max_speed_mps, "Fastest vessel, m/s (default 12)")
+      ->check(CLI::Range(1.6, 50.0));
+  simulate_cmd->add_option("--origin", simulate_origin, "Local frame origin: LAT,LON in degrees (default 48.38,-4.49)");
+  simulate_cmd->add_option("--scenario", simulate_scenario, "Take the origin from this scenario file");
+  simulate_cmd->add_option("--duration", simulate.duration_s, "Seconds to send for (default: until stopped)")
+      ->check(CLI::PositiveNumber);
+  simulate_cmd->add_option("--udp", simulate.udp, "Where to send: IPV4:PORT (default 127.0.0.1:10110)");
+  simulate_cmd->add_flag("--print", simulate.print, "Write the sentences to stdout instead");
+  simulate_cmd->add_flag("--no-pace", no_pace, "With --print and --duration: all at once, not at real rate");
+
   vfleet::ais_broadcast::BroadcastOptions broadcast;
   auto* broadcast_cmd = vfleet::ais_broadcast::AddBroadcastCommand(app, broadcast);
 
@@ -105,6 +138,37 @@ int main(int argc, char** argv) {
 
   try {
     if (*broadcast_cmd) return vfleet::ais_broadcast::RunBroadcast(broadcast);
+    if (*simulate_cmd) {
+      if (!simulate_origin.empty() && !simulate_scenario.empty()) {
+        std::cerr << "vfleet-ais simulate: give --origin or --scenario, not both\n";
+        return 2;
+      }
+      if (!simulate_origin.empty() && !ParseLatLon(simulate_origin, simulate.traffic.origin)) {
+        std::cerr << "--origin: expected LAT,LON with latitude in [-90, 90] and longitude in "
+                     "[-180, 180] degrees, got '" << simulate_origin << "'\n";
+        return 2;
+      }
+      if (!simulate_scenario.empty()) {
+        auto scenario = vfleet::scenario::LoadScenario(simulate_scenario);
+        if (!scenario) {
+          std::cerr << vfleet::ToString(scenario.errors()) << '\n';
+          return 2;
+        }
+        simulate.traffic.origin = scenario->origin;
+      }
+      if (!simulate_centre.empty()) {
+        double x = 0, y = 0;
+        char comma = 0, extra = 0;
+        if (std::sscanf(simulate_centre.c_str(), "%lf %c %lf %c", &x, &comma, &y, &extra) != 3 || comma != ',' ||
+            !std::isfinite(x) || !std::isfinite(y)) {
+          std::cerr << "--centre: expected X,Y in metres, got '" << simulate_centre << "'\n";
+          return 2;
+        }
+        simulate.traffic.centre_m = {x, y};
+      }
+      simulate.paced = !no_pace;
+      return vfleet::ais_cli::RunSimulate(simulate, std::cout, std::cerr);
+    }
     if (*decode_cmd) {
       decode.json.type24 = split24 ? vfleet::ais_cli::Type24Mode::kSplit : vfleet::ais_cli::Type24Mode::kMerged;
       decode.reassembly.timeout_ns = SecondsToNs(decode_timeout_s);

@@ -18,6 +18,16 @@
 namespace vfleet::ais_broadcast {
 namespace {
 
+ais::ContactTableOptions TableOptions(const scenario::AisConfig& ais) {
+  return {static_cast<std::uint64_t>(ais.stale_after_s * 1e9),
+          static_cast<std::uint64_t>(std::max(ais.stale_after_s, 900.0) * 1e9)};
+}
+
+std::uint64_t NowNs(Clock& clock) {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(clock.Now().time_since_epoch()).count());
+}
+
 std::string MmsiId(std::uint32_t mmsi) { return std::to_string(mmsi); }  // 9 digits: fits a key
 
 }  // namespace
@@ -31,9 +41,8 @@ Broadcaster::Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::
       run_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
       fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
       contacts_out_(transport::MakeWriter(bus, transport::kContactListTopic)),
-      table_(LocalFrame(scenario_.origin),
-             ais::ContactTableOptions{static_cast<std::uint64_t>(scenario_.ais.stale_after_s * 1e9),
-                                      static_cast<std::uint64_t>(std::max(scenario_.ais.stale_after_s, 900.0) * 1e9)}) {
+      logged_(LocalFrame(scenario_.origin), TableOptions(scenario_.ais)),
+      heard_(LocalFrame(scenario_.origin), TableOptions(scenario_.ais)) {
   fleet_in_->SetWakes(false);  // the fleet's positions are needed at the next clock tick, not before
 }
 
@@ -53,16 +62,16 @@ bool Broadcaster::Open(std::string& error) {
     std::size_t n = 0, decoded = 0, rejected = 0;
     while (std::getline(in, line)) {
       ais::FeedResult r = decoder_.Feed(line, ++n, 0);
-      for (const auto& m : r.messages) table_.Apply(m);
+      for (const auto& m : r.messages) logged_.Apply(m);
       decoded += r.messages.size();
       rejected += r.rejections.size();
     }
     ais::FeedResult last = decoder_.Finish();
-    for (const auto& m : last.messages) table_.Apply(m);
+    for (const auto& m : last.messages) logged_.Apply(m);
     service::Log(who_, path + ": " + std::to_string(decoded) + " messages decoded, " + std::to_string(rejected) +
-                           " lines rejected, " + std::to_string(table_.size()) + " vessels known");
+                           " lines rejected, " + std::to_string(logged_.size()) + " vessels known");
   }
-  table_.Age(0);
+  logged_.Age(0);
   if (scenario_.ais.udp_port > 0) {
     udp_fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
     sockaddr_in addr{};
@@ -92,9 +101,7 @@ void Broadcaster::ReadUdp() {
       const std::string line = datagram.substr(start, end - start);
       start = end + 1;
       if (line.empty()) continue;
-      const auto now = static_cast<std::uint64_t>(
-          std::chrono::duration_cast<std::chrono::nanoseconds>(clock_.Now().time_since_epoch()).count());
-      for (const auto& m : decoder_.Feed(line, ++udp_lines_, now).messages) table_.Apply(m);
+      for (const auto& m : decoder_.Feed(line, ++udp_lines_, NowNs(clock_)).messages) heard_.Apply(m);
     }
   }
 }
@@ -133,7 +140,21 @@ void Broadcaster::Publish(const msgs::SimClock& clock) {
     c.seen_ns = s.stamp_ns;
     list.contacts.push_back(std::move(c));
   }
-  for (const auto& a : table_.Snapshot()) {
+  AddAisContacts(logged_, clock, std::nullopt, list.contacts);
+  if (heard_.size() > 0) {
+    const std::uint64_t now = NowNs(clock_);
+    heard_.Age(now);
+    AddAisContacts(heard_, clock, now, list.contacts);
+  }
+  WritePages(std::move(list));
+}
+
+// A vessel heard at wall time h goes out as seen (now - h) before the step's stamp, so that
+// the boats carry it on along its course for that long and count the doubt (contact_picture.hpp);
+// without `now_ns` (logged traffic) as seen at the step.
+void Broadcaster::AddAisContacts(const ais::ContactTable& table, const msgs::SimClock& clock,
+                                 std::optional<std::uint64_t> now_ns, std::vector<msgs::Contact>& out) const {
+  for (const auto& a : table.Snapshot()) {
     if (!a.position_m) continue;
     msgs::Contact c;
     c.contact_id = MmsiId(a.mmsi);
@@ -145,10 +166,11 @@ void Broadcaster::Publish(const msgs::SimClock& clock) {
     c.speed_mps = a.speed_mps.value_or(0.0);
     c.radius_m = a.dimensions ? 0.5 * std::max(1.0, a.dimensions->length_m()) : 10.0;
     c.stale = a.stale;
-    c.seen_ns = clock.stamp_ns;
-    list.contacts.push_back(std::move(c));
+    const std::uint64_t heard = a.last_position_ns.value_or(0);
+    const std::uint64_t age = now_ns && *now_ns > heard ? *now_ns - heard : 0;
+    c.seen_ns = clock.stamp_ns > age ? clock.stamp_ns - age : 0;
+    out.push_back(std::move(c));
   }
-  WritePages(std::move(list));
 }
 
 void Broadcaster::WritePages(msgs::ContactList list) {

@@ -39,12 +39,14 @@ class Broadcaster {
   const std::string& who() const noexcept { return who_; }
   // Fewer pages per step than kMaxPages (a test of the overflow, a link that carries less).
   void LimitPages(std::size_t pages) noexcept { max_pages_ = std::max<std::size_t>(1, std::min(pages, kMaxPages)); }
-  std::size_t real_contacts() const noexcept { return table_.size(); }
+  std::size_t real_contacts() const noexcept { return logged_.size() + heard_.size(); }
 
  private:
   void ReadUdp();
   void Publish(const msgs::SimClock& clock);
   void WritePages(msgs::ContactList list);
+  void AddAisContacts(const ais::ContactTable& table, const msgs::SimClock& clock, std::optional<std::uint64_t> now_ns,
+                      std::vector<msgs::Contact>& out) const;
 
   scenario::Scenario scenario_;
   transport::Bus& bus_;
@@ -59,7 +61,10 @@ class Broadcaster {
   std::size_t max_pages_ = kMaxPages;
   std::size_t reported_pages_ = 1;  // pages per step, as last logged
   ais::Decoder decoder_;
-  ais::ContactTable table_;
+  // Logged traffic (files) is a snapshot, as if all of it had just been heard; traffic heard on
+  // the UDP port is aged on the wall clock: reported with its age, stale and then forgotten.
+  ais::ContactTable logged_;
+  ais::ContactTable heard_;
   int udp_fd_ = -1;
   std::size_t udp_lines_ = 0;
   std::optional<std::uint64_t> last_step_;

@@ -1,6 +1,8 @@
 #include "services/boat/contact_picture.hpp"
 
 #include <cmath>
+#include <string_view>
+#include <unordered_map>
 
 namespace vfleet::boat {
 
@@ -15,19 +17,27 @@ ContactPicture PictureContacts(const std::string& self_id, const msgs::FleetStat
     out.live.push_back({{other.x_m, other.y_m}, 0.0, {other.vx_mps, other.vy_mps}, other.length_m / 2,
                         other.kind == vehicle::VesselKind::kSailboat});
   }
-  const std::size_t fleet_size = out.views.size();
+  // One pass over the reports: each id is looked up once (a fleet boat's, or the report kept for
+  // it so far), so a picture of n contacts costs n, not n squared; the kept reports stay in the
+  // order first heard, which fixes the order of the field's sum.
+  constexpr std::size_t kFleetBoat = static_cast<std::size_t>(-1);
+  std::unordered_map<std::string_view, std::size_t> seen;
+  std::size_t reports = 0;
+  for (const msgs::ContactList* list : lists) reports += list->contacts.size();
+  seen.reserve(fleet.states.size() + reports);
+  for (const auto& other : fleet.states) {
+    if (other.vehicle_id != self_id) seen.emplace(other.vehicle_id, kFleetBoat);
+  }
   std::vector<const msgs::Contact*> best;
   for (const msgs::ContactList* list : lists) {
     for (const auto& c : list->contacts) {
       if (c.contact_id == self_id || c.stale) continue;
-      bool known = false;
-      for (std::size_t i = 0; i < fleet_size && !known; ++i) known = out.views[i].id == c.contact_id;
-      for (auto& b : best) {
-        if (b->contact_id != c.contact_id) continue;
-        known = true;
-        if (c.seen_ns > b->seen_ns) b = &c;
+      const auto [at, fresh] = seen.emplace(c.contact_id, best.size());
+      if (fresh) {
+        best.push_back(&c);
+      } else if (at->second != kFleetBoat && c.seen_ns > best[at->second]->seen_ns) {
+        best[at->second] = &c;
       }
-      if (!known) best.push_back(&c);
     }
   }
   for (const msgs::Contact* c : best) {

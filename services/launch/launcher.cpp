@@ -224,11 +224,15 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
                   logs + "/boat-" + b.id + ".log"};
     if (b.start_delay_s > 0) later.emplace_back(b.start_delay_s, p); else now.push_back(p);
   }
-  now.push_back({"shore", with_common("shore", {bin("shore", "vfleet-shore"), "run", s.path}), logs + "/shore.log"});
+  now.push_back({"shore",
+                 with_common("shore", {bin("shore", "vfleet-shore"), "run", s.path, "--ack-timeout",
+                                       service::Seconds(o.start_timeout_s)}),
+                 logs + "/shore.log"});
   std::vector<std::string> physics_argv = with_common("physics", {bin("physics", "vfleet-physics"), s.path});
   if (broadcaster) physics_argv.push_back("--expect-contacts");
   if (o.duration_s) physics_argv.insert(physics_argv.end(), {"--duration", std::to_string(*o.duration_s)});
   if (!o.clock.empty()) physics_argv.insert(physics_argv.end(), {"--clock", o.clock});
+  physics_argv.insert(physics_argv.end(), {"--start-timeout", service::Seconds(o.start_timeout_s)});
   // Readers of the states at the start: the boats due now, the broadcaster, the launcher's recorder
   // and vfleet-record.
   const std::size_t state_readers = s.boats.size() - later.size() + (broadcaster ? 1 : 0) + 1 + (o.record ? 1 : 0);
@@ -259,7 +263,9 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   // The recorder must hear the run from its first step: physics starts only once the recorder
   // has matched the boats' writers, and then waits itself until its states have every reader.
   const int boats_now = static_cast<int>(s.boats.size() - later.size());
-  const auto discovery_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  const auto discovery_deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                             std::chrono::duration<double>(o.start_timeout_s));
   const auto heard_everyone = [&] {
     return recorder.matched_boats() >= boats_now && (!broadcaster || recorder.matched_broadcasters() >= 1) &&
            (!o.record || !supervisor.Running("record") || std::ifstream(ready_file).good());
@@ -268,7 +274,10 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     recorder.Wait(std::chrono::milliseconds(50));
     recorder.Take(record, nullptr);
   }
-  if (!heard_everyone()) out << "vfleet-launch: not every boat and broadcaster was discovered within 30 s; starting anyway\n";
+  if (!heard_everyone()) {
+    out << "vfleet-launch: not every boat and broadcaster was discovered within " << service::Seconds(o.start_timeout_s)
+        << " s (--start-timeout); starting anyway\n";
+  }
   if (!o.view.empty()) {
     // By now the view has long been serving (or has said why not, in its log).
     std::string url;

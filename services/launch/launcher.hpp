@@ -23,6 +23,7 @@ struct LaunchOptions {
   bool record = true;                        // vfleet-record writes run.mcap into the run folder
   std::optional<double> duration_s;
   std::string clock;                         // "" or the physics' --clock (already applied to the scenario)
+  double start_timeout_s = 30;               // discovery before the run starts anyway (launcher and physics)
   std::string view;                          // "" or where vfleet-view serves the live chart, HOST:PORT
   // Restart policies: the scenario's, with the command line's overrides (main.cpp).
   scenario::SupervisionConfig supervision;

@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
                                 "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, record, view, boat-ID)");
   app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
   app.add_option("--clock", options.clock, "lockstep, realtime or scaled:SPEED in place of the scenario's clock");
+  app.add_option("--start-timeout", options.start_timeout_s,
+                 "Seconds to wait for every process to be discovered before the run starts anyway "
+                 "(default 30; big fleets on one host may need more)")
+      ->check(CLI::Range(1.0, 3600.0));
   app.add_option("--view", options.view,
                  "Serve the fleet's live chart (vfleet-view) at HOST:PORT, by default 127.0.0.1:8080; prints its URL")
       ->expected(0, 1)

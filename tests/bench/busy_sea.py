@@ -13,7 +13,6 @@ baseline, run first).
 Usage: busy_sea.py BIN_DIR WORK_DIR [SIM_SECONDS] [BOATS] [OBSTACLES]
 """
 import csv
-import json
 import math
 import os
 import re
@@ -21,7 +20,7 @@ import subprocess
 import sys
 from collections import defaultdict
 
-from ring_fleet import ring_fleet, ring_obstacles
+from ring_fleet import ring_fleet, ring_obstacles, run_figures
 
 BIN, WORK = sys.argv[1], sys.argv[2]
 SIM_S = float(sys.argv[3]) if len(sys.argv) > 3 else 60
@@ -79,24 +78,10 @@ def nearest_seen(out):
 
 
 def figures(out):
-    summary = json.load(open(os.path.join(out, "summary.json")))
-    log = open(os.path.join(out, "logs", "physics.log")).read()
-    late = re.search(r"(\d+) late steps", log)
-    procs = summary["processes"]
-    boats = [v for k, v in procs.items() if k.startswith("boat-")]
-    ais_log = open(os.path.join(out, "logs", "ais.log")).read()
-    return {
-        "late": int(late.group(1)) if late else -1,
-        "sim_s": summary["simulated_s"],
-        "boat_cpu": sum(b["cpu_s"] for b in boats) / len(boats),
-        "boat_cpu_max": max(b["cpu_s"] for b in boats),
-        "boat_mb": sum(b["max_rss_kb"] for b in boats) / len(boats) / 1024,
-        "physics_cpu": procs["physics"]["cpu_s"],
-        "ais_cpu": procs["ais"]["cpu_s"],
-        "ais_mb": procs["ais"]["max_rss_kb"] / 1024,
-        "overflow": "overflow" in ais_log,
-        "pages": re.findall(r"(\d+ contacts in \d+ pages per step)", ais_log)[:1],
-    }
+    f = run_figures(out)
+    f["overflow"] = "overflow" in f["ais_log"]
+    f["pages"] = re.findall(r"(\d+ contacts in \d+ pages per step)", f["ais_log"])[:1]
+    return f
 
 
 def main():

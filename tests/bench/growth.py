@@ -112,7 +112,10 @@ def run_one(bin_dir, work, boats, contacts, sim_s, domain):
     lines += ring_obstacles(boats, contacts) if contacts else []
     open(path, "w").write("\n".join(lines) + "\n")
     out = os.path.join(work, build_name(bin_dir) + "-" + name)
-    args = [os.path.join(bin_dir, "vfleet-launch"), path, "--out", out, "--quiet", "--domain", str(domain)]
+    # Discovery of a big fleet on one host takes longer than the default 30 s (about 70 s for 100
+    # boats on Cyclone DDS): 2 s a boat, at least 30.
+    args = [os.path.join(bin_dir, "vfleet-launch"), path, "--out", out, "--quiet", "--domain", str(domain),
+            "--start-timeout", str(max(30, 2 * boats))]
     if os.environ.get("VFLEET_GROWTH_RECORD") != "1":
         args.append("--no-record")
     proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

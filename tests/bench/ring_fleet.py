@@ -38,3 +38,32 @@ def ring_obstacles(boats, obstacles, seed=2013):
         lines.append(f"  - {{id: o{k}, radius_m: 2, start: [{r * math.cos(a):.2f}, {r * math.sin(a):.2f}], "
                      f"velocity: {{x_mps: {speed * math.cos(course):.3f}, y_mps: {speed * math.sin(course):.3f}}}}}")
     return lines
+
+
+def run_figures(out):
+    """What a run of the benchmark fleet cost, from its run folder: late steps, simulated time,
+    CPU and peak memory of the boats (mean, max), physics, the broadcaster and the recorder (0
+    where the process did not run), and the broadcaster's log."""
+    import json
+    import os
+    import re
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    log = open(os.path.join(out, "logs", "physics.log")).read()
+    late = re.search(r"(\d+) late steps", log)
+    collisions = re.search(r"(\d+) collisions", log)
+    procs = summary["processes"]
+    boats = [v for k, v in procs.items() if k.startswith("boat-")]
+    ais_path = os.path.join(out, "logs", "ais.log")  # no broadcaster when there is nothing to broadcast
+    return {
+        "late": int(late.group(1)) if late else -1,
+        "collisions": int(collisions.group(1)) if collisions else -1,
+        "sim_s": summary["simulated_s"],
+        "boat_cpu": sum(b["cpu_s"] for b in boats) / len(boats),
+        "boat_cpu_max": max(b["cpu_s"] for b in boats),
+        "boat_mb": sum(b["max_rss_kb"] for b in boats) / len(boats) / 1024,
+        "physics_cpu": procs["physics"]["cpu_s"],
+        "ais_cpu": procs.get("ais", {}).get("cpu_s", 0.0),
+        "ais_mb": procs.get("ais", {}).get("max_rss_kb", 0) / 1024,
+        "record_cpu": procs.get("record", {}).get("cpu_s", 0.0),
+        "ais_log": open(ais_path).read() if os.path.exists(ais_path) else "",
+    }

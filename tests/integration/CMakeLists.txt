@@ -1,7 +1,8 @@
 # Integration tests: real processes over DDS (this build's backend) on loopback
 # (tests/integration/fleet_test.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_only ais_feeds in_process)
+foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_only ais_feeds ais_simulated
+             in_process)
   set(name "integration: ${case}")
   add_test(NAME "${name}"
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.py ${CMAKE_BINARY_DIR}/bin
@@ -74,7 +75,7 @@ endforeach()
 
 # Predictive avoidance under the passing rules, one encounter per rule, and a dead end escaped
 # (tests/integration/encounter_test.py).
-foreach(case head_on crossing overtaking obstacle_5mps in_irons)
+foreach(case head_on crossing overtaking obstacle_5mps in_irons tack_choice)
   set(name "integration: encounter ${case}")
   add_test(NAME "${name}"
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/encounter_test.py ${CMAKE_BINARY_DIR}/bin

@@ -8,6 +8,8 @@ loopback, lock-step, one DDS domain per case.
   overtaking    scenarios/encounter-overtaking.yaml    rule 13: a slow barge ahead, overtaken clear
   obstacle_5mps scenarios/encounter-obstacle-5mps.yaml the obstacle grid's 5 m/s head-on case
   in_irons      scenarios/encounter-in-irons.yaml      a sailboat steered dead upwind: in irons
+  tack_choice   scenarios/encounter-tack-open.yaml     a sailboat takes the tack away from a moored
+                (and -tack-nearer.yaml, the control)   vessel (project_wind open_tack_s)
                                                        reported, the mission's escape taken
 
 Each case requires every check of its scenario to pass (no collision, separations) and checks
@@ -27,7 +29,8 @@ import sys
 
 BIN, SRC, WORK, CASE = sys.argv[1:5]
 SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
-DOMAIN = {"head_on": 153, "crossing": 154, "overtaking": 155, "obstacle_5mps": 156, "in_irons": 157}[CASE]
+DOMAIN = {"head_on": 153, "crossing": 154, "overtaking": 155, "obstacle_5mps": 156, "in_irons": 157,
+          "tack_choice": 158}[CASE]
 failures = []
 
 
@@ -38,7 +41,7 @@ def check(condition, what):
 
 
 def launch(scenario):
-    out = os.path.join(WORK, "encounter-" + CASE)
+    out = os.path.join(WORK, "encounter-" + CASE + "-" + os.path.splitext(scenario)[0])
     shutil.rmtree(out, ignore_errors=True)
     run = subprocess.run([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, scenario), "--out", out,
                           "--domain", str(DOMAIN), "--quiet", "--no-record"], capture_output=True, text=True,
@@ -113,6 +116,15 @@ elif CASE == "in_irons":
     heading_error = abs((float(last["heading_deg"]) - 120 + 180) % 360 - 180)
     print(f"at the end: {float(last['speed_mps']):.2f} m/s, heading {float(last['heading_deg']):.1f} deg")
     check(float(last["speed_mps"]) > 2 and heading_error < 15, "s1 got out: sailing its reach (120 deg) at > 2 m/s")
+elif CASE == "tack_choice":
+    # Where s1 is 30 s in: the control (the paper's projection) beats up the nearer tack, to the
+    # north-west and towards the moored vessel; open_tack_s takes the north-east tack.
+    def at_30s(scenario):
+        return tracks(launch(scenario))["s1"][30.0]
+    nearer, opened = at_30s("encounter-tack-nearer.yaml"), at_30s("encounter-tack-open.yaml")
+    print(f"s1 at 30 s: nearer tack {nearer}, open_tack_s {opened}")
+    check(nearer[0] < -10 and nearer[1] > 10, f"the control beats up the north-west tack ({nearer})")
+    check(opened[0] > 10 and opened[1] > 10, f"with open_tack_s s1 beats up the north-east tack, away from the vessel ({opened})")
 else:
     sys.exit(f"unknown case {CASE}")
 

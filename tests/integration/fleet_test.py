@@ -4,7 +4,7 @@ over DDS (the build's backend) on loopback, each test on a DDS domain of its own
 
 Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST [OTHER_BIN_DIR]
 Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds,
-       in_process, mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other
+       ais_simulated, in_process, mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other
        DDS backend)
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
 """
@@ -25,7 +25,7 @@ MISSIONS = os.path.join(SRC, "tests/integration/missions")
 # the same time on this host is refused by vfleet-launch (domain in use) rather than mixed in.
 DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143, "in_process": 144,
           "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148,
-          "lan_netns": 149}[TEST]
+          "lan_netns": 149, "ais_simulated": 159}[TEST]
 failures = []
 
 
@@ -281,6 +281,56 @@ def test_ais_feeds():
           f"its position is in the scenario's local frame, near the origin: {first[3:5] if first else None}")
     log = open(os.path.join(out, "logs", "ais.log")).read()
     check("1 messages decoded" in log, "the broadcaster reports what it decoded from the file")
+
+
+def test_ais_simulated():
+    out = os.path.join(WORK, "ais-simulated")
+    shutil.rmtree(out, ignore_errors=True)
+    scenario = os.path.join(SCENARIOS, "ais-simulated.yaml")
+    feed = [os.path.join(BIN, "vfleet-ais"), "simulate", "--vessels", "150", "--seed", "5", "--radius-m", "300",
+            "--scenario", scenario, "--duration", "8"]
+    run = subprocess.Popen([os.path.join(BIN, "vfleet-launch"), scenario, "--out", out, "--domain", str(DOMAIN),
+                            "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    ais_log = os.path.join(out, "logs", "ais.log")
+    listening = lambda: os.path.exists(ais_log) and "listening for NMEA on udp 127.0.0.1:29114" in open(ais_log).read()
+    deadline = time.monotonic() + 60
+    while not listening() and run.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)  # polls the log for the line that says the port is open
+    sent = None
+    if listening():
+        sent = subprocess.run(feed + ["--udp", "127.0.0.1:29114"], capture_output=True, text=True, timeout=60)
+    feed_end = time.monotonic()
+    out_text = run.communicate(timeout=120)[0]
+    run_end = time.monotonic()
+    print(out_text[-2000:])
+    check(sent is not None and sent.returncode == 0 and "sentences sent" in sent.stderr,
+          f"vfleet-ais simulate sent its traffic ({sent.stderr[-300:] if sent else 'not started'})")
+    check(run.returncode == 0, "the run completes")
+    check(run_end - feed_end >= 10, f"the run went on {run_end - feed_end:.1f} s after the feed stopped (>= 10)")
+    # What the feed sent, printed again from the same seed: its class A vessels report every 2 or
+    # 3 1/3 s, so each was heard during the 8 s.
+    printed = subprocess.run(feed + ["--print", "--no-pace"], capture_output=True, text=True, timeout=60).stdout
+    decoded = subprocess.run([os.path.join(BIN, "vfleet-ais"), "decode", "-q", "-"], input=printed,
+                             capture_output=True, text=True, timeout=60).stdout
+    class_a = {str(json.loads(l)["mmsi"]) for l in decoded.splitlines() if json.loads(l)["type"] == 1}
+    rows = [l.strip().split(",") for l in list(open(os.path.join(out, "contacts.csv")))[1:]]
+    heard = {r[1] for r in rows if r[2] == "ais"}
+    check(len(class_a) > 80 and class_a <= heard,
+          f"every class A vessel of the feed is broadcast as an AIS contact ({len(class_a & heard)} of {len(class_a)})")
+    statuses = [r for r in csv_rows(os.path.join(out, "statuses.csv")) if r["vehicle"] == "m1"]
+    ais_nearest = [float(r["t_s"]) for r in statuses if r["nearest_contact"] in heard]
+    end_t = max(float(r["t_s"]) for r in statuses)
+    check(bool(ais_nearest), "the boat had an AIS vessel as its nearest contact while the feed ran")
+    late = [r for r in statuses if float(r["t_s"]) > end_t - 4]
+    check(bool(late) and all(r["nearest_contact"] not in heard for r in late),
+          f"once the feed stopped its vessels went stale: none is the boat's nearest in the last 4 s "
+          f"(last AIS nearest at t={max(ais_nearest) if ais_nearest else None}, run end t={end_t})")
+
+
+def csv_rows(path):
+    import csv
+    with open(path) as f:
+        return list(csv.DictReader(f))
 
 
 def default_interface():

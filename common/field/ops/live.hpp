@@ -2,6 +2,7 @@
 // Live nodes: fields made from run-time data (the EvalContext), not from the tree alone.
 
 #include <algorithm>
+#include <limits>
 
 #include "common/field/atoms/repel_point.hpp"
 #include "common/field/encounter.hpp"
@@ -112,23 +113,69 @@ class SetContextNode final : public Node {
 using PredictContactsNode = SetContextNode<&EvalContext::horizon_s>;
 using ColregsNode = SetContextNode<&EvalContext::give_way_deg>;
 
+// How close a contact comes to own vessel holding `velocity` from p over the next `within_s`
+// seconds, less its size and doubt (<= 0: they would meet).
+inline double ClosestWithin(const Vec2& p, const Vec2& velocity, const LiveContact& c, double within_s) noexcept {
+  const Vec2 r = c.position - p;
+  const Vec2 w = c.velocity - velocity;
+  const double w2 = w.squaredNorm();
+  const double t = w2 > 1e-12 ? std::clamp(-r.dot(w) / w2, 0.0, within_s) : 0.0;
+  return (r + w * t).norm() - c.radius_m - c.uncertainty_m;
+}
+
+// Of the two tacks (the edges of the no-go cone), the one whose course opens the closest approach
+// to every contact over within_s, sailed at own speed (at least 0.5 m/s, so that a boat stopped
+// head to wind still compares its tacks): the nearer edge, as `project` gives it, unless the
+// other opens the miss by more than a metre (no flapping between equal choices) or only the
+// other misses; then the other edge, at |v| cos(half angle). When both would meet a contact, a
+// beam reach on the better side at |v|: the sailboat bears away, the one way out it has.
+inline Vec2 OpenTack(const NoGoCone& cone, const Vec2& v, const Vec2& p, const EvalContext& ctx, double within_s) noexcept {
+  const double norm = v.norm();
+  if (norm == 0.0 || v.dot(cone.axis) <= cone.cos_half * norm) return v;  // outside the no-go zone
+  const bool ccw_nearer = v.dot(cone.ccw_edge) >= v.dot(cone.cw_edge);
+  const Vec2& nearer = ccw_nearer ? cone.ccw_edge : cone.cw_edge;
+  const Vec2& other = ccw_nearer ? cone.cw_edge : cone.ccw_edge;
+  const double speed = std::max(ctx.own_velocity.norm(), 0.5);
+  const auto miss = [&](const Vec2& course) {
+    double worst = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < ctx.contact_count; ++i) {
+      worst = std::min(worst, ClosestWithin(p, speed * course, ctx.contacts[i], within_s));
+    }
+    return worst;
+  };
+  const double by_nearer = miss(nearer), by_other = miss(other);
+  const bool take_other = by_other > by_nearer + 1.0 || (by_nearer <= 0.0 && by_other > 0.0);
+  if (by_nearer <= 0.0 && by_other <= 0.0) {
+    // Both tacks meet a contact: off the wind, square to it, on the side of the better tack.
+    const Vec2& better = take_other ? other : nearer;
+    const Vec2 left(-cone.axis.y(), cone.axis.x());
+    return norm * (better.dot(left) >= 0.0 ? left : Vec2(-left));
+  }
+  return take_other ? Vec2(norm * cone.cos_half * other) : cone.Project(v);
+}
+
 // The no-go projection about the measured wind; with no wind measured, the child passes
-// unchanged (a boat without a wind sensor steers as if there were no no-go zone).
-inline Vec2 ProjectOnMeasuredWind(double half_angle_deg, const Vec2& v, const EvalContext& ctx) noexcept {
+// unchanged (a boat without a wind sensor steers as if there were no no-go zone). With
+// open_tack_s > 0 and contacts, the tack is chosen by OpenTack.
+inline Vec2 ProjectOnMeasuredWind(double half_angle_deg, double open_tack_s, const Vec2& p, const Vec2& v,
+                                  const EvalContext& ctx) noexcept {
   if (!ctx.has_wind) return v;
-  return NoGoCone(RadToDeg(ctx.wind_from_rad), half_angle_deg).Project(v);
+  const NoGoCone cone(RadToDeg(ctx.wind_from_rad), half_angle_deg);
+  if (open_tack_s > 0.0 && ctx.contact_count > 0 && ctx.has_own_motion) return OpenTack(cone, v, p, ctx, open_tack_s);
+  return cone.Project(v);
 }
 
 class ProjectWindNode final : public Node {
  public:
-  ProjectWindNode(double half_angle_deg, NodePtr child)
-      : half_angle_deg_(half_angle_deg), child_(std::move(child)) {}
+  ProjectWindNode(double half_angle_deg, double open_tack_s, NodePtr child)
+      : half_angle_deg_(half_angle_deg), open_tack_s_(open_tack_s), child_(std::move(child)) {}
   Vec2 Evaluate(const Vec2& p, const EvalContext& ctx) const noexcept override {
-    return ProjectOnMeasuredWind(half_angle_deg_, child_->Evaluate(p, ctx), ctx);
+    return ProjectOnMeasuredWind(half_angle_deg_, open_tack_s_, p, child_->Evaluate(p, ctx), ctx);
   }
 
  private:
   double half_angle_deg_;
+  double open_tack_s_;
   NodePtr child_;
 };
 

@@ -13,7 +13,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,12 +22,9 @@
 #include "common/transport/cyclonedds/participant.hpp"
 #include "common/transport/security_policy.hpp"
 #include "common/transport/cyclonedds/wire_types.hpp"
+#include "common/transport/unread_samples.hpp"
 
 namespace vfleet::transport::cyclonedds {
-
-// Unread samples a reader keeps before dropping the oldest (counted in rejected()), as in the
-// Fast DDS backend.
-inline constexpr std::size_t kMaxUnreadSamples = 4096;
 
 template <typename T>
 class CycloneReader final : public Reader<T> {
@@ -64,11 +60,7 @@ class CycloneReader final : public Reader<T> {
   CycloneReader& operator=(const CycloneReader&) = delete;
 
   std::vector<T> Take() override {
-    std::vector<Result<T>> received;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      received.swap(unread_);
-    }
+    std::vector<Result<T>> received = unread_.TakeAll();
     std::vector<T> out;
     out.reserve(received.size());
     for (auto& value : received) {
@@ -94,16 +86,11 @@ class CycloneReader final : public Reader<T> {
     return static_cast<int>(status.alive_count);
   }
 
-  std::uint64_t rejected() const override { return rejected_.load(); }
+  // Samples dropped unread (beyond the buffer's bound), lost to allocation, or refused on conversion.
+  std::uint64_t rejected() const override { return rejected_.load() + unread_.dropped(); }
 
   void SetWakes(bool wakes) override {
-    bool unread = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      wakes_ = wakes;
-      unread = !unread_.empty();
-    }
-    if (wakes && unread) participant_->notifier().Notify();
+    if (unread_.SetWakes(wakes)) participant_->notifier().Notify();
   }
 
  private:
@@ -132,14 +119,7 @@ class CycloneReader final : public Reader<T> {
         if (loan.count <= 0) break;
         for (dds_return_t i = 0; i < loan.count; ++i) {
           if (!infos[i].valid_data) continue;  // a dispose or unregister notice: no sample
-          Result<T> value = FromWire(*static_cast<const Wire*>(samples[i]));
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (unread_.size() >= kMaxUnreadSamples) {
-            unread_.erase(unread_.begin());
-            ++rejected_;
-          }
-          unread_.push_back(std::move(value));
-          if (wakes_ || unread_.size() >= Reader<T>::kWakeBatch) ++waking;
+          if (unread_.Push(FromWire(*static_cast<const Wire*>(samples[i])))) ++waking;
         }
         if (static_cast<std::size_t>(loan.count) < kBatch) break;
       }
@@ -161,9 +141,7 @@ class CycloneReader final : public Reader<T> {
   std::shared_ptr<Participant> participant_;
   std::string topic_name_;
   bool has_lease_;
-  std::mutex mutex_;
-  std::vector<Result<T>> unread_;
-  bool wakes_ = true;  // under mutex_, so that SetWakes(true) cannot miss a sample
+  UnreadSamples<Result<T>> unread_{kMaxUnreadSamples, Reader<T>::kWakeBatch};
   std::atomic<std::uint64_t> rejected_{0};
   dds_entity_t reader_ = 0;
 };

@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,12 +20,9 @@
 #include "common/transport/fastdds/endpoint_qos.hpp"
 #include "common/transport/fastdds/participant.hpp"
 #include "common/transport/fastdds/wire_types.hpp"
+#include "common/transport/unread_samples.hpp"
 
 namespace vfleet::transport::fastdds {
-
-// Unread samples a reader keeps before dropping the oldest (counted in rejected()): a bound on
-// memory if a service stops taking, far above what a 10 Hz loop accumulates between two Take()s.
-inline constexpr std::size_t kMaxUnreadSamples = 4096;
 
 template <typename T>
 class FastReader final : public Reader<T> {
@@ -50,11 +46,7 @@ class FastReader final : public Reader<T> {
   FastReader& operator=(const FastReader&) = delete;
 
   std::vector<T> Take() override {
-    std::vector<Wire> wire;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      wire.swap(unread_);
-    }
+    const std::vector<Wire> wire = unread_.TakeAll();
     std::vector<T> out;
     out.reserve(wire.size());
     for (const Wire& sample : wire) {
@@ -87,16 +79,11 @@ class FastReader final : public Reader<T> {
     return status.alive_count;
   }
 
-  std::uint64_t rejected() const override { return rejected_.load(); }
+  // Samples dropped unread (beyond the buffer's bound), undecodable, or refused on conversion.
+  std::uint64_t rejected() const override { return rejected_.load() + unread_.dropped(); }
 
   void SetWakes(bool wakes) override {
-    bool unread = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      wakes_ = wakes;
-      unread = !unread_.empty();
-    }
-    if (wakes && unread) participant_->notifier().Notify();
+    if (unread_.SetWakes(wakes)) participant_->notifier().Notify();
   }
 
  private:
@@ -116,13 +103,7 @@ class FastReader final : public Reader<T> {
       dds::SampleInfo info;
       while (reader.take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
         if (!info.valid_data) continue;  // a dispose or unregister notice: no sample
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (unread_.size() >= kMaxUnreadSamples) {
-          unread_.erase(unread_.begin());
-          ++rejected_;
-        }
-        unread_.push_back(std::move(sample));
-        if (wakes_ || unread_.size() >= Reader<T>::kWakeBatch) ++waking;
+        if (unread_.Push(std::move(sample))) ++waking;
       }
     } catch (...) {
       // A sample Fast DDS could not deserialize (e.g. a bad boolean) throws out of take; drop it.
@@ -145,9 +126,7 @@ class FastReader final : public Reader<T> {
   bool has_lease_;
   Listener listener_;
   dds::DataReader* reader_ = nullptr;
-  std::mutex mutex_;
-  std::vector<Wire> unread_;
-  bool wakes_ = true;  // under mutex_, so that SetWakes(true) cannot miss a sample
+  UnreadSamples<Wire> unread_{kMaxUnreadSamples, Reader<T>::kWakeBatch};
   std::atomic<std::uint64_t> rejected_{0};
 };
 

@@ -25,10 +25,11 @@
 #include <string>
 
 #include "common/transport/bus.hpp"
+#include "common/transport/unread_samples.hpp"
 
 namespace vfleet::transport::memory {
 
-inline constexpr std::size_t kMaxUnreadSamples = 4096;
+using transport::kMaxUnreadSamples;
 
 class DomainState;
 

@@ -34,7 +34,11 @@ mission::MissionSpec LineMission(const std::string& name, double x, double y, do
   const std::string line = "{shift: {x: " + Num(x) + ", y: " + Num(y) + ", of: {rotate: {deg: " + Num(deg) +
                            ", of: {add: [attract_line, go_x]}}}}}";
   std::string field = "{add: [" + line + ", " + avoid + "]}";
-  if (sailboat) field = "{project_wind: {half_angle_deg: 45, of: " + field + "}}";
+  // The predictive sailboat also picks the tack that opens the distance (project_wind open_tack_s).
+  if (sailboat) {
+    field = std::string("{project_wind: {half_angle_deg: 45") + (a == Avoidance::kReactive ? "" : ", open_tack_s: 60") +
+            ", of: " + field + "}}";
+  }
   const std::string text = "{name: " + name + ", phases: [{name: go, field: " + field + "}]}";
   Result<mission::MissionSpec> m = mission::ParseMission(YAML::Load(text), name);
   if (!m) throw std::logic_error(ToString(m.errors()) + " in " + text);

@@ -5,7 +5,7 @@
 vfleet_catch_test(ais_tests
   SOURCES checksum_test.cpp sixbit_test.cpp nmea_sentence_test.cpp tag_block_test.cpp
           reassembler_test.cpp messages_test.cpp decoder_test.cpp contacts_test.cpp
-          gpsd_json_test.cpp decode_command_test.cpp
+          gpsd_json_test.cpp decode_command_test.cpp encoder_test.cpp traffic_test.cpp
   DEPS vfleet_ais vfleet_ais_cli)
 
 set(VFLEET_AIS_SAMPLE_DIR "${PROJECT_SOURCE_DIR}/tests/data/ais")

@@ -200,6 +200,15 @@ int main(int argc, char** argv) {
   }
   const std::string corpus = work + "/ais-gpsdecode-random.nmea";
   std::ofstream(corpus) << RandomCorpus(3000);
+  // What `vfleet-ais simulate` sends (common/ais/encoder.cpp) must read the same in gpsd.
+  const std::string simulated = work + "/ais-gpsdecode-simulated.nmea";
+  std::string ignored;
+  if (!Run(Quote(binary) + " simulate --vessels 300 --seed 3 --duration 400 --print --no-pace > " + Quote(simulated) +
+               " 2>/dev/null",
+           ignored)) {
+    std::cout << "FAILED: vfleet-ais simulate did not run\n";
+    return 1;
+  }
 
   bool ok = true;
   struct Case {
@@ -211,6 +220,7 @@ int main(int argc, char** argv) {
       {"sample --split24", sample, "--split24", "-s", false},
       {"random", corpus, "", "", true},
       {"random --split24", corpus, "--split24", "-s", true},
+      {"simulated traffic", simulated, "", "", true},
   };
   for (const auto& c : cases) {
     std::string gpsd_out, mine_out;
@@ -230,6 +240,7 @@ int main(int argc, char** argv) {
     else ok = ok && r.paired * 100 >= r.gpsd * 95;
   }
   std::remove(corpus.c_str());
+  std::remove(simulated.c_str());
   std::cout << (ok ? "AGREEMENT" : "DISAGREEMENT") << '\n';
   return ok ? 0 : 1;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ais_test_support.hpp"
+#include "decode_payload.hpp"
 #include "common/ais/message.hpp"
 
 using namespace vfleet::ais;
@@ -10,13 +11,7 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-Message Decode(const std::string& armoured, int fill = 0) {
-  const auto bits = Bits::FromArmoured(armoured, fill);
-  REQUIRE(bits);
-  const auto m = DecodeMessage(*bits);
-  if (!m) FAIL(vfleet::ToString(m.errors()));
-  return m.value();
-}
+Message Decode(const std::string& armoured, int fill = 0) { return test::DecodePayload(armoured, fill); }
 
 vfleet::Result<Message> DecodeBits(const std::string& bits) { return DecodeMessage(test::ToBits(bits)); }
 

@@ -8,6 +8,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include "common/transport/memory/memory_bus.hpp"
+#include "services/ais_broadcast/broadcaster.hpp"
 #include "services/ais_broadcast/contact_priority.hpp"
 #include "tests/support/in_process_fleet.hpp"
 
@@ -122,6 +129,73 @@ TEST_CASE("more contacts than the pages carry: each boat still hears its nearest
     CHECK(!st.nearest_contact.empty());
     CHECK(st.nearest_contact_m < 100);  // the buoy or the other boat, never one of the far ring
   }
+}
+
+}  // namespace
+}  // namespace vfleet::test
+
+namespace vfleet::test {
+namespace {
+
+// Traffic heard on the UDP port is aged on the broadcaster's clock: it goes out as seen when it
+// was heard (so that boats carry it on for that long), then stale, then not at all.
+TEST_CASE("traffic heard on the UDP port goes out with its age, then stale, then forgotten", "[services][ais]") {
+  transport::memory::MemoryDomain domain;
+  ManualClock clock;
+  std::unique_ptr<transport::Bus> ais_bus = domain.Join("ais");
+  std::unique_ptr<transport::Bus> probe = domain.Join("probe");
+  scenario::Scenario s;
+  s.ais.udp_port = 29113;  // this test's own port, on 127.0.0.1
+  s.ais.stale_after_s = 10;
+  ais_broadcast::Broadcaster broadcaster(s, *ais_bus, "ais", clock);
+  std::string error;
+  REQUIRE(broadcaster.Open(error));
+  auto clock_out = transport::MakeWriter(*probe, transport::kSimClockTopic);
+  auto lists = transport::MakeReader(*probe, transport::kContactListTopic);
+
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  REQUIRE(fd >= 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(29113);
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const std::string report = "!AIVDM,1,1,,A,16SteH0P00Jt63hHaa6SagvJ087r,0*42\r\n";  // MMSI 440348000
+  REQUIRE(sendto(fd, report.data(), report.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to) ==
+          static_cast<ssize_t>(report.size()));
+  close(fd);
+  for (int i = 0; i < 5000 && broadcaster.real_contacts() == 0; ++i) broadcaster.Spin(std::chrono::milliseconds(1));
+  REQUIRE(broadcaster.real_contacts() == 1);
+
+  // The contact in the list of `step` once the clock has advanced by `after`.
+  std::uint64_t step = 1000;
+  const auto heard_after = [&](std::chrono::seconds after) -> std::optional<msgs::Contact> {
+    clock.Advance(after);
+    step += 10;
+    msgs::SimClock tick;
+    tick.step = step;
+    tick.stamp_ns = step * 100'000'000ULL;
+    tick.mode = msgs::ClockMode::kRealTime;
+    REQUIRE(clock_out->Write(tick));
+    broadcaster.Spin(std::chrono::milliseconds(0));
+    std::optional<msgs::Contact> found;
+    for (auto& l : lists->Take()) {
+      if (l.step != step) continue;
+      for (auto& c : l.contacts) {
+        if (c.contact_id == "440348000") found = c;
+      }
+    }
+    return found;
+  };
+  const auto fresh = heard_after(std::chrono::seconds(4));
+  REQUIRE(fresh);
+  CHECK(fresh->source == msgs::ContactSource::kAis);
+  CHECK_FALSE(fresh->stale);
+  CHECK(fresh->seen_ns == step * 100'000'000ULL - 4'000'000'000ULL);  // heard 4 s before the step
+  const auto old = heard_after(std::chrono::seconds(7));  // 11 s: beyond stale_after_s
+  REQUIRE(old);
+  CHECK(old->stale);
+  CHECK_FALSE(heard_after(std::chrono::seconds(900)));  // silent for longer than forget_after
+  CHECK(broadcaster.real_contacts() == 0);
 }
 
 }  // namespace
