@@ -2,7 +2,7 @@
 # (tests/integration/fleet_test.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_only ais_feeds ais_simulated
-             in_process)
+             start_timeout in_process)
   set(name "integration: ${case}")
   add_test(NAME "${name}"
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.py ${CMAKE_BINARY_DIR}/bin

@@ -4,7 +4,7 @@ over DDS (the build's backend) on loopback, each test on a DDS domain of its own
 
 Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST [OTHER_BIN_DIR]
 Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds,
-       ais_simulated, in_process, mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other
+       ais_simulated, start_timeout, in_process, mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other
        DDS backend)
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
 """
@@ -25,7 +25,8 @@ MISSIONS = os.path.join(SRC, "tests/integration/missions")
 # the same time on this host is refused by vfleet-launch (domain in use) rather than mixed in.
 DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143, "in_process": 144,
           "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148,
-          "lan_netns": 149, "ais_simulated": 159}[TEST]
+          "lan_netns": 149, "ais_simulated": 159,
+          "start_timeout": 164}[TEST]
 failures = []
 
 
@@ -170,6 +171,26 @@ def test_late_boat():
         check(c["passed"], f"check '{c['name']}': {c['detail']}")
     check(summary["boats"]["m2"].get("mission_revision") == 1, "the late boat runs the mission pushed before it was up")
     check(code == 0, "launch exits 0")
+
+
+def test_start_timeout():
+    # m2's "boat" exits at once, so it is never discovered: the launcher, physics and the shore
+    # wait --start-timeout for it (30 s each by default), then the run goes on without it.
+    out = os.path.join(WORK, "start-timeout")
+    shutil.rmtree(out, ignore_errors=True)
+    started = time.monotonic()
+    run = subprocess.run([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "two-boats-cross.yaml"),
+                          "--out", out, "--domain", str(DOMAIN), "--quiet", "--no-record", "--duration", "5",
+                          "--start-timeout", "4", "--bin", "boat-m2=/bin/false"],
+                         capture_output=True, text=True, timeout=300)
+    took = time.monotonic() - started
+    print(run.stdout[-2000:], run.stderr[-1000:], sep="\n")
+    check("not every boat and broadcaster was discovered within 4.0 s (--start-timeout)" in run.stdout,
+          "the launcher waits --start-timeout for discovery, and says so")
+    physics = open(os.path.join(out, "logs", "physics.log")).read()
+    check("starting without: m2(not up)" in physics, "physics starts without the boat that never came up")
+    check("t=5.0 s" in physics or "finished at t=5" in physics, "the run goes on with m1 to its end")
+    check(took < 30, f"each wait ended after 4 s, not the default 30 (the whole run took {took:.1f} s)")
 
 
 def test_deterministic():
