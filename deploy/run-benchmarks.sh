@@ -10,7 +10,9 @@
 #   6.-7. recording and the live view (below);
 #   8. avoidance: the randomized encounter suite, reactive vs predictive on the same encounters;
 #   9. cost as the work grows: 1 to 100 boats among 0 to 1000 contacts, both builds, per step;
-#  10. a thousand AIS targets: 50 boats in real time among 1000 vessels heard over UDP, both builds.
+#  10. a thousand AIS targets: 50 boats in real time among 1000 vessels heard over UDP, both builds;
+#  11. discovery on a LAN of two network namespaces, 10 and 50 participants: Fast DDS simple vs its
+#      discovery server, Cyclone unicast peers vs fixed peers (needs root and ip netns).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh
@@ -91,3 +93,7 @@ for bin in "${bins[@]}"; do
   echo "-- $bin"
   python3 tests/bench/ais_sea.py "$bin" "out/bench/ais-sea-$(basename "$(dirname "$bin")")" "${VFLEET_BENCH_BUSY_S:-60}" 50 1000
 done
+
+echo
+echo "== 11. discovery on a LAN (two network namespaces, 10 and 50 participants): simple vs discovery server (Fast DDS), peers vs fixed peers (Cyclone) =="
+python3 tests/bench/lan_discovery.py out/bench/lan-discovery "${bins[@]}"

@@ -22,6 +22,7 @@ vfleet_library(vfleet_transport_memory
     wire_support/type_names.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/wire_idl_text.cpp
     domain_claim.cpp
+    discovery_server.cpp
   DEPS vfleet_msgs vfleet_core)
 
 # Whether and how a DDS participant is secured (both backends; OpenSSL, no middleware).
@@ -35,6 +36,7 @@ if(VFLEET_DDS STREQUAL "fastdds")
       fastdds/participant.cpp
       fastdds/profile.cpp
       fastdds/transport_check.cpp
+      fastdds/discovery_client.cpp
       fastdds/endpoint_qos.cpp
       fastdds/convert_vehicle.cpp
       fastdds/convert_environment.cpp

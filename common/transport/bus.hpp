@@ -38,6 +38,9 @@ struct BusOptions {
   std::string security_dir;
   std::string identity;
   bool allow_insecure = false;
+  // "ADDR:PORT" of a Fast DDS discovery server (discovery_server.hpp) to be a client of, in
+  // place of the profile's simple discovery; empty: the profile's. Cyclone DDS builds refuse it.
+  std::string discovery_server;
 };
 
 // The middleware would not create an endpoint: its permissions (a secure participant), or QoS it

@@ -12,6 +12,13 @@
   multicast, and only the listed hosts are contacted. Processes on one host still meet through
   their own peer entry.
 
+  Fixed peers, for big fleets: every participant announces itself to each peer on the ports of
+  all participant indices 0..MaxAutoParticipantIndex, 120 of them as shipped. Set it to the most
+  processes one host of the fleet runs (one to spare for a restart) and those announcements go
+  only where a process can be: 10 participants on two hosts sent a quarter of the discovery
+  packets, 50 about as many (docs/dds.md §8). Keep the domain at 101 or below then: above, its ports fall into
+  Linux's ephemeral range (32768 on), where any socket may take an index's port.
+
   Then start every process with  VFLEET_CYCLONEDDS_CONFIG=/abs/path/deploy/dds/cyclonedds-lan.xml
   and its LAN option. A host running Fast DDS processes too needs deploy/dds/fastdds-lan.xml for
   them, listing the same hosts.

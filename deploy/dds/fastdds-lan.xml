@@ -14,7 +14,10 @@
   multicast, and only the listed hosts are contacted.
 
   Then start every process with  VFLEET_DDS_PROFILE=/abs/path/deploy/dds/fastdds-lan.xml  and its
-  LAN option. Run a capture (tcpdump -ni <iface> udp) once to see that only the listed hosts are
+  LAN option. For big fleets add a discovery server: vfleet-launch --discovery-server ADDR:11811
+  (ADDR: the launcher host's LAN address) runs one and makes every process it starts a client;
+  a process started elsewhere takes the same --discovery-server (or $VFLEET_DISCOVERY_SERVER).
+  Its initialPeersList then goes unused (docs/dds.md §8). Run a capture (tcpdump -ni <iface> udp) once to see that only the listed hosts are
   contacted.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">

@@ -9,6 +9,8 @@
 
 #include <sys/time.h>
 
+#include "common/transport/discovery_server.hpp"
+
 namespace vfleet::service {
 namespace {
 
@@ -29,6 +31,10 @@ void AddDdsOptions(CLI::App& app, DdsOptions& options, const std::string& domain
   app.add_option("--identity", options.identity,
                  "The keystore's role to hold (default this program's: shore, physics, ais, launch or boat-ID)");
   app.add_flag("--insecure", options.insecure, "With --lan: run without DDS Security on purpose");
+  app.add_option("--discovery-server", options.discovery_server,
+                 "Fast DDS builds: discover through the discovery server at ADDR:PORT (e.g. 192.168.1.10:11811) "
+                 "instead of the profile's simple discovery; vfleet-launch runs that server itself and passes the "
+                 "option on to every process (default $VFLEET_DISCOVERY_SERVER; none if unset)");
 }
 
 transport::BusOptions ToBusOptions(const DdsOptions& options, const std::string& participant_name) {
@@ -43,6 +49,10 @@ transport::BusOptions ToBusOptions(const DdsOptions& options, const std::string&
   }
   bus_options.identity = options.identity;
   bus_options.allow_insecure = options.insecure;
+  bus_options.discovery_server = options.discovery_server;
+  if (bus_options.discovery_server.empty()) {
+    if (const char* env = std::getenv(transport::kDiscoveryServerEnvironmentVariable)) bus_options.discovery_server = env;
+  }
   return bus_options;
 }
 

@@ -21,9 +21,11 @@ struct DdsOptions {
   std::string security;   // a vfleet-keys keystore ("": $VFLEET_SECURITY, else none)
   std::string identity;   // the role to hold ("": the program's own)
   bool insecure = false;  // a LAN profile in the clear, on purpose
+  std::string discovery_server;  // ADDR:PORT of a Fast DDS discovery server ("": $VFLEET_DISCOVERY_SERVER, else none)
 };
 
-// Adds --domain, --dds-profile, --lan, --security, --identity and --insecure to a CLI11 app.
+// Adds --domain, --dds-profile, --lan, --security, --identity, --insecure and --discovery-server
+// to a CLI11 app.
 void AddDdsOptions(CLI::App& app, DdsOptions& options,
                    const std::string& domain_help = "DDS domain id of the fleet to join (default 0; "
                                                     "vfleet-launch prints its run's)");

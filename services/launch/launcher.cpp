@@ -18,6 +18,7 @@
 #include "common/security/keystore.hpp"
 #include "common/security/roles.hpp"
 #include "common/transport/bus.hpp"
+#include "common/transport/discovery_server.hpp"
 #include "common/transport/domain_claim.hpp"
 #include "common/transport/topics.hpp"
 #include "services/launch/checks.hpp"
@@ -30,10 +31,11 @@
 namespace vfleet::launch {
 namespace {
 
-// "Fast DDS" or "Cyclone DDS", from a --dds-profile help text ("" if neither).
+// "Fast DDS" or "Cyclone DDS", from the --dds-profile help (transport::ProfileOptionHelp), alone or
+// within a program's --help, whose other options may name either vendor ("" if neither).
 std::string VendorOf(const std::string& help) {
-  if (help.find("Fast DDS") != std::string::npos) return "Fast DDS";
-  if (help.find("Cyclone DDS") != std::string::npos) return "Cyclone DDS";
+  if (help.find("Fast DDS XML configuration") != std::string::npos) return "Fast DDS";
+  if (help.find("Cyclone DDS XML configuration") != std::string::npos) return "Cyclone DDS";
   return "";
 }
 
@@ -67,6 +69,59 @@ std::string SelfDir() {
   if (n <= 0) return ".";
   std::string path(buf, static_cast<std::size_t>(n));
   return path.substr(0, path.find_last_of('/'));
+}
+
+// `program` as execvp would find it on $PATH, else "" (the launcher spawns by path).
+std::string OnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
+  for (std::size_t start = 0; start <= dirs.size();) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string candidate = (end > start ? dirs.substr(start, end - start) : ".") + "/" + program;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return "";
+}
+
+// --discovery-server (or $VFLEET_DISCOVERY_SERVER): its address, and the server program to run;
+// false, having said why, if it cannot be: only Fast DDS has a discovery server, so every
+// process of the fleet must run on Fast DDS.
+bool CheckDiscoveryServer(LaunchOptions& o, std::ostream& out, std::optional<transport::DiscoveryServer>& server,
+                          std::string& program) {
+  if (o.dds.discovery_server.empty()) {
+    if (const char* env = std::getenv(transport::kDiscoveryServerEnvironmentVariable)) o.dds.discovery_server = env;
+  }
+  if (o.dds.discovery_server.empty()) return true;
+  auto parsed = transport::ParseDiscoveryServer(o.dds.discovery_server, "--discovery-server");
+  if (!parsed) {
+    out << "vfleet-launch: " << ToString(parsed.errors()) << "\n";
+    return false;
+  }
+  const std::string mine = VendorOf(transport::ProfileOptionHelp());
+  const char* cyclone_note = ": Cyclone DDS has no discovery server (its LAN profile discovers through fixed unicast "
+                             "peers; docs/dds.md §8)\n";
+  if (mine != "Fast DDS") {
+    out << "vfleet-launch: --discovery-server needs a Fast DDS build, this one runs on " << mine << cyclone_note;
+    return false;
+  }
+  for (const auto& [process, path] : o.bins) {
+    const std::string theirs = process == "discovery" ? mine : VendorOfProgram(path);
+    if (!theirs.empty() && theirs != mine) {
+      out << "vfleet-launch: --discovery-server needs every process on Fast DDS, but " << process << " (" << path
+          << ") runs on " << theirs << cyclone_note;
+      return false;
+    }
+  }
+  const auto given = o.bins.find("discovery");
+  program = given != o.bins.end() ? given->second : OnPath("fast-discovery-server");
+  if (program.empty()) {
+    out << "vfleet-launch: --discovery-server: fast-discovery-server (Debian's fastdds-tools) is not on the PATH; "
+           "install it or give --bin discovery=PATH\n";
+    return false;
+  }
+  server = *parsed;
+  return true;
 }
 
 bool MakeDirs(const std::string& path) {
@@ -112,11 +167,12 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   }
   for (const auto& [process, path] : o.bins) {
     const bool known = process == "physics" || process == "ais" || process == "shore" || process == "record" ||
+                       process == "view" || process == "discovery" ||
                        std::any_of(s.boats.begin(), s.boats.end(),
                                    [&](const scenario::BoatConfig& b) { return process == "boat-" + b.id; });
     if (!known) {
       out << "vfleet-launch: --bin " << process << "=" << path << ": scenario '" << s.name
-          << "' has no process of that name (physics, ais, shore, record, boat-ID)\n";
+          << "' has no process of that name (physics, ais, shore, record, view, discovery, boat-ID)\n";
       return 2;
     }
   }
@@ -157,6 +213,11 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       return 2;
     }
   }
+  // A discovery server: this launcher runs it, and every process (here or on another host, given
+  // the same --discovery-server) is its client.
+  std::optional<transport::DiscoveryServer> discovery_server;
+  std::string discovery_program;
+  if (!CheckDiscoveryServer(o, out, discovery_server, discovery_program)) return 2;
   const auto wall_start = std::chrono::steady_clock::now();
   auto bus = service::MakeBus(o.dds, "launch", "vfleet-launch");
   if (!bus) return 2;
@@ -181,12 +242,19 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     if (o.dds.lan) argv.push_back("--lan");
     if (!o.dds.security.empty()) argv.insert(argv.end(), {"--security", o.dds.security});
     if (o.dds.insecure) argv.push_back("--insecure");
+    if (discovery_server) argv.insert(argv.end(), {"--discovery-server", discovery_server->ToString()});
     return argv;
   };
 
   const bool broadcaster = !s.obstacles.empty() || !s.ais.files.empty() || s.ais.udp_port != 0;
   std::vector<ProcessSpec> now;
   std::vector<std::pair<double, ProcessSpec>> later;
+  if (discovery_server) {
+    // First, so that the clients' first announcements find it (they retry every half second).
+    const std::string profile = logs + "/discovery-server.xml";
+    std::ofstream(profile) << transport::DiscoveryServerProfileXml(*discovery_server);
+    now.push_back({"discovery", {discovery_program, "-x", profile}, logs + "/discovery.log"});
+  }
   const std::size_t late_boats = static_cast<std::size_t>(
       std::count_if(s.boats.begin(), s.boats.end(), [](const scenario::BoatConfig& b) { return b.start_delay_s > 0; }));
   // The recorder first: it says it is ready (a file) once it has matched every boat due now.

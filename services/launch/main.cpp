@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", options.out_dir, "Run folder (default out/<scenario name>)");
   app.add_option("--bin-dir", options.bin_dir, "Folder of the service executables (default: next to vfleet-launch)");
   app.add_option("--bin", bins, "PROCESS=PATH: take one process's executable from elsewhere, e.g. "
-                                "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, record, view, boat-ID)");
+                                "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, record, view, boat-ID, and discovery: "
+                                "the --discovery-server program, by default fast-discovery-server from the PATH)");
   app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
   app.add_option("--clock", options.clock, "lockstep, realtime or scaled:SPEED in place of the scenario's clock");
   app.add_option("--start-timeout", options.start_timeout_s,

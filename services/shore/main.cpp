@@ -91,6 +91,12 @@ int main(int argc, char** argv) {
 
     auto bus = vfleet::service::MakeBus(dds, "shore", "vfleet-shore");
     if (!bus) return 2;
+    // The station of a run logs what it runs on, as every service does; the one-shot verbs print
+    // only their answer.
+    if (*run) {
+      vfleet::service::Log("vfleet-shore", "up on domain " + std::to_string(dds.domain_id) + " (" +
+                                               bus->transport_description() + ")");
+    }
     vfleet::shore::ShoreStation shore(*bus);
     const auto ack_ms = std::chrono::milliseconds(static_cast<long>(ack_timeout * 1000));
     const auto command_ms = std::chrono::milliseconds(static_cast<long>(command_timeout * 1000));

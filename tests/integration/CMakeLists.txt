@@ -1,8 +1,13 @@
 # Integration tests: real processes over DDS (this build's backend) on loopback
 # (tests/integration/fleet_test.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-foreach(case avoid push_and_reject late_boat deterministic bad_profile loopback_only ais_feeds ais_simulated
-             start_timeout in_process)
+set(fleet_cases avoid push_and_reject late_boat deterministic bad_profile loopback_only ais_feeds ais_simulated
+               start_timeout in_process discovery_server)
+# Only Fast DDS has a discovery server (a Cyclone build's discovery_server checks that it refuses one).
+if(VFLEET_DDS STREQUAL "fastdds")
+  list(APPEND fleet_cases lan_netns_discovery_server)
+endif()
+foreach(case ${fleet_cases})
   set(name "integration: ${case}")
   add_test(NAME "${name}"
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fleet_test.py ${CMAKE_BINARY_DIR}/bin

@@ -4,10 +4,12 @@ over DDS (the build's backend) on loopback, each test on a DDS domain of its own
 
 Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST [OTHER_BIN_DIR]
 Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds,
-       ais_simulated, start_timeout, in_process, mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other
-       DDS backend)
+       ais_simulated, start_timeout, in_process, discovery_server, lan_netns_discovery_server (Fast DDS
+       builds), mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other DDS
+       backend)
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
 """
+import contextlib
 import json
 import os
 import re
@@ -26,7 +28,7 @@ MISSIONS = os.path.join(SRC, "tests/integration/missions")
 DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143, "in_process": 144,
           "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148,
           "lan_netns": 149, "ais_simulated": 159,
-          "start_timeout": 164}[TEST]
+          "start_timeout": 164, "discovery_server": 169, "lan_netns_discovery_server": 171}[TEST]
 failures = []
 
 
@@ -459,65 +461,87 @@ def lan_profiles(folder, host, own, other, interface):
     return {"VFLEET_DDS_PROFILE": paths[0], "VFLEET_CYCLONEDDS_CONFIG": paths[1]}
 
 
-def test_lan_netns():
-    """A fleet across a two-host LAN made of network namespaces (veth 10.231.0.1 <-> .2, nothing
-    else: no route out), both vendors on both hosts, on the deployed LAN profiles filled in as a
-    user would. Host A: the launcher (recorder), physics, shore and boat s1; host B: boats m1 and
-    m2 and the AIS broadcaster."""
-    if not OTHER_BIN:
-        print("SKIPPED: needs the bin folder of a build on the other DDS backend")
-        sys.exit(77)
+@contextlib.contextmanager
+def two_hosts():
+    """A two-host LAN made of network namespaces: veth 10.231.0.1 (host A) <-> 10.231.0.2 (host B),
+    nothing else, no route out. Yields {"a": (namespace, interface), "b": ...}; skips (exit 77)
+    where namespaces cannot be made or entered; removed on the way out."""
     ip = shutil.which("ip")
     suffix = str(os.getpid())
-    ns_a, ns_b = "vfa" + suffix, "vfb" + suffix
-    if os.geteuid() != 0 or not ip or subprocess.run([ip, "netns", "add", ns_a]).returncode != 0:
+    ns = {"a": "vfa" + suffix, "b": "vfb" + suffix}
+    dev = {"a": "vfa" + suffix[-6:], "b": "vfb" + suffix[-6:]}
+    if os.geteuid() != 0 or not ip or subprocess.run([ip, "netns", "add", ns["a"]]).returncode != 0:
         print(f"SKIPPED: needs root and 'ip netns' (euid={os.geteuid()}, ip={ip})")
         sys.exit(77)
     # Entering a namespace remounts / (--make-rslave): a chroot whose / is no mount point cannot.
-    enter = subprocess.run([ip, "netns", "exec", ns_a, "true"], capture_output=True, text=True)
+    enter = subprocess.run([ip, "netns", "exec", ns["a"], "true"], capture_output=True, text=True)
     if enter.returncode != 0:
-        subprocess.run([ip, "netns", "del", ns_a], capture_output=True)
+        subprocess.run([ip, "netns", "del", ns["a"]], capture_output=True)
         print(f"SKIPPED: cannot enter a network namespace here: {enter.stderr.strip()}")
         sys.exit(77)
-    folder = os.path.join(WORK, "lan")
-    shutil.rmtree(folder, ignore_errors=True)
-    os.makedirs(folder)
     try:
-        setup = [["netns", "add", ns_b],
-                 ["link", "add", "vfa" + suffix[-6:], "type", "veth", "peer", "name", "vfb" + suffix[-6:]],
-                 ["link", "set", "vfa" + suffix[-6:], "netns", ns_a], ["link", "set", "vfb" + suffix[-6:], "netns", ns_b],
-                 ["-n", ns_a, "addr", "add", "10.231.0.1/24", "dev", "vfa" + suffix[-6:]],
-                 ["-n", ns_b, "addr", "add", "10.231.0.2/24", "dev", "vfb" + suffix[-6:]],
-                 ["-n", ns_a, "link", "set", "vfa" + suffix[-6:], "up"], ["-n", ns_b, "link", "set", "vfb" + suffix[-6:], "up"],
-                 ["-n", ns_a, "link", "set", "lo", "up"], ["-n", ns_b, "link", "set", "lo", "up"]]
+        setup = [["netns", "add", ns["b"]], ["link", "add", dev["a"], "type", "veth", "peer", "name", dev["b"]]]
+        for h, address in (("a", "10.231.0.1"), ("b", "10.231.0.2")):
+            setup += [["link", "set", dev[h], "netns", ns[h]], ["-n", ns[h], "addr", "add", address + "/24", "dev", dev[h]],
+                      ["-n", ns[h], "link", "set", dev[h], "up"], ["-n", ns[h], "link", "set", "lo", "up"]]
         for args in setup:
             r = subprocess.run([ip, *args], capture_output=True, text=True)
             check(r.returncode == 0, f"ip {' '.join(args)} {r.stderr.strip()}")
             if r.returncode != 0:
-                return
-        env_a = lan_profiles(folder, "host-a", "10.231.0.1", "10.231.0.2", "vfa" + suffix[-6:])
-        env_b = lan_profiles(folder, "host-b", "10.231.0.2", "10.231.0.1", "vfb" + suffix[-6:])
+                raise RuntimeError("cannot set up the two hosts")
+        yield {h: (ns[h], dev[h]) for h in "ab"}
+    finally:
+        for n in ns.values():
+            subprocess.run([ip, "netns", "del", n], capture_output=True)
 
-        def on_host_b(name, program):
-            wrapper = os.path.join(folder, name)
-            env = " ".join(f"{k}={v}" for k, v in env_b.items())
-            with open(wrapper, "w") as f:
-                f.write(f'#!/bin/sh\nexec {ip} netns exec {ns_b} env {env} {program} "$@"\n')
-            os.chmod(wrapper, 0o755)
-            return wrapper
 
+def on_host(folder, hosts, host, env, name, program):
+    """A wrapper script that runs `program` on `host` with `env` (what --bin takes)."""
+    wrapper = os.path.join(folder, name)
+    with open(wrapper, "w") as f:
+        f.write(f'#!/bin/sh\nexec {shutil.which("ip")} netns exec {hosts[host][0]} env '
+                + " ".join(f"{k}={v}" for k, v in env.items()) + f' {program} "$@"\n')
+    os.chmod(wrapper, 0o755)
+    return wrapper
+
+
+def launch_on_host_a(folder, hosts, env_a, extra):
+    """vfleet-launch of avoid.yaml on host A, on the LAN profiles, in the clear; (exit code, run folder)."""
+    out = os.path.join(folder, "run")
+    argv = [shutil.which("ip"), "netns", "exec", hosts["a"][0], "env", *[f"{k}={v}" for k, v in env_a.items()],
+            os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "avoid.yaml"), "--out", out,
+            "--domain", str(DOMAIN), "--lan", "--insecure", "--quiet", *extra]
+    run = subprocess.run(argv, capture_output=True, text=True, timeout=300)
+    print(run.stdout[-3000:], run.stderr[-2000:], sep="\n")
+    return run.returncode, out
+
+
+def lan_folder():
+    folder = os.path.join(WORK, "lan-" + TEST)
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    return folder
+
+
+def test_lan_netns():
+    """A fleet across a two-host LAN (two_hosts), both vendors on both hosts, on the deployed LAN
+    profiles filled in as a user would. Host A: the launcher (recorder), physics, shore and boat
+    s1; host B: boats m1 and m2 and the AIS broadcaster."""
+    if not OTHER_BIN:
+        print("SKIPPED: needs the bin folder of a build on the other DDS backend")
+        sys.exit(77)
+    folder = lan_folder()
+    with two_hosts() as hosts:
+        (_, dev_a), (_, dev_b) = hosts["a"], hosts["b"]
+        env_a = lan_profiles(folder, "host-a", "10.231.0.1", "10.231.0.2", dev_a)
+        env_b = lan_profiles(folder, "host-b", "10.231.0.2", "10.231.0.1", dev_b)
         bins = {"physics": os.path.join(OTHER_BIN, "vfleet-physics"), "shore": os.path.join(OTHER_BIN, "vfleet-shore"),
-                "boat-m1": on_host_b("m1-boat", os.path.join(OTHER_BIN, "vfleet-boat")),
-                "boat-m2": on_host_b("m2-boat", os.path.join(BIN, "vfleet-boat")),
-                "ais": on_host_b("ais", os.path.join(BIN, "vfleet-ais"))}
-        out = os.path.join(folder, "run")
+                "boat-m1": on_host(folder, hosts, "b", env_b, "m1-boat", os.path.join(OTHER_BIN, "vfleet-boat")),
+                "boat-m2": on_host(folder, hosts, "b", env_b, "m2-boat", os.path.join(BIN, "vfleet-boat")),
+                "ais": on_host(folder, hosts, "b", env_b, "ais", os.path.join(BIN, "vfleet-ais"))}
         # Plain on purpose (--insecure): a fleet of both vendors cannot be secure (README, Security).
-        argv = [ip, "netns", "exec", ns_a, "env", *[f"{k}={v}" for k, v in env_a.items()],
-                os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "avoid.yaml"), "--out", out,
-                "--domain", str(DOMAIN), "--lan", "--insecure", "--quiet", *[a for p, b in bins.items() for a in ("--bin", f"{p}={b}")]]
-        run = subprocess.run(argv, capture_output=True, text=True, timeout=300)
-        print(run.stdout[-3000:], run.stderr[-2000:], sep="\n")
-        check(run.returncode == 0, "launch across the two namespaces exits 0 (every check passes)")
+        code, out = launch_on_host_a(folder, hosts, env_a, [a for p, b in bins.items() for a in ("--bin", f"{p}={b}")])
+        check(code == 0, "launch across the two namespaces exits 0 (every check passes)")
         vendors = {p: process_vendor(os.path.join(out, "logs", p + ".log"))
                    for p in ("physics", "boat-m1", "boat-m2", "boat-s1", "ais")}
         check(len(set(vendors.values()) - {None}) == 2 and None not in vendors.values(),
@@ -527,14 +551,79 @@ def test_lan_netns():
         check(all("LAN allowed" in line for line in logs.values()), "the processes ran on the LAN profiles (--lan)")
         # A process can only use the interface of the namespace it runs in.
         check("whitelists 10.231.0.1" in logs["physics"] and "whitelists 10.231.0.2" in logs["boat-m1"] and
-              f"UDPv4 on vfb{suffix[-6:]}" in logs["boat-m2"] and f"UDPv4 on vfb{suffix[-6:]}" in logs["ais"] and
-              f"UDPv4 on vfa{suffix[-6:]}" in logs["boat-s1"], "each process ran on its host's own interface")
+              f"UDPv4 on {dev_b}" in logs["boat-m2"] and f"UDPv4 on {dev_b}" in logs["ais"] and
+              f"UDPv4 on {dev_a}" in logs["boat-s1"], "each process ran on its host's own interface")
         events = [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
         check({e["subject"] for e in events if e["kind"] == "phase_change"} >= {"m1", "m2", "s1"},
               "every boat's events crossed to the recorder on host A")
-    finally:
-        for ns in (ns_a, ns_b):
-            subprocess.run([ip, "netns", "del", ns], capture_output=True)
+
+
+def test_lan_netns_discovery_server():
+    """The same two-host LAN (two_hosts), every process on this Fast DDS build, discovering through
+    the Fast DDS discovery server that vfleet-launch --discovery-server runs on host A. Host A:
+    the launcher (recorder), the server, physics, shore and boat s1; host B: m1, m2 and the AIS
+    broadcaster."""
+    folder = lan_folder()
+    with two_hosts() as hosts:
+        env_a = lan_profiles(folder, "host-a", "10.231.0.1", "10.231.0.2", hosts["a"][1])
+        env_b = lan_profiles(folder, "host-b", "10.231.0.2", "10.231.0.1", hosts["b"][1])
+        bins = {p: on_host(folder, hosts, "b", env_b, p, os.path.join(BIN, program))
+                for p, program in (("boat-m1", "vfleet-boat"), ("boat-m2", "vfleet-boat"), ("ais", "vfleet-ais"))}
+        code, out = launch_on_host_a(folder, hosts, env_a, ["--discovery-server", "10.231.0.1:11811",
+                                                            *[a for p, b in bins.items() for a in ("--bin", f"{p}={b}")]])
+        check(code == 0, "launch across the two namespaces through the discovery server exits 0 (every check passes)")
+        server = open(os.path.join(out, "logs", "discovery.log")).read()
+        check("Server Addresses:   UDPv4:[10.231.0.1]:11811" in server and "UDPv4:[127.0.0.1]:11811" in server,
+              "the discovery server ran on host A's LAN address (and its loopback, for host A's own clients)")
+        for p in ("physics", "shore", "record", "boat-s1", "boat-m1", "boat-m2", "ais"):
+            first = open(os.path.join(out, "logs", p + ".log")).readline()
+            check("discovery via server UDPv4:[10.231.0.1]:11811 (CLIENT)" in first, f"{p} was a client of the server")
+        events = [json.loads(l) for l in open(os.path.join(out, "events.jsonl"))]
+        check({e["subject"] for e in events if e["kind"] == "phase_change"} >= {"m1", "m2", "s1"},
+              "every boat's events crossed to the recorder on host A")
+
+
+def test_discovery_server():
+    """vfleet-launch --discovery-server on loopback: it runs Fast DDS's discovery server on
+    127.0.0.1 and makes every process its client. The fleet passes with the same states as with
+    simple discovery (lock-step). The control: with a "server" that never answers, nobody is
+    discovered, so discovery did go through the server. A Cyclone build refuses the option."""
+    server = "127.0.0.1:29115"
+    out = os.path.join(WORK, "discovery-server")
+    launch_help = subprocess.run([os.path.join(BIN, "vfleet-launch"), "--help"], capture_output=True, text=True).stdout
+    if "Cyclone DDS XML configuration" in launch_help:  # --dds-profile's help names the build's vendor
+        shutil.rmtree(out, ignore_errors=True)
+        run = subprocess.run([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "avoid.yaml"), "--out", out,
+                              "--domain", str(DOMAIN), "--discovery-server", server], capture_output=True, text=True,
+                             timeout=60)
+        print(run.stdout, run.stderr)
+        check(run.returncode == 2 and "--discovery-server needs a Fast DDS build" in run.stdout and
+              "Cyclone DDS has no discovery server" in run.stdout, "a Cyclone build refuses a discovery server, saying why")
+        return
+    code, _ = launch("avoid.yaml", out, DOMAIN, ["--discovery-server", server, "--quiet"])
+    check(code == 0, "the fleet passes with every process a client of the discovery server")
+    for p in ("physics", "shore", "record", "boat-m1", "boat-m2", "boat-s1", "ais"):
+        first = open(os.path.join(out, "logs", p + ".log")).readline()
+        check("discovery via server UDPv4:[127.0.0.1]:29115 (CLIENT), no multicast [verified]" in first,
+              f"{p} was a client of the server, on loopback only")
+    profile = open(os.path.join(out, "logs", "discovery-server.xml")).read()
+    check(re.findall(r"<address>([^<]*)</address>", profile) == ["127.0.0.1"] * 3,
+          "the server itself was on 127.0.0.1 only (whitelist, listening and default locators)")
+    plain = os.path.join(WORK, "discovery-simple")
+    code, _ = launch("avoid.yaml", plain, DOMAIN, ["--quiet"])
+    check(code == 0 and open(os.path.join(out, "states.csv")).read() == open(os.path.join(plain, "states.csv")).read(),
+          "the run's states.csv equals the same run's with simple discovery")
+    silent = os.path.join(WORK, "silent-server")
+    with open(silent, "w") as f:
+        f.write("#!/bin/sh\nexec sleep 600\n")
+    os.chmod(silent, 0o755)
+    control = os.path.join(WORK, "discovery-control")
+    code, _ = launch("two-boats-cross.yaml", control, DOMAIN,
+                     ["--discovery-server", server, "--bin", f"discovery={silent}", "--quiet", "--no-record",
+                      "--duration", "3", "--start-timeout", "4"])
+    physics = open(os.path.join(control, "logs", "physics.log")).read()
+    check(code != 0 and "starting without: m1(not up) m2(not up)" in physics,
+          "with a server that never answers no boat is discovered (the clients use no other discovery)")
 
 
 globals()["test_" + TEST]()

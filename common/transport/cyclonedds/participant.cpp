@@ -124,6 +124,10 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
     return Error{"BusOptions.domain_id",
                  std::to_string(options.domain_id) + " is outside 0.." + std::to_string(kMaxDomainId)};
   }
+  if (!options.discovery_server.empty()) {
+    return Error{"--discovery-server", "Cyclone DDS 0.10 has no discovery server (that is Fast DDS's); a Cyclone "
+                                       "process discovers through its configuration's unicast peers (docs/dds.md §8)"};
+  }
   auto loaded = LoadConfig(ResolveConfigPath(options), options.domain_id);
   if (!loaded) return loaded.errors();
   auto description = VerifyConfig(*loaded, options.allow_lan);

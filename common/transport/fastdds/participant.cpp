@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/transport/fastdds/discovery_client.hpp"
 #include "common/transport/fastdds/profile.hpp"
 #include "common/transport/fastdds/transport_check.hpp"
 #include "common/transport/security_policy.hpp"
@@ -73,6 +74,11 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
   }
   auto loaded = LoadProfile(ResolveProfilePath(options));
   if (!loaded) return loaded.errors();
+  if (!options.discovery_server.empty()) {
+    auto server = ParseDiscoveryServer(options.discovery_server, "--discovery-server");
+    if (!server) return server.errors();
+    if (auto client = MakeDiscoveryClient(loaded.value().qos, *server, loaded->path); !client) return client.errors();
+  }
   auto description = VerifyTransport(*loaded, options.allow_lan);
   if (!description) return description.errors();
 

@@ -1,5 +1,7 @@
 #include "common/transport/fastdds/transport_check.hpp"
 
+#include <sstream>
+
 #include <fastdds/rtps/transport/TCPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/TCPv6TransportDescriptor.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -74,10 +76,37 @@ class Inspection {
     for (const auto& locator : list) Problem(std::string(name) + " contains " + Describe(locator));
   }
 
+  // A client of discovery servers talks discovery to them alone; anything else here is simple
+  // discovery, announced to the initial peers.
+  void Discovery(const eprosima::fastrtps::rtps::DiscoveryProtocol_t protocol,
+                 const eprosima::fastdds::rtps::RemoteServerList_t& servers, const LocatorList_t& initial_peers) {
+    using eprosima::fastrtps::rtps::DiscoveryProtocol;
+    client_ = protocol == DiscoveryProtocol::CLIENT || protocol == DiscoveryProtocol::SUPER_CLIENT;
+    if (protocol != DiscoveryProtocol::SIMPLE && !client_) {
+      std::ostringstream name;
+      name << protocol;
+      Problem("discoveryProtocol is " + name.str() + ": a vfleet process uses simple discovery or is a client of a "
+              "discovery server (fast-discovery-server, vfleet-launch --discovery-server)");
+    }
+    if (!client_) {
+      Locators("initialPeersList", initial_peers, true);
+      discovery_ = "unicast discovery via 127.0.0.1";
+      return;
+    }
+    Locators("initialPeersList", initial_peers, false);
+    if (servers.empty()) Problem("discoveryProtocol is CLIENT but no discovery server is listed: it would find nobody");
+    for (const auto& server : servers) {
+      for (const auto& locator : server.metatrafficUnicastLocatorList)
+        discovery_ += (discovery_.empty() ? "discovery via server " : ", ") + Describe(locator);
+    }
+    discovery_ += protocol == DiscoveryProtocol::CLIENT ? " (CLIENT)" : " (SUPER_CLIENT)";
+  }
+
   TransportFindings Finish() {
     findings_.summary = (kinds_.empty() ? std::string("no transport") : kinds_) +
-                        (findings_.problems.empty() ? ", unicast discovery via 127.0.0.1, no multicast"
-                                                    : ", NOT loopback-only");
+                        (findings_.problems.empty() ? ", " + discovery_ + ", no multicast"
+                                                    : client_ ? ", " + discovery_ + ", NOT loopback-only"
+                                                              : ", NOT loopback-only");
     return std::move(findings_);
   }
 
@@ -109,6 +138,8 @@ class Inspection {
 
   std::string where_;
   std::string kinds_;
+  std::string discovery_;
+  bool client_ = false;
   TransportFindings findings_;
 };
 
@@ -123,7 +154,8 @@ TransportFindings InspectTransport(const eprosima::fastdds::dds::DomainParticipa
   const auto& builtin = wire.builtin;
   inspection.Locators("metatrafficUnicastLocatorList", builtin.metatrafficUnicastLocatorList, true);
   inspection.Locators("defaultUnicastLocatorList", wire.default_unicast_locator_list, true);
-  inspection.Locators("initialPeersList", builtin.initialPeersList, true);
+  inspection.Discovery(builtin.discovery_config.discoveryProtocol, builtin.discovery_config.m_DiscoveryServers,
+                       builtin.initialPeersList);
   inspection.Forbidden("metatrafficMulticastLocatorList", builtin.metatrafficMulticastLocatorList);
   inspection.Forbidden("defaultMulticastLocatorList", wire.default_multicast_locator_list);
   if (!builtin.metatraffic_external_unicast_locators.empty() ||

@@ -9,7 +9,9 @@
 //    is refused;
 //  - metatraffic and default unicast locators and initial peers are non-empty and each is
 //    UDPv4 127.0.0.1 or SHM (an empty list makes Fast DDS add its multicast/all-interface ones);
-//  - no multicast locators, no external locators, and discovery servers (if any) on 127.0.0.1.
+//  - no multicast locators, no external locators, and discovery servers (if any) on 127.0.0.1;
+//    a client of discovery servers (discoveryProtocol CLIENT or SUPER_CLIENT) needs no initial
+//    peers but at least one server.
 
 #include <string>
 

@@ -27,6 +27,14 @@ TEST_CASE("the Cyclone bus reports the configuration it verified", "[transport][
   CHECK_THAT(bus->transport_description(), Contains("[verified]"));
 }
 
+TEST_CASE("a Cyclone bus refuses a discovery server, which only Fast DDS has", "[transport][bus]") {
+  BusOptions options;
+  options.discovery_server = "127.0.0.1:11811";
+  auto bus = CreateBus(options);
+  REQUIRE_FALSE(bus.ok());
+  CHECK_THAT(ToString(bus.errors()), Contains("--discovery-server: Cyclone DDS 0.10 has no discovery server"));
+}
+
 // A raw Cyclone writer trying to send an enumerator the IDL does not have: Cyclone's serializer
 // refuses it (so a Cyclone peer cannot send one; a Fast DDS one can: interop_test.cpp), and the
 // good sample after it arrives alone.

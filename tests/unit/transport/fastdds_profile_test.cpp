@@ -2,9 +2,17 @@
 // that fails (or is not meant to pass) the check, so nothing here can send a packet.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "common/transport/bus.hpp"
+#include "common/transport/discovery_server.hpp"
+#include "common/transport/fastdds/discovery_client.hpp"
 #include "common/transport/fastdds/profile.hpp"
 #include "common/transport/fastdds/transport_check.hpp"
 #include "tests/support/scoped_env.hpp"
@@ -151,6 +159,60 @@ TEST_CASE("two files defining the same profile name in one process are refused",
   CHECK_THAT(Refusal(Fixture("clash-b.xml")),
              Contains("participant profile 'vfleet_test_clash' is already defined in this process by"));
   CHECK(Refusal(Fixture("clash-a.xml")).empty());  // loading the same file again is fine
+}
+
+TEST_CASE("a client of a discovery server on 127.0.0.1 is loopback-only and says so", "[transport][profile]") {
+  auto loaded = LoadProfile(Deployed("fastdds-loopback.xml"));
+  REQUIRE(loaded.ok());
+  fastdds::LoadedProfile client = *loaded;
+  REQUIRE(fastdds::MakeDiscoveryClient(client.qos, {"127.0.0.1", 11811}, client.path).ok());
+  CHECK(client.qos.wire_protocol().builtin.initialPeersList.empty());
+  auto verified = VerifyTransport(client, false);
+  INFO((verified ? *verified : ToString(verified.errors())));
+  REQUIRE(verified.ok());
+  CHECK_THAT(*verified, Contains("discovery via server UDPv4:[127.0.0.1]:11811 (CLIENT), no multicast [verified]"));
+
+  SECTION("a profile that chose its discovery already is refused, naming it") {
+    auto again = fastdds::MakeDiscoveryClient(client.qos, {"127.0.0.1", 11811}, client.path);
+    REQUIRE_FALSE(again.ok());
+    CHECK_THAT(ToString(again.errors()), Contains("fastdds-loopback.xml: the profile already sets discoveryProtocol CLIENT"));
+  }
+  SECTION("a client without a server finds nobody: refused") {
+    client.qos.wire_protocol().builtin.discovery_config.m_DiscoveryServers.clear();
+    CHECK_THAT(ToString(VerifyTransport(client, false).errors()), Contains("no discovery server is listed"));
+  }
+}
+
+TEST_CASE("a discovery server on another host is a LAN: refused without allow_lan", "[transport][profile]") {
+  auto loaded = LoadProfile(Deployed("fastdds-loopback.xml"));
+  REQUIRE(loaded.ok());
+  fastdds::LoadedProfile client = *loaded;
+  REQUIRE(fastdds::MakeDiscoveryClient(client.qos, {"10.231.0.1", 11811}, client.path).ok());
+  auto refused = VerifyTransport(client, false);
+  REQUIRE_FALSE(refused.ok());
+  CHECK_THAT(ToString(refused.errors()),
+             Contains("a discovery server's metatrafficUnicastLocatorList contains UDPv4:[10.231.0.1]:11811: not 127.0.0.1"));
+  auto lan = VerifyTransport(client, true);
+  REQUIRE(lan.ok());
+  CHECK_THAT(*lan, Contains("discovery via server UDPv4:[10.231.0.1]:11811 (CLIENT), NOT loopback-only"));
+}
+
+TEST_CASE("the discovery server's own profile is one Fast DDS reads as written", "[transport][profile]") {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("vfleet-discovery-server-" + std::to_string(getpid()) + ".xml")).string();
+  std::ofstream(path) << DiscoveryServerProfileXml({"127.0.0.1", 11811});
+  auto loaded = LoadProfile(path);
+  std::remove(path.c_str());
+  REQUIRE(loaded.ok());
+  CHECK(loaded->profile_name == "vfleet_discovery_server");
+  const auto& builtin = loaded->qos.wire_protocol().builtin;
+  CHECK(builtin.discovery_config.discoveryProtocol == eprosima::fastrtps::rtps::DiscoveryProtocol::SERVER);
+  std::ostringstream prefix;
+  prefix << loaded->qos.wire_protocol().prefix;
+  CHECK(prefix.str() == kDiscoveryServerGuidPrefix);
+  // vfleet's own processes are never servers: the check says so rather than pass it.
+  CHECK_THAT(ToString(VerifyTransport(*loaded, false).errors()), Contains("discoveryProtocol is SERVER"));
+  CHECK_FALSE(loaded->qos.transport().use_builtin_transports);
 }
 
 }  // namespace
