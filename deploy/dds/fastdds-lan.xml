@@ -14,10 +14,17 @@
   multicast, and only the listed hosts are contacted.
 
   Then start every process with  VFLEET_DDS_PROFILE=/abs/path/deploy/dds/fastdds-lan.xml  and its
-  LAN option. For big fleets add a discovery server: vfleet-launch --discovery-server ADDR:11811
-  (ADDR: the launcher host's LAN address) runs one and makes every process it starts a client;
-  a process started elsewhere takes the same --discovery-server (or $VFLEET_DISCOVERY_SERVER).
-  Its initialPeersList then goes unused (docs/dds.md §8). Run a capture (tcpdump -ni <iface> udp) once to see that only the listed hosts are
+  LAN option. For big fleets add a discovery server: vfleet-launch's discovery-server option,
+  given ADDR:11811 (ADDR: the launcher host's LAN address), runs one and makes every process it
+  starts a client; a process started elsewhere takes the same option (or the environment
+  variable VFLEET_DISCOVERY_SERVER). Its initialPeersList then goes unused (docs/dds.md §8).
+  (This comment spells no option with its two dashes: XML comments may not contain them.)
+
+  Fixed peers, for big fleets without a server: discovery is announced to the ports of
+  participant ids 0..maxInitialPeersRange-1 on every initial peer, 120 as shipped. Set it to the
+  most processes one host of the fleet runs, plus one to spare: 50 participants on two hosts sent
+  57 % of the discovery packets and were matched 30 % sooner (docs/dds.md §8). Keep the domain at
+  101 or below then: above, its ports fall into Linux's ephemeral range (32768 on). Run a capture (tcpdump -ni <iface> udp) once to see that only the listed hosts are
   contacted.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">

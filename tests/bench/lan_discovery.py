@@ -5,11 +5,12 @@ joined by a veth pair (10.231.0.1 <-> .2, no route out), as in `integration: lan
 runs vfleet-launch, its recorder, physics, the shore and about half the boats; host B the other
 boats. Every process runs on the deployed LAN profiles, filled in for its host.
 
-For each build, simple discovery against its alternative, in the same run:
-  - Fast DDS: simple discovery (initial peers, every host) vs a discovery server
-    (vfleet-launch --discovery-server 10.231.0.1:11811, every process its client);
-  - Cyclone DDS: unicast peers probed on every participant index (MaxAutoParticipantIndex 119,
-    the profile as shipped) vs fixed peers (the index range cut to what one host runs).
+For each build, discovery as the profiles ship against its alternatives, in the same run:
+  - Fast DDS: simple discovery announced to 120 participant indices on every host (the profile's
+    maxInitialPeersRange) vs the same with fixed peers (the range cut to what one host runs, plus
+    one) vs a discovery server (vfleet-launch --discovery-server 10.231.0.1:11811);
+  - Cyclone DDS: unicast peers probed on 120 participant indices (MaxAutoParticipantIndex 119)
+    vs fixed peers (the same cut).
 
 Measured, from a capture in each namespace (tcpdump -i any; on the veth what the host sends, on
 lo each packet once):
@@ -80,15 +81,17 @@ class Hosts:
         return ["ip", "netns", "exec", self.ns[host], "env", *[f"{k}={v}" for k, v in env.items()]]
 
 
-def profiles(folder, host, interface, cyclone_max_index):
-    """The deployed LAN profiles of both vendors filled in for `host` (what a user edits)."""
+def profiles(folder, host, interface, peer_indices):
+    """The deployed LAN profiles of both vendors filled in for `host` (what a user edits), with
+    discovery announced to `peer_indices` participant indices on each peer host."""
     own, other = ADDRESS[host], ADDRESS["b" if host == "a" else "a"]
     fast = open(os.path.join(SRC, "deploy/dds/fastdds-lan.xml")).read()
-    fast = fast.replace("192.168.1.10", "@OWN@").replace("192.168.1.11", other).replace("@OWN@", own)
+    fast = (fast.replace("192.168.1.10", "@OWN@").replace("192.168.1.11", other).replace("@OWN@", own)
+            .replace("<maxInitialPeersRange>120<", f"<maxInitialPeersRange>{peer_indices}<"))
     cyclone = open(os.path.join(SRC, "deploy/dds/cyclonedds-lan.xml")).read()
     cyclone = (cyclone.replace('name="eth0"', f'name="{interface}"').replace("192.168.1.10", own)
                .replace("192.168.1.11", other)
-               .replace("<MaxAutoParticipantIndex>119<", f"<MaxAutoParticipantIndex>{cyclone_max_index}<"))
+               .replace("<MaxAutoParticipantIndex>119<", f"<MaxAutoParticipantIndex>{peer_indices - 1}<"))
     paths = (os.path.join(folder, f"fastdds-lan-{host}.xml"), os.path.join(folder, f"cyclonedds-lan-{host}.xml"))
     for path, text in zip(paths, (fast, cyclone)):
         open(path, "w").write(text)
@@ -162,8 +165,8 @@ def measure(bin_dir, hosts, participants, mode, work):
     boats = participants - SERVICES
     on_a = max(0, participants // 2 - SERVICES)
     per_host = max(on_a + SERVICES, boats - on_a) + (1 if mode == "server" else 0)
-    max_index = per_host if mode == "fixed" else 119  # one index to spare, for a restarted process
-    env = {h: profiles(work, h, hosts.dev[h], max_index) for h in "ab"}
+    peer_indices = per_host + 1 if mode == "fixed" else 120  # one to spare, for a restarted process
+    env = {h: profiles(work, h, hosts.dev[h], peer_indices) for h in "ab"}
     scenario = os.path.join(work, "fleet.yaml")
     open(scenario, "w").write("\n".join(ring_fleet(f"lan-{participants}", boats, "lockstep", SIM_S)) + "\n")
     bins = []
@@ -223,9 +226,10 @@ def main():
         return 0
     run("ip", "netns", "del", probe)
     os.makedirs(WORK, exist_ok=True)
-    modes = {"fastdds": ("simple", "server"), "cyclonedds": ("peers", "fixed")}
-    names = {"simple": "simple discovery", "server": "discovery server", "peers": "peers, 120 indices",
-             "fixed": "fixed peers"}
+    # The first of each build's modes is the baseline of the ratios.
+    modes = {"fastdds": ("simple", "fixed", "server"), "cyclonedds": ("simple", "fixed")}
+    names = {"fastdds": {"simple": "simple, 120 indices", "fixed": "simple, fixed peers", "server": "discovery server"},
+             "cyclonedds": {"simple": "peers, 120 indices", "fixed": "fixed peers"}}
     print(f"Discovery across two hosts (network namespaces, veth), lock-step fleets, {SIM_S} s simulated each, "
           f"{ROUNDS} rounds (medians)")
     print(f"{'build':<14} {'particip.':>9} {'discovery':<20} {'ready s (range)':>19} {'packets: LAN':>12} "
@@ -233,13 +237,14 @@ def main():
     with Hosts() as hosts:
         for bin_dir in BINS:
             build = os.path.basename(os.path.dirname(os.path.abspath(bin_dir)))
+            label = names[vendor(bin_dir)]
             for n in PARTICIPANTS:
                 rows = {m: [] for m in modes[vendor(bin_dir)]}
                 for k in range(ROUNDS):  # alternating, so that both modes see the same machine
                     for mode in rows:
                         r = measure(bin_dir, hosts, n, mode, os.path.join(WORK, f"{build}-{n}-{mode}-{k}"))
                         if "error" in r:
-                            print(f"{build:<14} {n:>9} {names[mode]:<20} {r['error']}")
+                            print(f"{build:<14} {n:>9} {label[mode]:<20} {r['error']}")
                         else:
                             rows[mode].append(r)
                 medians = {}
@@ -253,11 +258,15 @@ def main():
                     state = f"{sum(r['passed'] for r in runs)} of {len(runs)} passed"
                     if not all(r["complete"] for r in runs):
                         state += f", {sum(not r['complete'] for r in runs)} started with boats missing"
-                    print(f"{build:<14} {n:>9} {names[mode]:<20} {med['ready_s']:>7.2f} ({ready[0]:.2f}-{ready[-1]:.2f}) "
+                    print(f"{build:<14} {n:>9} {label[mode]:<20} {med['ready_s']:>7.2f} ({ready[0]:.2f}-{ready[-1]:.2f}) "
                           f"{med['lan']:>12.0f} {med['loopback']:>9.0f} {med['total']:>8.0f}   {state}")
-                if len(medians) == 2:
-                    base, alt = (medians[m] for m in rows)
-                    print(f"{'':<14} {'':>9} {'ratio':<20} {alt['ready_s'] / base['ready_s']:>6.2f}x {'':>11} "
+                baseline = next(iter(rows))
+                for mode, alt in medians.items():
+                    if mode == baseline or baseline not in medians:
+                        continue
+                    base = medians[baseline]
+                    print(f"{'':<14} {'':>9} {mode + ' / ' + baseline:<20} "
+                          f"{alt['ready_s'] / base['ready_s']:>6.2f}x {'':>11} "
                           f"{alt['lan'] / max(1, base['lan']):>11.2f}x {alt['loopback'] / max(1, base['loopback']):>8.2f}x "
                           f"{alt['total'] / max(1, base['total']):>7.2f}x")
                 sys.stdout.flush()
