@@ -36,7 +36,9 @@ std::string DiscoveryServerProfileXml(const DiscoveryServer& server) {
                 "</port></udpv4></locator>";
   }
   return "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
-         "<!-- Written by vfleet-launch --discovery-server " + server.ToString() + " for fast-discovery-server -x -->\n"
+         // No two dashes in a row inside an XML comment: the option's name is left out.
+         "<!-- Written by vfleet-launch for a discovery server at " + server.ToString() +
+         " (fast-discovery-server -x FILE) -->\n"
          "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\">\n"
          "  <profiles>\n"
          "    <transport_descriptors>\n"

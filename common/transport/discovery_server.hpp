@@ -30,7 +30,8 @@ inline constexpr const char* kDiscoveryServerGuidPrefix = "44.53.00.5f.45.50.52.
 Result<DiscoveryServer> ParseDiscoveryServer(const std::string& text, const std::string& where);
 
 // The Fast DDS XML profile the server runs from (fast-discovery-server -x FILE): UDPv4 on the
-// server's address only, no builtin transports (no SHM, no other interface), its GUID prefix.
+// server's address and 127.0.0.1 only, no builtin transports (no SHM, no other interface), its
+// GUID prefix.
 std::string DiscoveryServerProfileXml(const DiscoveryServer& server);
 
 }  // namespace vfleet::transport

@@ -48,6 +48,12 @@ TEST_CASE("the server's profile listens on its address and loopback only, with t
   CHECK_THAT(xml, Contains("<discoveryProtocol>SERVER</discoveryProtocol>"));
   CHECK_THAT(xml, Contains("<address>10.231.0.1</address><port>11811</port>"));
   CHECK_THAT(xml, Contains(std::string("<prefix>") + kDiscoveryServerGuidPrefix + "</prefix>"));
+  // Well-formed XML: two dashes in a row only open or close a comment.
+  std::string dashes = xml;
+  for (const std::string mark : {"<!--", "-->"}) {
+    for (auto at = dashes.find(mark); at != std::string::npos; at = dashes.find(mark)) dashes.erase(at, mark.size());
+  }
+  CHECK(dashes.find("--") == std::string::npos);
 }
 
 }  // namespace
