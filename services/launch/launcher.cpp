@@ -10,9 +10,11 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <thread>
+#include <utility>
 
 #include "common/msgs/names.hpp"
 #include "common/security/keystore.hpp"
@@ -48,6 +50,18 @@ std::string VendorOfProgram(const std::string& path) {
     ::pclose(p);
   }
   return VendorOf(help);
+}
+
+// The first --bin process whose program runs on a DDS vendor other than `mine`, with that
+// vendor: {process, vendor}, or nullopt if every program runs on `mine` (or cannot be told).
+std::optional<std::pair<std::string, std::string>> OtherVendorProcess(const std::map<std::string, std::string>& bins,
+                                                                      const std::string& mine) {
+  for (const auto& [process, path] : bins) {
+    if (process == "discovery") continue;  // the discovery server is Fast DDS's own program
+    const std::string theirs = VendorOfProgram(path);
+    if (!theirs.empty() && theirs != mine) return std::make_pair(process, theirs);
+  }
+  return std::nullopt;
 }
 
 // A restarted boat's home is still its start: --home=X,Y, exact (%.17g), one argument so that a
@@ -105,13 +119,10 @@ bool CheckDiscoveryServer(LaunchOptions& o, std::ostream& out, std::optional<tra
     out << "vfleet-launch: --discovery-server needs a Fast DDS build, this one runs on " << mine << cyclone_note;
     return false;
   }
-  for (const auto& [process, path] : o.bins) {
-    const std::string theirs = process == "discovery" ? mine : VendorOfProgram(path);
-    if (!theirs.empty() && theirs != mine) {
-      out << "vfleet-launch: --discovery-server needs every process on Fast DDS, but " << process << " (" << path
-          << ") runs on " << theirs << cyclone_note;
-      return false;
-    }
+  if (const auto other = OtherVendorProcess(o.bins, mine)) {
+    out << "vfleet-launch: --discovery-server needs every process on Fast DDS, but " << other->first << " ("
+        << o.bins.at(other->first) << ") runs on " << other->second << cyclone_note;
+    return false;
   }
   const auto given = o.bins.find("discovery");
   program = given != o.bins.end() ? given->second : OnPath("fast-discovery-server");
@@ -198,14 +209,12 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     // Fast DDS 2.9 and Cyclone 0.10 complete a secure handshake only when the Cyclone side starts
     // it (docs/dds.md §3): a mixed secure fleet would stall, so it is refused.
     const std::string mine = VendorOf(transport::ProfileOptionHelp());
-    for (const auto& [process, path] : o.bins) {
-      const std::string theirs = VendorOfProgram(path);
-      if (!theirs.empty() && theirs != mine) {
-        out << "vfleet-launch: " << process << " (" << path << ") runs on " << theirs << ", this build on " << mine
-            << ": a secure fleet needs one DDS vendor (their secure handshake fails one way round; docs/dds.md "
-               "§3). Take every process from one build, or run the mixed fleet without --security\n";
-        return 2;
-      }
+    if (const auto other = OtherVendorProcess(o.bins, mine)) {
+      out << "vfleet-launch: " << other->first << " (" << o.bins.at(other->first) << ") runs on " << other->second
+          << ", this build on " << mine
+          << ": a secure fleet needs one DDS vendor (their secure handshake fails one way round; docs/dds.md "
+             "§3). Take every process from one build, or run the mixed fleet without --security\n";
+      return 2;
     }
     if (!problems.empty()) {
       out << "vfleet-launch: the keystore cannot secure this fleet (vfleet-keys check " << o.dds.security

@@ -16,7 +16,7 @@ import re
 import subprocess
 import sys
 
-from ring_fleet import ring_fleet, ring_radius, run_figures
+from ring_fleet import print_comparison, ring_fleet, ring_radius, run_figures
 
 BIN, WORK = sys.argv[1], sys.argv[2]
 SIM_S = float(sys.argv[3]) if len(sys.argv) > 3 else 60
@@ -76,15 +76,12 @@ def main():
     fb, fs = figures(base), figures(busy)
     print(f"\nA thousand AIS targets in real time: {BOATS} boats at 10 Hz, {SIM_S:.0f} s")
     print(f"{'':<40} {'no feed':>10} {f'{VESSELS} vessels':>14} {'ratio':>6}")
-    for label, key in (("late steps", "late"), ("simulated s", "sim_s"), ("AIS contacts in a step's lists (max)", "ais"),
-                       ("collisions (the ships do not avoid)", "collisions"),
-                       ("CPU s per boat (mean)", "boat_cpu"), ("CPU s per boat (max)", "boat_cpu_max"),
-                       ("RSS MB per boat", "boat_mb"), ("CPU s physics", "physics_cpu"),
-                       ("CPU s broadcaster", "ais_cpu"), ("RSS MB broadcaster", "ais_mb"), ("CPU s recorder", "record_cpu")):
-        a, b = fb[key], fs[key]
-        ratio = f"{b / a:5.2f}x" if isinstance(a, float) and a > 0 else ""
-        print(f"  {label:<38} {a:>10.2f} {b:>14.2f} {ratio:>6}" if isinstance(a, float) else
-              f"  {label:<38} {a:>10} {b:>14} {ratio:>6}")
+    print_comparison((("late steps", "late"), ("simulated s", "sim_s"), ("AIS contacts in a step's lists (max)", "ais"),
+                      ("collisions (the ships do not avoid)", "collisions"),
+                      ("CPU s per boat (mean)", "boat_cpu"), ("CPU s per boat (max)", "boat_cpu_max"),
+                      ("RSS MB per boat", "boat_mb"), ("CPU s physics", "physics_cpu"),
+                      ("CPU s broadcaster", "ais_cpu"), ("RSS MB broadcaster", "ais_mb"), ("CPU s recorder", "record_cpu")),
+                     fb, fs, 38, 10)
     per = lambda f, k: 100 * f[k] / max(f["sim_s"], 1e-9)
     print(f"  a boat's CPU: {per(fb, 'boat_cpu'):.1f} % of a core without the feed, {per(fs, 'boat_cpu'):.1f} % with it;"
           f" the broadcaster's: {per(fb, 'ais_cpu'):.1f} % and {per(fs, 'ais_cpu'):.1f} %")

@@ -20,7 +20,7 @@ import subprocess
 import sys
 from collections import defaultdict
 
-from ring_fleet import ring_fleet, ring_obstacles, run_figures
+from ring_fleet import print_comparison, ring_fleet, ring_obstacles, run_figures
 
 BIN, WORK = sys.argv[1], sys.argv[2]
 SIM_S = float(sys.argv[3]) if len(sys.argv) > 3 else 60
@@ -91,13 +91,10 @@ def main():
     checked, agreed, worst = nearest_seen(busy)
     print(f"\nA busy sea in real time: {BOATS} boats at 10 Hz, {SIM_S:.0f} s")
     print(f"{'':<34} {'2 obstacles':>12} {f'{OBSTACLES} obstacles':>14} {'ratio':>6}")
-    for label, key in (("late steps", "late"), ("simulated s", "sim_s"), ("CPU s per boat (mean)", "boat_cpu"),
-                       ("CPU s per boat (max)", "boat_cpu_max"), ("RSS MB per boat", "boat_mb"),
-                       ("CPU s physics", "physics_cpu"), ("CPU s broadcaster", "ais_cpu"), ("RSS MB broadcaster", "ais_mb")):
-        a, b = fb[key], fs[key]
-        ratio = f"{b / a:5.2f}x" if isinstance(a, float) and a > 0 else ""
-        print(f"  {label:<32} {a:>12.2f} {b:>14.2f} {ratio:>6}" if isinstance(a, float) else
-              f"  {label:<32} {a:>12} {b:>14} {ratio:>6}")
+    print_comparison((("late steps", "late"), ("simulated s", "sim_s"), ("CPU s per boat (mean)", "boat_cpu"),
+                      ("CPU s per boat (max)", "boat_cpu_max"), ("RSS MB per boat", "boat_mb"),
+                      ("CPU s physics", "physics_cpu"), ("CPU s broadcaster", "ais_cpu"), ("RSS MB broadcaster", "ais_mb")),
+                     fb, fs, 32, 12)
     cpu_per_sim_s = fs["boat_cpu"] / max(fs["sim_s"], 1e-9)
     print(f"  a boat's CPU per simulated second: {cpu_per_sim_s * 1000:.1f} ms "
           f"({100 * cpu_per_sim_s:.1f} % of a core); the broadcaster's: {100 * fs['ais_cpu'] / max(fs['sim_s'], 1e-9):.1f} %")

@@ -67,3 +67,12 @@ def run_figures(out):
         "record_cpu": procs.get("record", {}).get("cpu_s", 0.0),
         "ais_log": open(ais_path).read() if os.path.exists(ais_path) else "",
     }
+
+
+def print_comparison(rows, base, other, label_width, base_width):
+    """(label, key) rows of two run_figures() results side by side, with the ratio other / base."""
+    for label, key in rows:
+        a, b = base[key], other[key]
+        ratio = f"{b / a:5.2f}x" if isinstance(a, float) and a > 0 else ""
+        print(f"  {label:<{label_width}} {a:>{base_width}.2f} {b:>14.2f} {ratio:>6}" if isinstance(a, float) else
+              f"  {label:<{label_width}} {a:>{base_width}} {b:>14} {ratio:>6}")
