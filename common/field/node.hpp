@@ -19,7 +19,14 @@ struct LiveContact {
   Vec2 velocity = Vec2::Zero();
   double radius_m = 0.0;
   bool sailboat = false;
+  // A fleet boat's intended velocity (what its controller steered for at the step before):
+  // the predictions follow it, so a peer's turn is seen when it is decided, not once it shows.
+  bool has_intent = false;
+  Vec2 intent = Vec2::Zero();
 };
+
+// The velocity a contact is predicted along: its intent if it has one, else how it moves.
+inline const Vec2& Ahead(const LiveContact& c) noexcept { return c.has_intent ? c.intent : c.velocity; }
 
 // Run-time data that live nodes read at evaluation: the boat's current contacts, the measured
 // wind and the boat's own motion. Views only (the caller owns the data), so evaluation never

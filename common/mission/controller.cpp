@@ -123,7 +123,9 @@ bool MissionController::Holds(const Transition& t, const Polygon& polygon, const
     case ConditionKind::kClosestApproach:
       for (const auto& c : s.contacts) {
         if (!t.contact_id.empty() && c.id != t.contact_id) continue;
-        const Eigen::Vector2d v(c.speed_mps * std::cos(c.course_rad), c.speed_mps * std::sin(c.course_rad));
+        const Eigen::Vector2d v = c.has_intent ? c.intent
+                                               : Eigen::Vector2d(c.speed_mps * std::cos(c.course_rad),
+                                                                 c.speed_mps * std::sin(c.course_rad));
         const Approach a = ClosestApproach(s.position, s.velocity, c.position, v);
         if (a.distance_m <= t.radius_m && a.in_s <= t.seconds) return true;
       }

@@ -27,6 +27,9 @@ struct ContactView {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   double course_rad = 0;
   double speed_mps = 0;
+  // A fleet boat's intended velocity (field::LiveContact's): the `cpa` condition predicts along it.
+  bool has_intent = false;
+  Eigen::Vector2d intent = Eigen::Vector2d::Zero();
 };
 
 // What the boat knows at one tick.

@@ -42,6 +42,11 @@ struct VehicleState {
   double yaw_rate_radps = 0;      // CCW positive
   double vx_mps = 0, vy_mps = 0;  // velocity over ground (current and leeway included)
   double length_m = 2;            // hull length, for collisions and as a contact's size
+  // The velocity over ground its boat steered for at the step before (ActuatorCommand's intent),
+  // so that peers predict it along where it is going, not only where it is heading. Physics
+  // copies it from the boat's last command; none before the first or while the watchdog drives.
+  bool has_intent = false;
+  double intent_vx_mps = 0, intent_vy_mps = 0;
 };
 
 // physics -> boats: every boat's state of one step in one sample, so that a boat hears the
@@ -78,6 +83,10 @@ struct ActuatorCommand {
   // The state of `step` it answers (VehicleState's), so that a restarted physics resumes there.
   double answered_x_m = 0, answered_y_m = 0, answered_heading_rad = 0;
   double answered_surge_mps = 0, answered_sway_mps = 0, answered_yaw_rate_radps = 0;
+  // What the controller steers for (vehicle::HelmOutput::intended_velocity): physics passes it
+  // on in the boat's next state for the other boats.
+  bool has_intent = false;
+  double intent_vx_mps = 0, intent_vy_mps = 0;
 };
 
 // physics -> boats: the measured true wind (one writer, one instance).

@@ -55,6 +55,7 @@ void ReadBoat(const YAML::Node& node, const std::string& path, const std::string
   if (!(b.length_m > 0 && b.length_m < 100)) r.Fail("length_m", "must be in ]0, 100[ m");
   b.start_delay_s = r.Number("start_delay_s", 0.0);
   if (b.start_delay_s < 0) r.Fail("start_delay_s", "must be >= 0");
+  b.share_intent = r.Bool("share_intent", true);
   const YAML::Node start = r.Node("start");
   if (start.IsDefined()) {
     MapReader sr(start, r.PathOf("start"), errors);

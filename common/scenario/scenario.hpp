@@ -66,6 +66,7 @@ struct BoatConfig {
   std::optional<mission::MissionSpec> mission;
   std::string mission_path;    // where it came from ("" if inline)
   double start_delay_s = 0;    // the launcher starts this boat's process that much later (wall)
+  bool share_intent = true;    // false: its process runs with --no-intent (boat::BoatConfig::share_intent)
 };
 
 struct Waypoint {

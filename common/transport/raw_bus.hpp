@@ -68,6 +68,15 @@ const char* WireTypeName();
 // The text of idl/vfleet.idl, which defines every wire type (MCAP's "omgidl" schema encoding).
 const char* WireIdlText();
 
+// "" when an MCAP schema of vfleet's is this program's wire contract (each holds the whole IDL),
+// else a note on why its messages may not decode here, for the error that says they do not.
+inline std::string OtherWireContract(const std::string& schema_name, const std::string& encoding,
+                                     const std::string& idl) {
+  if (encoding != "omgidl" || idl == WireIdlText()) return {};
+  return "the recording's schema '" + schema_name + "' is another version of idl/vfleet.idl than this program's "
+         "(a recording by another vfleet version)";
+}
+
 // `cdr` as a message of type T; an error says what is wrong with it.
 template <typename T>
 Result<T> DecodeCdr(const std::vector<std::uint8_t>& cdr);

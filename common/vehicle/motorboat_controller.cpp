@@ -31,6 +31,7 @@ MotorboatCommand MotorboatController::Update(const Eigen::Vector2d& field_vector
   const double cruise = std::min(params_.speed_per_unit * magnitude, params_.cruise_speed_mps);
   const double turning = std::max(std::cos(error), params_.turning_speed_fraction);
   cmd.desired_speed_mps = cruise * turning;
+  cmd.cruise_speed_mps = cruise;
 
   const double thrust = ThrustForSurge(boat_, cmd.desired_speed_mps) +
                         params_.speed_gain_n_per_mps * (cmd.desired_speed_mps - state.surge_mps);

@@ -29,6 +29,7 @@ struct MotorboatCommand {
   MotorboatInput input;
   double desired_heading_rad = 0.0;
   double desired_speed_mps = 0.0;
+  double cruise_speed_mps = 0.0;  // what desired_speed_mps becomes once on the desired heading
 };
 
 class MotorboatController {

@@ -1,5 +1,6 @@
 // The motorboat behind the Hull and Helm interfaces (vessel.hpp): the 3-DOF model and its
 // steering and speed controller; the motor_on flag cuts the thrust.
+#include <cmath>
 #include <memory>
 
 #include "common/vehicle/vessel.hpp"
@@ -55,6 +56,8 @@ class MotorboatHelm final : public Helm {
     out.actuation.thrust_n = cmd.input.thrust_n;
     out.actuation.steering_rad = cmd.input.steering_rad;
     out.desired_heading_rad = cmd.desired_heading_rad;
+    const double d = cmd.desired_heading_rad;
+    out.intended_velocity = cmd.cruise_speed_mps * Eigen::Vector2d(std::cos(d), std::sin(d));
     return out;
   }
   HelmOutput Halt(const HullState& state) override {

@@ -1,6 +1,7 @@
 // The sailboat behind the Hull and Helm interfaces (vessel.hpp): Jaulin's model and the rudder
 // and sheet laws, its speed through the water as the surge, no sway.
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "common/vehicle/vessel.hpp"
@@ -55,6 +56,8 @@ class SailboatHelm final : public Helm {
     out.actuation.rudder_rad = cmd.input.rudder_rad;
     out.actuation.sheet_rad = cmd.input.sheet_rad;
     out.desired_heading_rad = cmd.desired_heading_rad;
+    const double d = cmd.desired_heading_rad;
+    out.intended_velocity = std::max(state.surge_mps, 0.0) * Eigen::Vector2d(std::cos(d), std::sin(d));
     return out;
   }
   HelmOutput Halt(const HullState& state) override {

@@ -98,6 +98,10 @@ std::unique_ptr<Hull> MakeHull(const BoatSetup& setup, const HullState& start, c
 struct HelmOutput {
   Actuation actuation;
   double desired_heading_rad = 0.0;  // the heading it steers to
+  // The velocity over ground it steers for: the desired heading at the speed it asks for once on
+  // it (a motorboat) or at the speed it has (a sailboat, which cannot choose); zero when halted.
+  // The fleet's other boats predict it along this (its ActuatorCommand's intent).
+  Eigen::Vector2d intended_velocity = Eigen::Vector2d::Zero();
 };
 
 class Helm {

@@ -377,6 +377,9 @@ void BoatNode::Answer() {
   const double desired = out.desired_heading_rad;
   msgs::ActuatorCommand cmd = msgs::CommandOf(config_.id, s.stamp_ns, s.step, out.actuation);
   msgs::EchoState(s, cmd);
+  cmd.has_intent = config_.share_intent;
+  cmd.intent_vx_mps = out.intended_velocity.x();
+  cmd.intent_vy_mps = out.intended_velocity.y();
   if (Result<bool> sent = command_out_->Write(cmd); !sent) service::Log(who_, "command not sent: " + ToString(sent.errors()));
   last_answer_ = cmd;
 

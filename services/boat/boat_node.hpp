@@ -55,6 +55,9 @@ struct BoatConfig {
   std::uint64_t instance = 0;  // 0: drawn at random
   // The hull's models and controller parameters (--controller tuning); unset: the kind's defaults.
   std::optional<vehicle::BoatSetup> setup;
+  // Tell the other boats the velocity it steers for (its commands' intent, passed on by physics):
+  // their predictive fields and `cpa` conditions follow it. Off: they predict it along its velocity.
+  bool share_intent = true;
 };
 
 class BoatNode {

@@ -19,6 +19,9 @@ namespace {
 struct Collect final : record::McapVisitor {
   std::map<std::uint16_t, std::string> topics;
   RecordedRun run;
+  void OnSchema(const record::McapSchema& s) override {
+    if (run.other_contract.empty()) run.other_contract = transport::OtherWireContract(s.name, s.encoding, s.data);
+  }
   void OnChannel(const record::McapChannel& c) override { topics[c.id] = c.topic; }
   void OnMessage(const record::McapMessage& m) override {
     const std::string& topic = topics[m.channel_id];
@@ -58,6 +61,9 @@ std::string Difference(const msgs::ActuatorCommand& recorded, const msgs::Actuat
       {"answered_surge_mps", recorded.answered_surge_mps, replayed.answered_surge_mps},
       {"answered_sway_mps", recorded.answered_sway_mps, replayed.answered_sway_mps},
       {"answered_yaw_rate_radps", recorded.answered_yaw_rate_radps, replayed.answered_yaw_rate_radps},
+      {"has_intent", recorded.has_intent ? 1.0 : 0.0, replayed.has_intent ? 1.0 : 0.0},
+      {"intent_vx_mps", recorded.intent_vx_mps, replayed.intent_vx_mps},
+      {"intent_vy_mps", recorded.intent_vy_mps, replayed.intent_vy_mps},
   };
   for (const auto& f : fields) {
     if (!Same(f.a, f.b)) {
@@ -108,15 +114,27 @@ Result<RecordedRun> ReadRecordedRun(const std::string& file) {
   return std::move(collect.run);
 }
 
+namespace {
+// What a decoding error says, and why the recording may not decode here.
+std::string Undecodable(const RecordedRun& run, const Errors& errors) {
+  return ToString(errors) + (run.other_contract.empty() ? "" : "; " + run.other_contract);
+}
+}  // namespace
+
 Result<vehicle::VesselKind> RecordedKind(const RecordedRun& run, const std::string& id) {
+  std::string undecodable;
   for (const auto& r : run.inputs) {
     if (r.topic != transport::kFleetStateTopic.name) continue;
     auto fleet = transport::DecodeCdr<msgs::FleetState>(r.cdr);
-    if (!fleet) continue;  // ReplayBoat reports it when it feeds it
+    if (!fleet) {
+      if (undecodable.empty()) undecodable = Undecodable(run, fleet.errors());
+      continue;
+    }
     for (const auto& s : fleet->states) {
       if (s.vehicle_id == id) return s.kind;
     }
   }
+  if (!undecodable.empty()) return Error{run.file, "its fleet states do not decode: " + undecodable};
   return Error{run.file, "holds no state of boat '" + id + "'"};
 }
 
@@ -131,7 +149,7 @@ int ReplayBoat(const RecordedRun& rec, const BoatConfig& boat, std::ostream& out
   for (const auto& c : rec.commands) {
     auto command = transport::DecodeCdr<msgs::ActuatorCommand>(c.cdr);
     if (!command) {
-      out << who << file << ": a recorded command does not decode: " << ToString(command.errors()) << "\n";
+      out << who << file << ": a recorded command does not decode: " << Undecodable(rec, command.errors()) << "\n";
       return 2;
     }
     if (command->vehicle_id == config.id) recorded.emplace(command->step, *command);
@@ -161,7 +179,7 @@ int ReplayBoat(const RecordedRun& rec, const BoatConfig& boat, std::ostream& out
     }
     auto fed = feeder.Feed(r);
     if (!fed) {
-      error = r.topic + " sample at receive time " + std::to_string(r.log_time_ns) + ": " + ToString(fed.errors());
+      error = r.topic + " sample at receive time " + std::to_string(r.log_time_ns) + ": " + Undecodable(rec, fed.errors());
       return;
     }
     running = node.Spin(std::chrono::nanoseconds(0));

@@ -28,6 +28,7 @@ struct RecordedRun {
   std::vector<RecordedSample> inputs;
   std::vector<RecordedSample> commands;
   std::string truncated;  // how the file ends early ("" when it does not)
+  std::string other_contract;  // transport::OtherWireContract of its first schema that is not ours
 };
 Result<RecordedRun> ReadRecordedRun(const std::string& file);
 

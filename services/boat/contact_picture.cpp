@@ -12,10 +12,11 @@ ContactPicture PictureContacts(const std::string& self_id, const msgs::FleetStat
   ContactPicture out;
   for (const auto& other : fleet.states) {
     if (other.vehicle_id == self_id) continue;
+    const Eigen::Vector2d intent(other.intent_vx_mps, other.intent_vy_mps);
     out.views.push_back({other.vehicle_id, {other.x_m, other.y_m}, std::atan2(other.vy_mps, other.vx_mps),
-                         std::hypot(other.vx_mps, other.vy_mps)});
+                         std::hypot(other.vx_mps, other.vy_mps), other.has_intent, intent});
     out.live.push_back({{other.x_m, other.y_m}, 0.0, {other.vx_mps, other.vy_mps}, other.length_m / 2,
-                        other.kind == vehicle::VesselKind::kSailboat});
+                        other.kind == vehicle::VesselKind::kSailboat, other.has_intent, intent});
   }
   // One pass over the reports: each id is looked up once (a fleet boat's, or the report kept for
   // it so far), so a picture of n contacts costs n, not n squared; the kept reports stay in the

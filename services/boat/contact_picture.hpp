@@ -1,8 +1,9 @@
 #pragma once
 // What a boat knows of the vessels around it at one state: one view per vessel, whatever the
 // number of sources that report it. The decisions about degraded contact inputs live here:
-//  - the fleet's own boats come from the step's FleetState, exact; a contact report of one of
-//    them (an AIS feed hears the fleet too) is left out;
+//  - the fleet's own boats come from the step's FleetState, exact, with the velocity each one's
+//    controller steered for (its intent); a contact report of one of them (an AIS feed hears
+//    the fleet too) is left out;
 //  - the same vessel from two sources (a scripted obstacle and a feed, two feeds): the freshest
 //    report wins;
 //  - a report is carried on from its stamp to the state's along its course and speed, and

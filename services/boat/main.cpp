@@ -44,6 +44,10 @@ int main(int argc, char** argv) {
                  "NAME=VALUE: a low-level controller parameter (repeatable). Motorboat: " +
                      Join(vfleet::vehicle::ControllerParameterNames(vfleet::vehicle::VesselKind::kMotorboat)) +
                      "; sailboat: " + Join(vfleet::vehicle::ControllerParameterNames(vfleet::vehicle::VesselKind::kSailboat)));
+  bool no_intent = false;
+  app.add_flag("--no-intent", no_intent,
+               "Do not tell the other boats the velocity this one steers for (they then predict it along its "
+               "velocity; give it to --replay too when the run had it)");
   std::string replay;
   app.add_option("--replay", replay,
                  "Re-run this boat's controller offline against the inputs an MCAP recording holds (run.mcap) and "
@@ -103,6 +107,7 @@ int main(int argc, char** argv) {
     config.home = Eigen::Vector2d(home[0], home[1]);
   }
   config.wait_for_step = std::chrono::milliseconds(wait_ms);
+  config.share_intent = !no_intent;
   if (recording) return vfleet::boat::ReplayBoat(*recording, config, std::cout);
   vfleet::service::InstallStopHandlers();
   try {

@@ -295,10 +295,10 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   }
   if (broadcaster) now.push_back({"ais", with_common("ais", {bin("ais", "vfleet-ais"), "broadcast", s.path}), logs + "/ais.log"});
   for (const auto& b : s.boats) {
-    ProcessSpec p{"boat-" + b.id,
-                  with_common("boat-" + b.id, {bin("boat-" + b.id, "vfleet-boat"), "--id", b.id, "--kind",
-                                               std::string(vehicle::KindName(b.kind)), HomeArgument(b.start)}),
-                  logs + "/boat-" + b.id + ".log"};
+    std::vector<std::string> boat{bin("boat-" + b.id, "vfleet-boat"), "--id", b.id, "--kind",
+                                  std::string(vehicle::KindName(b.kind)), HomeArgument(b.start)};
+    if (!b.share_intent) boat.push_back("--no-intent");
+    ProcessSpec p{"boat-" + b.id, with_common("boat-" + b.id, std::move(boat)), logs + "/boat-" + b.id + ".log"};
     if (b.start_delay_s > 0) later.emplace_back(b.start_delay_s, p); else now.push_back(p);
   }
   now.push_back({"shore",
@@ -460,6 +460,14 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   for (int i = 0; i < 3; ++i) {
     recorder.Wait(std::chrono::milliseconds(100));
     recorder.Take(record, nullptr);
+  }
+  // A boat that never reported was never part of the run: the others passing says nothing of it.
+  for (const auto& b : s.boats) {
+    const bool started = std::none_of(later.begin(), later.end(), [&](const auto& l) { return l.second.name == "boat-" + b.id; });
+    if (started && record.status.count(b.id) == 0 && !interrupted) {
+      info.problems.push_back("boat " + b.id + " never reported a status: its process did not join the fleet; see " +
+                              logs + "/boat-" + b.id + ".log");
+    }
   }
   // The recorder last, so that it hears everything the others send until they end.
   for (const auto& ended : supervisor.StopAll(std::chrono::milliseconds(5000), "record")) {

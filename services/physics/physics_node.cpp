@@ -69,6 +69,14 @@ std::vector<msgs::ActuatorCommand> PhysicsNode::TakeCommandSamples() {
   for (std::size_t i = 0; i < boats_.size(); ++i) {
     for (auto& c : commands_in_[i]->Take()) {
       if (c.vehicle_id == boats_[i].config.id) {
+        if (c.has_intent && !(std::isfinite(c.intent_vx_mps) && std::isfinite(c.intent_vy_mps))) {
+          // A broken controller's intent would poison every peer's prediction: not passed on.
+          if (!boats_[i].warned_intent) {
+            service::Log(who_, c.vehicle_id + ": a command's intent is not finite; not passed on (reported once)");
+          }
+          boats_[i].warned_intent = true;
+          c.has_intent = false;
+        }
         out.push_back(std::move(c));
         continue;
       }
@@ -158,6 +166,10 @@ msgs::VehicleState PhysicsNode::StateOf(const Boat& boat) const {
                                        : Eigen::Vector2d((now - boat.last_position) / scenario_.clock.period_s);
   s.vx_mps = v.x();
   s.vy_mps = v.y();
+  // What its controller steered for at the step before, for the other boats' predictions.
+  s.has_intent = boat.command.has_intent;
+  s.intent_vx_mps = boat.command.intent_vx_mps;
+  s.intent_vy_mps = boat.command.intent_vy_mps;
   return s;
 }
 

@@ -95,6 +95,7 @@ class PhysicsNode {
     Eigen::Vector2d last_position = Eigen::Vector2d::Zero();
     Clock::TimePoint heard{};       // its last command, or the state it owes an answer to
     bool unattended = false;        // the watchdog took over
+    bool warned_intent = false;     // a non-finite intent was logged
   };
 
   bool PollFleet();

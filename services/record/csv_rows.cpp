@@ -48,12 +48,16 @@ void Csv<msgs::FleetState>::Rows(const msgs::FleetState& f, std::ostream& out) {
 
 const char* Csv<msgs::ActuatorCommand>::Header() {
   return "t_s,step,vehicle,rudder_deg,sheet_deg,thrust_n,steering_deg,motor_on,answered_x_m,answered_y_m,"
-         "answered_heading_deg";
+         "answered_heading_deg,intent_vx_mps,intent_vy_mps";
 }
 void Csv<msgs::ActuatorCommand>::Rows(const msgs::ActuatorCommand& c, std::ostream& out) {
   out << Sec(c.stamp_ns) << ',' << c.step << ',' << c.vehicle_id << ',' << Deg(c.rudder_rad) << ',' << Deg(c.sheet_rad)
       << ',' << Num(c.thrust_n) << ',' << Deg(c.steering_rad) << ',' << (c.motor_on ? 1 : 0) << ','
-      << Num(c.answered_x_m) << ',' << Num(c.answered_y_m) << ',' << Deg(c.answered_heading_rad) << '\n';
+      << Num(c.answered_x_m) << ',' << Num(c.answered_y_m) << ',' << Deg(c.answered_heading_rad) << ',';
+  // No intent (a boat run with --no-intent): both left empty.
+  if (c.has_intent) out << Num(c.intent_vx_mps) << ',' << Num(c.intent_vy_mps);
+  else out << ',';
+  out << '\n';
 }
 
 const char* Csv<msgs::SimClock>::Header() { return "t_s,step,period_s,mode,finished"; }

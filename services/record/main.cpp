@@ -12,6 +12,7 @@
 
 #include "common/record/mcap_reader.hpp"
 #include "common/record/mcap_writer.hpp"
+#include "common/transport/raw_bus.hpp"
 #include "services/common/service_support.hpp"
 #include "services/record/mcap_recorder.hpp"
 #include "services/record/wire_topics.hpp"
@@ -170,7 +171,11 @@ struct Exporter final : record::McapVisitor {
   std::ostream& out;
   std::uint16_t channel = 0;
   std::uint64_t rows = 0, bad = 0;
+  std::string other_contract;
   Exporter(const record::WireTopic* t, std::ostream& o) : topic(t), out(o) {}
+  void OnSchema(const record::McapSchema& s) override {
+    if (other_contract.empty()) other_contract = transport::OtherWireContract(s.name, s.encoding, s.data);
+  }
   void OnChannel(const record::McapChannel& c) override {
     if (c.topic == topic->name) channel = c.id;
   }
@@ -209,7 +214,8 @@ int Export(const std::string& path, const std::string& topic_name, const std::st
   }
   if (!report->truncated.empty()) std::cerr << "vfleet-record: " << path << ": " << report->truncated << '\n';
   if (exporter.bad > 0) {
-    std::cerr << "vfleet-record: " << exporter.bad << " message(s) of " << topic->name << " did not decode\n";
+    std::cerr << "vfleet-record: " << exporter.bad << " message(s) of " << topic->name << " did not decode"
+              << (exporter.other_contract.empty() ? "" : ": " + exporter.other_contract) << '\n';
     return 1;
   }
   return 0;

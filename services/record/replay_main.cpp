@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (!recording->truncated.empty()) std::cerr << "vfleet-replay: " << file << ": " << recording->truncated << '\n';
+  if (!recording->other_contract.empty()) {
+    std::cerr << "vfleet-replay: warning: " << file << ": " << recording->other_contract
+              << "; readers of this version may refuse its samples\n";
+  }
   auto bus = service::MakeRawBus(dds, "replay", "vfleet-replay");
   if (!bus) return 2;
   service::InstallStopHandlers();

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "common/record/mcap_reader.hpp"
+#include "common/transport/raw_bus.hpp"
 #include "services/common/service_support.hpp"
 #include "services/record/wire_topics.hpp"
 
@@ -18,7 +19,11 @@ struct Load final : McapVisitor {
   const std::vector<std::string>& wanted;
   std::map<std::uint16_t, std::string> topics;
   std::vector<McapMessage> messages;
+  std::string other_contract;
   explicit Load(const std::vector<std::string>& w) : wanted(w) {}
+  void OnSchema(const McapSchema& s) override {
+    if (other_contract.empty()) other_contract = transport::OtherWireContract(s.name, s.encoding, s.data);
+  }
   void OnChannel(const McapChannel& c) override {
     const bool known = FindWireTopic(c.topic) != nullptr;
     const bool chosen = wanted.empty() || std::find(wanted.begin(), wanted.end(), c.topic) != wanted.end();
@@ -45,6 +50,7 @@ Result<Recording> LoadRecording(const std::string& path, const std::vector<std::
   }
   r.messages = std::move(load.messages);
   r.truncated = report->truncated;
+  r.other_contract = std::move(load.other_contract);
   return r;
 }
 

@@ -33,6 +33,7 @@ struct Recording {
   std::vector<std::string> topics;  // by channel id - 1 ("" for a channel of no known topic)
   std::vector<McapMessage> messages;
   std::string truncated;
+  std::string other_contract;  // transport::OtherWireContract of its first schema that is not ours
 };
 Result<Recording> LoadRecording(const std::string& path, const std::vector<std::string>& topics);
 

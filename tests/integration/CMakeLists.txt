@@ -80,7 +80,7 @@ endforeach()
 
 # Predictive avoidance under the passing rules, one encounter per rule, and a dead end escaped
 # (tests/integration/encounter_test.py).
-foreach(case head_on crossing overtaking obstacle_5mps in_irons tack_choice)
+foreach(case head_on crossing overtaking obstacle_5mps in_irons tack_choice intent)
   set(name "integration: encounter ${case}")
   add_test(NAME "${name}"
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/encounter_test.py ${CMAKE_BINARY_DIR}/bin

@@ -10,6 +10,8 @@ loopback, lock-step, one DDS domain per case.
   in_irons      scenarios/encounter-in-irons.yaml      a sailboat steered dead upwind: in irons
   tack_choice   scenarios/encounter-tack-open.yaml     a sailboat takes the tack away from a moored
                 (and -tack-nearer.yaml, the control)   vessel (project_wind open_tack_s)
+  intent        scenarios/encounter-intent.yaml        a peer's turn seen when it is decided (its
+                (and -intent-hidden.yaml, the control) intent), not once its velocity shows it
                                                        reported, the mission's escape taken
 
 Each case requires every check of its scenario to pass (no collision, separations) and checks
@@ -30,7 +32,7 @@ import sys
 BIN, SRC, WORK, CASE = sys.argv[1:5]
 SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
 DOMAIN = {"head_on": 153, "crossing": 154, "overtaking": 155, "obstacle_5mps": 156, "in_irons": 157,
-          "tack_choice": 158}[CASE]
+          "tack_choice": 158, "intent": 178}[CASE]
 failures = []
 
 
@@ -125,6 +127,25 @@ elif CASE == "tack_choice":
     print(f"s1 at 30 s: nearer tack {nearer}, open_tack_s {opened}")
     check(nearer[0] < -10 and nearer[1] > 10, f"the control beats up the north-west tack ({nearer})")
     check(opened[0] > 10 and opened[1] > 10, f"with open_tack_s s1 beats up the north-east tack, away from the vessel ({opened})")
+elif CASE == "intent":
+    # m2 decides its turn south at 30 s. Seeing its intent, m1's cpa condition holds at the next
+    # step (physics passes the intent on with the state after the command); the control, where
+    # m2 keeps it to itself, waits for m2's velocity to swing round.
+    def entered(out, boat, phase):
+        for line in open(os.path.join(out, "events.jsonl")):
+            e = json.loads(line)
+            if e["kind"] == "phase_change" and e["subject"] == boat and e["other"] == phase:
+                return e["t_s"]
+        return None
+    shared, hidden = launch("encounter-intent.yaml"), launch("encounter-intent-hidden.yaml")
+    turns = [entered(out, "m2", "south") for out in (shared, hidden)]
+    holds = [entered(out, "m1", "hold") for out in (shared, hidden)]
+    print(f"m2 turns at {turns} s, m1 holds at {holds} s (intent shared, hidden)")
+    check(None not in turns and None not in holds, "both runs have m2's turn and m1's hold")
+    if None not in turns and None not in holds:
+        check(abs(turns[0] - turns[1]) < 1e-6, "m2 turns at the same time in both runs")
+        check(0 < holds[0] - turns[0] <= 0.25, f"with the intent m1 holds within 0.25 s of m2's turn ({holds[0] - turns[0]:.2f} s)")
+        check(holds[1] - turns[1] >= 1.0, f"without it, only once m2's velocity shows the turn ({holds[1] - turns[1]:.2f} s)")
 else:
     sys.exit(f"unknown case {CASE}")
 

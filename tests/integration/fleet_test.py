@@ -192,6 +192,8 @@ def test_start_timeout():
     physics = open(os.path.join(out, "logs", "physics.log")).read()
     check("starting without: m2(not up)" in physics, "physics starts without the boat that never came up")
     check("t=5.0 s" in physics or "finished at t=5" in physics, "the run goes on with m1 to its end")
+    check(run.returncode == 1 and "boat m2 never reported a status" in run.stdout,
+          "the run fails, naming the boat that never joined it")
     check(took < 30, f"each wait ended after 4 s, not the default 30 (the whole run took {took:.1f} s)")
 
 

@@ -31,6 +31,7 @@ class InProcessFleet {
     bool push_missions = true;  // the shore pushes the scenario's missions at the start
     std::optional<double> duration_s;  // overrides the scenario's
     std::size_t contact_pages = ais_broadcast::Broadcaster::kMaxPages;  // the broadcaster's limit
+    bool share_intent = true;  // false: no boat shares its intent, whatever the scenario says
   };
 
   // The scenario file's fleet, every service up, missions pushed. Throws std::invalid_argument

@@ -73,6 +73,9 @@ msgs::VehicleState SampleVehicleState() {
   s.vx_mps = -1.5;
   s.vy_mps = 0.5;
   s.length_m = 4.2;
+  s.has_intent = true;
+  s.intent_vx_mps = -1.25;
+  s.intent_vy_mps = 0.75;
   return s;
 }
 
@@ -92,6 +95,9 @@ msgs::ActuatorCommand SampleActuatorCommand() {
   c.answered_surge_mps = 1.75;
   c.answered_sway_mps = -0.03;
   c.answered_yaw_rate_radps = 0.01;
+  c.has_intent = true;
+  c.intent_vx_mps = 0.5;
+  c.intent_vy_mps = -1.125;
   return c;
 }
 
@@ -243,18 +249,20 @@ msgs::Event SampleEvent() {
 
 bool Same(const msgs::VehicleState& a, const msgs::VehicleState& b) {
   return std::tie(a.vehicle_id, a.stamp_ns, a.step, a.fleet_count, a.kind, a.x_m, a.y_m, a.heading_rad,
-                  a.surge_mps, a.sway_mps, a.yaw_rate_radps, a.vx_mps, a.vy_mps, a.length_m) ==
+                  a.surge_mps, a.sway_mps, a.yaw_rate_radps, a.vx_mps, a.vy_mps, a.length_m,
+                  a.has_intent, a.intent_vx_mps, a.intent_vy_mps) ==
          std::tie(b.vehicle_id, b.stamp_ns, b.step, b.fleet_count, b.kind, b.x_m, b.y_m, b.heading_rad,
-                  b.surge_mps, b.sway_mps, b.yaw_rate_radps, b.vx_mps, b.vy_mps, b.length_m);
+                  b.surge_mps, b.sway_mps, b.yaw_rate_radps, b.vx_mps, b.vy_mps, b.length_m,
+                  b.has_intent, b.intent_vx_mps, b.intent_vy_mps);
 }
 
 bool Same(const msgs::ActuatorCommand& a, const msgs::ActuatorCommand& b) {
   return std::tie(a.vehicle_id, a.stamp_ns, a.step, a.rudder_rad, a.sheet_rad, a.thrust_n, a.steering_rad,
                   a.motor_on, a.answered_x_m, a.answered_y_m, a.answered_heading_rad, a.answered_surge_mps,
-                  a.answered_sway_mps, a.answered_yaw_rate_radps) ==
+                  a.answered_sway_mps, a.answered_yaw_rate_radps, a.has_intent, a.intent_vx_mps, a.intent_vy_mps) ==
          std::tie(b.vehicle_id, b.stamp_ns, b.step, b.rudder_rad, b.sheet_rad, b.thrust_n, b.steering_rad,
                   b.motor_on, b.answered_x_m, b.answered_y_m, b.answered_heading_rad, b.answered_surge_mps,
-                  b.answered_sway_mps, b.answered_yaw_rate_radps);
+                  b.answered_sway_mps, b.answered_yaw_rate_radps, b.has_intent, b.intent_vx_mps, b.intent_vy_mps);
 }
 
 bool Same(const msgs::Wind& a, const msgs::Wind& b) {

@@ -28,7 +28,8 @@ inline Vec2 RepelFromPoint(double k, double range_m, const Vec2& p, const Vec2& 
 // One contact's repulsion at p under predict_contacts and colregs (docs/conventions.md, "Live
 // nodes"). Its current position repels as under repel_contacts, its reach grown by its size.
 // A moving contact that will pass within range_m inside the horizon (own vessel taken at p,
-// holding the boat's velocity) also pushes at its closest approach: magnitude
+// holding the boat's velocity; the contact along Ahead: a fleet boat's intent, else its
+// velocity) also pushes at its closest approach: magnitude
 // (1 - t/horizon) k / (miss - u), strongest for a near miss soon, and directed the way that
 // opens the miss (from where the contact will be to where own vessel will be). Under colregs,
 // a vessel own must keep clear of pushes instead straight back from own's course turned by deg
@@ -40,7 +41,8 @@ inline Vec2 RepelPredicted(double k, double range_m, const Vec2& p, const LiveCo
   const double u = c.uncertainty_m + (ctx.horizon_s > 0.0 ? c.radius_m : 0.0);
   const Vec2 now = RepelFromPoint(k, range_m, p, c.position, u);
   const PassingRules rules;
-  if (!ctx.has_own_motion || c.velocity.norm() < rules.under_way_mps) return now;
+  const Vec2& ahead = Ahead(c);
+  if (!ctx.has_own_motion || ahead.norm() < rules.under_way_mps) return now;
   const Vessel own{p, ctx.own_velocity, ctx.own_heading_rad, ctx.own_sailboat};
   const double course = CourseOf(own, rules);
   const Vec2 astern(-std::cos(course), -std::sin(course));
@@ -55,11 +57,11 @@ inline Vec2 RepelPredicted(double k, double range_m, const Vec2& p, const LiveCo
   const Rotation turn(turn_deg);
   Vec2 sum = turn_deg != 0.0 ? turn.Forward(now) : now;
   if (horizon <= 0.0) return sum;
-  const Approach a = ClosestApproach(p, ctx.own_velocity, c.position, c.velocity);
+  const Approach a = ClosestApproach(p, ctx.own_velocity, c.position, ahead);
   if (a.in_s <= 0.0 || a.in_s > horizon || a.distance_m - u > range_m) return sum;
   const double magnitude = (1.0 - a.in_s / horizon) * k / std::max(a.distance_m - u, 1.0);
   if (turn_deg != 0.0) return sum + magnitude * turn.Forward(astern);
-  const Vec2 opening = (p + ctx.own_velocity * a.in_s) - (c.position + c.velocity * a.in_s);
+  const Vec2 opening = (p + ctx.own_velocity * a.in_s) - (c.position + ahead * a.in_s);
   const double n = opening.norm();
   return sum + magnitude * (n > 1e-9 ? Vec2(opening / n) : astern);
 }
@@ -117,7 +119,7 @@ using ColregsNode = SetContextNode<&EvalContext::give_way_deg>;
 // seconds, less its size and doubt (<= 0: they would meet).
 inline double ClosestWithin(const Vec2& p, const Vec2& velocity, const LiveContact& c, double within_s) noexcept {
   const Vec2 r = c.position - p;
-  const Vec2 w = c.velocity - velocity;
+  const Vec2 w = Ahead(c) - velocity;
   const double w2 = w.squaredNorm();
   const double t = w2 > 1e-12 ? std::clamp(-r.dot(w) / w2, 0.0, within_s) : 0.0;
   return (r + w * t).norm() - c.radius_m - c.uncertainty_m;

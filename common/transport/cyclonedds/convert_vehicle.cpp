@@ -8,8 +8,8 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(msgs::VehicleState, 14);
-VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 14);
+VFLEET_ASSERT_MEMBERS(msgs::VehicleState, 17);
+VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 17);
 VFLEET_ASSERT_MEMBERS(msgs::FleetState, 6);
 VFLEET_ASSERT_MEMBERS(msgs::ContactSourceStep, 2);
 static_assert(msgs::kMaxFleet == vfleet_wire_MAX_FLEET);
@@ -35,6 +35,9 @@ void CopyPlainState(const From& in, To& out) {
   out.vx_mps = in.vx_mps;
   out.vy_mps = in.vy_mps;
   out.length_m = in.length_m;
+  out.has_intent = in.has_intent;
+  out.intent_vx_mps = in.intent_vx_mps;
+  out.intent_vy_mps = in.intent_vy_mps;
 }
 
 void PutState(const msgs::VehicleState& in, vfleet_wire_VehicleState& out, WireArena& /*arena*/, const FieldPath& path,
@@ -98,6 +101,9 @@ void CopyPlainCommand(const From& in, To& out) {
   out.answered_surge_mps = in.answered_surge_mps;
   out.answered_sway_mps = in.answered_sway_mps;
   out.answered_yaw_rate_radps = in.answered_yaw_rate_radps;
+  out.has_intent = in.has_intent;
+  out.intent_vx_mps = in.intent_vx_mps;
+  out.intent_vy_mps = in.intent_vy_mps;
 }
 
 void PutCommand(const msgs::ActuatorCommand& in, vfleet_wire_ActuatorCommand& out, WireArena& /*arena*/,

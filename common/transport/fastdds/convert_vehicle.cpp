@@ -8,8 +8,8 @@ namespace {
 
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
-VFLEET_ASSERT_MEMBERS(msgs::VehicleState, 14);
-VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 14);
+VFLEET_ASSERT_MEMBERS(msgs::VehicleState, 17);
+VFLEET_ASSERT_MEMBERS(msgs::ActuatorCommand, 17);
 VFLEET_ASSERT_MEMBERS(msgs::FleetState, 6);
 VFLEET_ASSERT_MEMBERS(msgs::ContactSourceStep, 2);
 static_assert(msgs::kMaxFleet == wire::MAX_FLEET);
@@ -35,6 +35,9 @@ void PutState(const msgs::VehicleState& in, wire::VehicleState& out, const Field
   out.vx_mps(in.vx_mps);
   out.vy_mps(in.vy_mps);
   out.length_m(in.length_m);
+  out.has_intent(in.has_intent);
+  out.intent_vx_mps(in.intent_vx_mps);
+  out.intent_vy_mps(in.intent_vy_mps);
 }
 
 void GetState(const wire::VehicleState& in, msgs::VehicleState& out, const FieldPath& path, Errors& errors) {
@@ -52,6 +55,9 @@ void GetState(const wire::VehicleState& in, msgs::VehicleState& out, const Field
   out.vx_mps = in.vx_mps();
   out.vy_mps = in.vy_mps();
   out.length_m = in.length_m();
+  out.has_intent = in.has_intent();
+  out.intent_vx_mps = in.intent_vx_mps();
+  out.intent_vy_mps = in.intent_vy_mps();
 }
 
 void PutSource(const msgs::ContactSourceStep& in, wire::ContactSourceStep& out, const FieldPath& path, Errors& errors) {
@@ -101,6 +107,9 @@ void PutCommand(const msgs::ActuatorCommand& in, wire::ActuatorCommand& out, con
   out.answered_surge_mps(in.answered_surge_mps);
   out.answered_sway_mps(in.answered_sway_mps);
   out.answered_yaw_rate_radps(in.answered_yaw_rate_radps);
+  out.has_intent(in.has_intent);
+  out.intent_vx_mps(in.intent_vx_mps);
+  out.intent_vy_mps(in.intent_vy_mps);
 }
 
 void GetCommand(const wire::ActuatorCommand& in, msgs::ActuatorCommand& out, const FieldPath& /*path*/,
@@ -119,6 +128,9 @@ void GetCommand(const wire::ActuatorCommand& in, msgs::ActuatorCommand& out, con
   out.answered_surge_mps = in.answered_surge_mps();
   out.answered_sway_mps = in.answered_sway_mps();
   out.answered_yaw_rate_radps = in.answered_yaw_rate_radps();
+  out.has_intent = in.has_intent();
+  out.intent_vx_mps = in.intent_vx_mps();
+  out.intent_vy_mps = in.intent_vy_mps();
 }
 
 }  // namespace

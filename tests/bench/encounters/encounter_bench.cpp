@@ -1,5 +1,6 @@
 // vfleet-bench-encounters: the randomized encounter suite (encounter_suite.hpp), the paper's
-// reactive avoidance and the predictive one side by side on the same encounters, in one run.
+// reactive avoidance, the predictive one and the predictive one without the fleet boats' intent
+// side by side on the same encounters, in one run.
 //
 //   vfleet-bench-encounters [--encounters N] [--seed S] [--jobs J] [--out DIR] [--readme FILE]
 //
@@ -46,8 +47,10 @@ struct RunResult {
 };
 
 // Runs a scenario until the boat "own" passes x = kGoalX or the scenario's duration ends.
-RunResult Run(const scenario::Scenario& s) {
-  test::InProcessFleet fleet(s, {});
+RunResult Run(const scenario::Scenario& s, bool share_intent = true) {
+  test::InProcessFleet::Options options;
+  options.share_intent = share_intent;
+  test::InProcessFleet fleet(s, options);
   transport::Bus& probe = fleet.Join("bench");
   auto states = transport::MakeReader(probe, transport::kFleetStateTopic);
   auto events = transport::MakeReader(probe, transport::kEventTopic);
@@ -88,7 +91,8 @@ RunResult Run(const scenario::Scenario& s) {
 struct Row {
   Encounter e;
   double alone_s = 0;
-  RunResult by[2];
+  RunResult by[kAvoidances];
+  bool fleet_boats = false;  // one of the others is a fleet boat (the only ones with an intent)
 };
 
 double Quantile(std::vector<double> v, double q) {
@@ -117,13 +121,14 @@ std::string Summary(const std::vector<Row>& rows, const Options& o, double wall_
   }
   md << rows.size() << " encounters (seed " << o.seed << "; " << sail << " with a sailboat, " << rows.size() - sail
      << " with a motorboat; " << boats << " of the others are fleet boats), each run alone, with the reactive "
-     << "and with the predictive avoidance, lock-step on the in-process fleet; " << escapable
+     << "with the predictive avoidance and with the predictive one where no boat shares its intent, lock-step on "
+        "the in-process fleet; " << escapable
      << " where escape is kinematically possible; " << Fmt("%.0f", wall_s) << " s wall in all.\n\n";
   md << "| avoidance | collisions | in escapable encounters | in the others | smallest clearance (m) | "
         "5th percentile (m) | median (m) | time lost, median (s) | 95th percentile (s) | not arrived | dead ends "
         "reported | of which unavoidable |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (int a = 0; a < 2; ++a) {
+  for (int a = 0; a < kAvoidances; ++a) {
     int coll = 0, coll_esc = 0, coll_other = 0, not_arrived = 0, dead_ends = 0, unavoidable = 0;
     std::vector<double> clear, lost;
     for (const auto& r : rows) {
@@ -164,6 +169,28 @@ std::string Summary(const std::vector<Row>& rows, const Options& o, double wall_
          << Fmt("%.1f", Quantile(cl[0], 0.5)) << " | " << Fmt("%.1f", Quantile(cl[1], 0.5)) << " |\n";
     }
   }
+  // What the fleet boats' intent adds: the encounters with another fleet boat, predictive with
+  // and without it (the others are the same runs twice: no scripted vessel has an intent).
+  md << "\n| encounters with a fleet boat | runs | collisions | smallest clearance (m) | 5th percentile (m) | "
+        "median (m) | time lost, median (s) | 95th percentile (s) | dead ends reported |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  for (const Avoidance a : {Avoidance::kPredictive, Avoidance::kPredictiveNoIntent}) {
+    int n = 0, coll = 0, dead_ends = 0;
+    std::vector<double> clear, lost;
+    for (const auto& r : rows) {
+      if (!r.fleet_boats) continue;
+      const RunResult& x = r.by[static_cast<int>(a)];
+      ++n;
+      coll += x.min_clearance_m < 0;
+      clear.push_back(x.min_clearance_m);
+      if (x.arrived) lost.push_back(x.arrival_s - r.alone_s);
+      dead_ends += x.dead_ends;
+    }
+    md << "| " << AvoidanceName(a) << " | " << n << " | " << coll << " | " << Fmt("%.1f", Quantile(clear, 0)) << " | "
+       << Fmt("%.1f", Quantile(clear, 0.05)) << " | " << Fmt("%.1f", Quantile(clear, 0.5)) << " | "
+       << Fmt("%.1f", Quantile(lost, 0.5)) << " | " << Fmt("%.1f", Quantile(lost, 0.95)) << " | " << dead_ends
+       << " |\n";
+  }
   return md.str();
 }
 
@@ -172,12 +199,12 @@ void WriteCsv(const std::vector<Row>& rows, const std::string& path) {
   out << "index,boat,wind_from_deg,wind_mps,others,geometry,escapable,alone_s,avoidance,collided,min_clearance_m,"
          "arrived,time_lost_s,dead_ends,unavoidable\n";
   for (const auto& r : rows) {
-    for (int a = 0; a < 2; ++a) {
+    for (int a = 0; a < kAvoidances; ++a) {
       const RunResult& x = r.by[a];
       out << r.e.index << ',' << (r.e.kind == vehicle::VesselKind::kSailboat ? "sailboat" : "motorboat") << ','
           << Fmt("%.1f", r.e.wind_from_rad * 180 / M_PI) << ',' << Fmt("%.2f", r.e.wind_mps) << ',' << r.e.others.size()
           << ',' << r.e.Geometry() << ',' << r.e.escapable << ',' << Fmt("%.1f", r.alone_s) << ','
-          << AvoidanceName(static_cast<Avoidance>(a)) << ',' << (x.min_clearance_m < 0) << ','
+          << '"' << AvoidanceName(static_cast<Avoidance>(a)) << '"' << ',' << (x.min_clearance_m < 0) << ','
           << Fmt("%.2f", x.min_clearance_m) << ',' << x.arrived << ','
           << (x.arrived ? Fmt("%.1f", x.arrival_s - r.alone_s) : "") << ',' << x.dead_ends << ',' << x.unavoidable
           << '\n';
@@ -211,8 +238,11 @@ int Main(const Options& o) {
       if (!alone.arrived) throw std::runtime_error("encounter " + std::to_string(i) + ": the boat alone did not arrive");
       row.alone_s = alone.arrival_s;
       DrawOthers(o.seed, row.e, alone.track);
-      for (int a = 0; a < 2; ++a) {
-        row.by[a] = Run(EncounterScenario(row.e, static_cast<Avoidance>(a), 2 * alone.arrival_s + 120));
+      for (const auto& x : row.e.others) row.fleet_boats = row.fleet_boats || x.fleet_boat;
+      for (int a = 0; a < kAvoidances; ++a) {
+        const auto avoidance = static_cast<Avoidance>(a);
+        row.by[a] = Run(EncounterScenario(row.e, avoidance, 2 * alone.arrival_s + 120),
+                        avoidance != Avoidance::kPredictiveNoIntent);
         row.by[a].track.clear();
       }
       const int n = ++done;
@@ -262,8 +292,9 @@ int main(int argc, char** argv) {
   vfleet::bench::Options o;
   const std::string usage =
       "usage: vfleet-bench-encounters [--encounters N] [--seed S] [--jobs J] [--out DIR] [--readme FILE]\n"
-      "  the randomized encounter suite: the paper's reactive avoidance and the predictive one on the same\n"
-      "  encounters (defaults: 1000 encounters, seed 1, 2 jobs, out/bench/encounters)\n";
+      "  the randomized encounter suite: the paper's reactive avoidance, the predictive one, and the predictive\n"
+      "  one without the fleet boats' intent, on the same encounters (defaults: 1000 encounters, seed 1,\n"
+      "  2 jobs, out/bench/encounters)\n";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {

@@ -74,7 +74,14 @@ bool Sailable(double course_rad, double wind_from_rad) {
 
 }  // namespace
 
-std::string_view AvoidanceName(Avoidance a) noexcept { return a == Avoidance::kReactive ? "reactive" : "predictive"; }
+std::string_view AvoidanceName(Avoidance a) noexcept {
+  switch (a) {
+    case Avoidance::kReactive: return "reactive";
+    case Avoidance::kPredictive: return "predictive";
+    case Avoidance::kPredictiveNoIntent: return "predictive, no intent";
+  }
+  return "?";
+}
 
 std::string Encounter::Geometry() const {
   std::string out;

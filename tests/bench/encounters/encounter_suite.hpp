@@ -1,8 +1,8 @@
 #pragma once
 // The randomized encounter suite (tests/bench/encounters/): encounters generated from a seed,
-// each run three times on the in-process fleet (the services' own logic, lock-step): the boat
-// alone (the unobstructed run), with the paper's reactive avoidance, and with the predictive
-// one. Not part of the test run: deploy/run-benchmarks.sh runs it.
+// each run on the in-process fleet (the services' own logic, lock-step): the boat alone (the
+// unobstructed run), with the paper's reactive avoidance, with the predictive one, and with the
+// predictive one without the fleet boats' intent. Not part of the test run: deploy/run-benchmarks.sh runs it.
 //
 // An encounter: one boat (motorboat or sailboat) follows the line y = 0 eastwards to x = 300 m,
 // the wind from any side (for a sailboat, never within 60 deg of dead ahead: a beat is a
@@ -21,7 +21,10 @@
 
 namespace vfleet::bench {
 
-enum class Avoidance { kReactive, kPredictive };
+// kPredictiveNoIntent: the predictive missions, but no boat shares its intent (peers are
+// predicted along their velocity), to show what the intent adds.
+enum class Avoidance { kReactive, kPredictive, kPredictiveNoIntent };
+inline constexpr int kAvoidances = 3;
 std::string_view AvoidanceName(Avoidance a) noexcept;
 
 // A point of the unobstructed run.

@@ -133,6 +133,29 @@ TEST_CASE("predict_contacts: a contact also pushes at its closest approach", "[f
   CHECK(FieldOf(predictive).Evaluate({0, 0}, scene.ctx) == Vec2(0, 0));
 }
 
+TEST_CASE("predict_contacts follows a fleet boat's intent, not its velocity", "[field][encounter]") {
+  const std::string predictive = "{predict_contacts: {horizon_s: 60, of: {repel_contacts: {k: 100, range_m: 150}}}}";
+  // 212 m off to the north-east, heading north away from own's track: nothing to predict. Its
+  // controller has just turned it south, across that track: it will pass 84 m off in 36 s.
+  LiveContact turning = Moving({150, 150}, {0, 5});
+  Scene by_velocity({turning});
+  CHECK(FieldOf(predictive).Evaluate({0, 0}, by_velocity.ctx) == Vec2(0, 0));
+  turning.has_intent = true;
+  turning.intent = {0, -5};
+  Scene by_intent({turning});
+  const Vec2 v = FieldOf(predictive).Evaluate({0, 0}, by_intent.ctx);
+  CHECK(v.norm() > 0.1);
+  // Exactly what a contact already moving that way gives, the interpreter agreeing.
+  Scene moving_so({Moving({150, 150}, {0, -5})});
+  CHECK(Near(v, FieldOf(predictive).Evaluate({0, 0}, moving_so.ctx), 1e-12));
+  CHECK(Near(Interpret(*ParseFieldYaml(predictive), {0, 0}, by_intent.ctx), v, 1e-12));
+  // An intent to stop: it is predicted where it is, however fast it still goes.
+  LiveContact stopping = Moving({300, 10}, {-5, 0});
+  stopping.has_intent = true;
+  Scene halted({stopping});
+  CHECK(FieldOf(predictive).Evaluate({0, 0}, halted.ctx) == Vec2(0, 0));
+}
+
 TEST_CASE("predict_contacts grows a contact's reach by its size, a static one repels once", "[field][encounter]") {
   const std::string plain = "{repel_contacts: {k: 100, range_m: 50}}";
   const std::string predictive = "{predict_contacts: {of: " + plain + "}}";

@@ -26,6 +26,13 @@ Situation At(double t, double x, double y) {
   return s;
 }
 
+// `s` with own vessel making 1.5 m/s east, and one contact.
+Situation EastboundWith(Situation s, ContactView v) {
+  s.velocity = {1.5, 0};
+  s.contacts.push_back(std::move(v));
+  return s;
+}
+
 TEST_CASE("polygons: inside, and distance outside", "[mission][geometry]") {
   const Polygon square{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   CHECK(Inside(square, {0, 0}));
@@ -61,22 +68,32 @@ phases:
   - {name: transit, field: go_x, transitions: [{when: {cpa: {contact: ferry, within_m: 20, before_s: 30}}, goto: clear}]}
   - {name: clear, field: go_x}
 )");
-  const auto with = [](Situation s, ContactView v) {
-    s.velocity = {1.5, 0};
-    s.contacts.push_back(std::move(v));
-    return s;
-  };
   const ContactView wide{"ferry", {300, 40}, kPi, 5.0};     // head-on but 40 m to the side
   const ContactView away{"ferry", {-30, 0}, kPi, 5.0};      // behind, going the other way
   const ContactView other{"dinghy", {150, 0}, kPi, 5.0};    // not the one the condition names
   const ContactView far{"ferry", {400, 5}, kPi, 5.0};       // head-on, 400 m: 61.5 s away
   const ContactView near{"ferry", {180, 5}, kPi, 5.0};      // head-on, 180 m: 27.7 s away
-  CHECK(c.Step(with(At(0, 0, 0), wide)).phase == "transit");
-  CHECK(c.Step(with(At(1, 0, 0), away)).phase == "transit");
-  CHECK(c.Step(with(At(2, 0, 0), other)).phase == "transit");
-  CHECK(c.Step(with(At(3, 0, 0), far)).phase == "transit");
+  CHECK(c.Step(EastboundWith(At(0, 0, 0), wide)).phase == "transit");
+  CHECK(c.Step(EastboundWith(At(1, 0, 0), away)).phase == "transit");
+  CHECK(c.Step(EastboundWith(At(2, 0, 0), other)).phase == "transit");
+  CHECK(c.Step(EastboundWith(At(3, 0, 0), far)).phase == "transit");
   // The contact is still 180 m off: `within: 20` of its position would not hold for half a minute.
-  CHECK(c.Step(with(At(4, 0, 0), near)).phase == "clear");
+  CHECK(c.Step(EastboundWith(At(4, 0, 0), near)).phase == "clear");
+}
+
+TEST_CASE("a cpa condition predicts a fleet boat along its intent", "[mission][controller]") {
+  MissionController c = Make(R"(
+phases:
+  - {name: transit, field: go_x, transitions: [{when: {cpa: {contact: m2, within_m: 20, before_s: 30}}, goto: clear}]}
+  - {name: clear, field: go_x}
+)");
+  // 30 m ahead and 60 m to port, going north, away from own's track; its controller has turned
+  // it south, to meet own in 20 s.
+  ContactView turning{"m2", {30, 60}, kPi / 2, 3.0};
+  CHECK(c.Step(EastboundWith(At(0, 0, 0), turning)).phase == "transit");
+  turning.has_intent = true;
+  turning.intent = {0, -3};
+  CHECK(c.Step(EastboundWith(At(1, 0, 0), turning)).phase == "clear");
 }
 
 TEST_CASE("a dead_end condition fires for its kind once it has lasted for_s", "[mission][controller]") {

@@ -99,6 +99,25 @@ colour: blue
   }
 }
 
+TEST_CASE("a boat shares its intent unless the scenario says share_intent: false", "[scenario]") {
+  const std::string path = Write(R"(
+name: intents
+boats:
+  - {id: a, start: {x: 0, y: 0}}
+  - {id: b, start: {x: 10, y: 0}, share_intent: false}
+)");
+  const Result<Scenario> s = LoadScenario(path);
+  std::remove(path.c_str());
+  REQUIRE(s.ok());
+  CHECK(s->boats[0].share_intent);
+  CHECK_FALSE(s->boats[1].share_intent);
+  const std::string bad = Write("name: bad\nboats:\n  - {id: a, start: {x: 0, y: 0}, share_intent: sometimes}\n");
+  const Result<Scenario> refused = LoadScenario(bad);
+  std::remove(bad.c_str());
+  REQUIRE_FALSE(refused.ok());
+  CHECK_THAT(ToString(refused.errors()), Catch::Contains("boats[0].share_intent"));
+}
+
 TEST_CASE("a fleet larger than one fleet state carries is refused, the largest is accepted", "[scenario][errors]") {
   auto fleet = [](std::size_t n) {
     std::string text = "name: big\nclock: {mode: lockstep, period_s: 0.1, duration_s: 1}\nboats:\n";

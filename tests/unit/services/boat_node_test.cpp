@@ -155,6 +155,10 @@ TEST_CASE("a phase with stop_motor stops the motor and reports the boat stopped"
   REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 230; }));
   probe.Take();
   CHECK_FALSE(probe.last_command("m1").motor_on);
+  // It tells the others it means to stop, not where it still drifts.
+  CHECK(probe.last_command("m1").has_intent);
+  CHECK(probe.last_command("m1").intent_vx_mps == 0);
+  CHECK(probe.last_command("m1").intent_vy_mps == 0);
   CHECK(fleet.boat("m1").status().mode == msgs::BoatMode::kStopped);
   CHECK(fleet.boat("m1").status().phase == "stop");
 }

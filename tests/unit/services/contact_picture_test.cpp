@@ -57,6 +57,28 @@ TEST_CASE("the fleet's own boats come from the fleet state, not from a feed that
   CHECK(p.live[0].uncertainty_m == 0);
 }
 
+TEST_CASE("a fleet boat's intent, as physics passed it on, goes to the live nodes and the conditions",
+          "[services][contacts]") {
+  msgs::FleetState fleet = Fleet();
+  const ContactPicture none = PictureContacts("m1", fleet, {}, 0, {});
+  REQUIRE(none.live.size() == 1);
+  CHECK_FALSE(none.live[0].has_intent);
+  CHECK_FALSE(Find(none, "m2")->has_intent);
+  fleet.states[1].has_intent = true;
+  fleet.states[1].intent_vx_mps = -0.5;
+  fleet.states[1].intent_vy_mps = 1.25;
+  const ContactPicture with = PictureContacts("m1", fleet, {}, 0, {});
+  REQUIRE(with.live.size() == 1);
+  CHECK(with.live[0].has_intent);
+  CHECK(with.live[0].intent == field::Vec2(-0.5, 1.25));
+  CHECK(with.live[0].velocity == field::Vec2(1, 0));  // how it moves stays what physics measured
+  const mission::ContactView* view = Find(with, "m2");
+  REQUIRE(view);
+  CHECK(view->has_intent);
+  CHECK(view->intent == Eigen::Vector2d(-0.5, 1.25));
+  CHECK(view->speed_mps == 1);
+}
+
 TEST_CASE("one vessel from two sources is one contact: the freshest report", "[services][contacts]") {
   const msgs::ContactList scripted = ListOf("obstacles", {Report("zodiac", 100, 0, 0, 0, 9 * kSecond)});
   const msgs::ContactList feed = ListOf("ais", {Report("zodiac", 103, 0, 0, 0, 10 * kSecond)});

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 
 #include "tests/support/in_process_fleet.hpp"
 #include "tests/support/probe.hpp"
@@ -76,6 +77,43 @@ TEST_CASE("two in-process runs of a scenario give the same states, step for step
       REQUIRE(a[k].states[i].heading_rad == b[k].states[i].heading_rad);
     }
   }
+}
+
+TEST_CASE("each boat's state carries the intent of its command of the step before", "[services][physics]") {
+  const auto run = [](bool share) {
+    InProcessFleet::Options options;
+    options.share_intent = share;
+    InProcessFleet fleet(ServiceScenario("pair.yaml"), options);
+    transport::Bus& bus = fleet.Join("probe");
+    auto commands_in = transport::MakeReader(bus, transport::CommandTopicOf("m1"));
+    auto fleet_in = transport::MakeReader(bus, transport::kFleetStateTopic);
+    std::map<std::uint64_t, msgs::ActuatorCommand> commands;
+    std::map<std::uint64_t, msgs::VehicleState> states;
+    REQUIRE(fleet.RunUntil([&] {
+      for (auto& c : commands_in->Take()) commands[c.step] = c;
+      for (auto& f : fleet_in->Take()) states[f.step] = f.states.at(0);
+      return states.size() > 40 && commands.size() > 40;
+    }));
+    return std::make_pair(commands, states);
+  };
+  const auto [commands, states] = run(true);
+  CHECK_FALSE(states.at(0).has_intent);  // nothing answered yet
+  for (std::uint64_t k = 1; k <= 40; ++k) {
+    INFO("step " << k);
+    const msgs::ActuatorCommand& c = commands.at(k - 1);
+    const msgs::VehicleState& s = states.at(k);
+    REQUIRE(s.vehicle_id == "m1");
+    CHECK(c.has_intent);
+    CHECK(s.has_intent);
+    CHECK(s.intent_vx_mps == c.intent_vx_mps);
+    CHECK(s.intent_vy_mps == c.intent_vy_mps);
+    // East along its line, at a speed the motorboat asks for (at most its 1.2 m/s cruise).
+    CHECK(c.intent_vx_mps > 0.5);
+    CHECK(std::hypot(c.intent_vx_mps, c.intent_vy_mps) <= 1.2 + 1e-9);
+  }
+  const auto [silent_commands, silent_states] = run(false);
+  for (const auto& [k, c] : silent_commands) CHECK_FALSE(c.has_intent);
+  for (const auto& [k, s] : silent_states) CHECK_FALSE(s.has_intent);
 }
 
 TEST_CASE("a command written in another boat's partition is dropped: m2's writer cannot drive m1's hull",

@@ -6,6 +6,7 @@
 # What needs no middleware (the in-process bus, domain claims): tested once, with the core.
 if(VFLEET_BUILD_CORE_TESTS)
   vfleet_catch_test(transport_core_tests SOURCES memory_bus_test.cpp domain_claim_test.cpp discovery_server_test.cpp
+                    wire_contract_test.cpp
                     DEPS vfleet_transport_memory vfleet_test_samples)
 endif()
 

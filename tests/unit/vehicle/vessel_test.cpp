@@ -114,6 +114,10 @@ TEST_CASE("each helm is its kind's controller, and Halt stops driving and holds 
     CHECK(halt.actuation.rudder_rad == 0);
     CHECK(halt.actuation.sheet_rad == 0);  // the sail on the centreline
     CHECK(halt.desired_heading_rad == 0.3);
+    // It intends its desired heading at the speed it has: a sailboat cannot choose its speed.
+    const double d = cmd.desired_heading_rad;
+    CHECK(out.intended_velocity.isApprox(1.5 * Eigen::Vector2d(std::cos(d), std::sin(d))));
+    CHECK(halt.intended_velocity == Eigen::Vector2d::Zero());
   }
   SECTION("motorboat") {
     const MotorboatSetup setup;
@@ -133,6 +137,12 @@ TEST_CASE("each helm is its kind's controller, and Halt stops driving and holds 
     CHECK(halt.actuation.thrust_n == 0);
     CHECK(halt.actuation.steering_rad == 0);
     CHECK(halt.desired_heading_rad == 0.3);
+    // It intends its desired heading at the speed it asks for once on it: the field's magnitude
+    // (3.2) capped at the 1.2 m/s cruise, not the slower speed of the turn it is in.
+    CHECK(cmd.desired_speed_mps < 1.2);
+    const double d = std::atan2(1.0, 3.0);
+    CHECK(out.intended_velocity.isApprox(1.2 * Eigen::Vector2d(std::cos(d), std::sin(d))));
+    CHECK(halt.intended_velocity == Eigen::Vector2d::Zero());
   }
 }
 
