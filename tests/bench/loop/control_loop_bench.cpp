@@ -10,6 +10,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,7 +21,6 @@
 #include <string>
 #include <vector>
 
-#include "common/field/yaml_codec.hpp"
 #include "common/transport/bus.hpp"
 
 extern char** environ;
@@ -35,17 +35,28 @@ double Percentile(std::vector<double> v, double q) {
 }
 
 // The line-following field with live contacts a fleet boat typically runs.
-vfleet::msgs::Mission MissionFor(const std::string& id) {
-  vfleet::msgs::Mission m;
-  m.vehicle_id = id;
-  m.revision = 1;
-  m.spec.name = "bench";
-  vfleet::mission::PhaseSpec p;
-  p.name = "run";
-  p.field = vfleet::field::ParseFieldYaml(
-      "{project_wind: {of: {add: [{rotate: {deg: 30, of: {add: [attract_line, go_x]}}}, {repel_contacts: {k: 50, range_m: 60}}]}}}").value();
-  m.spec.phases.push_back(p);
-  return m;
+constexpr const char* kMission =
+    "name: bench\n"
+    "phases:\n"
+    "  - name: run\n"
+    "    field: {project_wind: {of: {add: [{rotate: {deg: 30, of: {add: [attract_line, go_x]}}}, "
+    "{repel_contacts: {k: 50, range_m: 60}}]}}}\n";
+
+pid_t Spawn(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) {
+    std::fprintf(stderr, "vfleet-bench-loop: cannot start %s: %s\n", args[0], std::strerror(errno));
+    return 0;
+  }
+  return pid;
+}
+
+void Stop(pid_t pid) {
+  kill(pid, SIGTERM);
+  waitpid(pid, nullptr, 0);
 }
 
 }  // namespace
@@ -64,52 +75,49 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  // Two participants, as a fleet has them: "physics" (states, wind, the commands back) and
-  // "shore" (the mission, the acknowledgement). With $VFLEET_SECURITY (a keystore with shore,
-  // physics and boat-b1) both are secure, and so is the boat, which inherits the environment.
-  const char* keystore = std::getenv("VFLEET_SECURITY");
-  const auto make_bus = [&](const char* role) {
-    vfleet::transport::BusOptions options;
-    options.domain_id = domain;
-    options.participant_name = role;
-    if (keystore != nullptr) options.security_dir = keystore;
-    return vfleet::transport::CreateBus(options);
-  };
-  auto bus_result = make_bus("physics");
-  auto shore_result = make_bus("shore");
-  if (!bus_result || !shore_result) {
-    std::fprintf(stderr, "vfleet-bench-loop: %s\n",
-                 vfleet::ToString(!bus_result ? bus_result.errors() : shore_result.errors()).c_str());
+  // This process is physics (states, wind, the commands back), one participant; the mission comes
+  // from a real `vfleet-shore push` next to the boat's program, as a fleet has it. (Cyclone DDS
+  // takes one configuration per domain in a process, and each secure role has its own.) With
+  // $VFLEET_SECURITY (a keystore with shore, physics and boat-b1) all three are secure: the boat
+  // and the shore inherit the environment.
+  vfleet::transport::BusOptions options;
+  options.domain_id = domain;
+  options.participant_name = "physics";
+  if (const char* keystore = std::getenv("VFLEET_SECURITY")) options.security_dir = keystore;
+  auto bus_result = vfleet::transport::CreateBus(options);
+  if (!bus_result) {
+    std::fprintf(stderr, "vfleet-bench-loop: %s\n", vfleet::ToString(bus_result.errors()).c_str());
     return 2;
   }
   auto& bus = *bus_result.value();
-  auto& shore = *shore_result.value();
   auto states = vfleet::transport::MakeWriter(bus, vfleet::transport::kFleetStateTopic);
-  auto missions = vfleet::transport::MakeWriter(shore, vfleet::transport::kMissionTopic);
   auto wind = vfleet::transport::MakeWriter(bus, vfleet::transport::kWindTopic);
   auto commands = vfleet::transport::MakeReader(bus, vfleet::transport::CommandTopicOf("b1"));
-  auto status = vfleet::transport::MakeReader(shore, vfleet::transport::kBoatStatusTopic);
 
   const std::string domain_text = std::to_string(domain);
-  std::vector<const char*> args{boat_path.c_str(), "--id", "b1", "--kind", kind.c_str(), "--domain", domain_text.c_str(), nullptr};
-  pid_t pid = 0;
-  if (posix_spawn(&pid, boat_path.c_str(), nullptr, nullptr, const_cast<char**>(args.data()), environ) != 0) {
-    std::fprintf(stderr, "vfleet-bench-loop: cannot start %s: %s\n", boat_path.c_str(), std::strerror(errno));
-    return 1;
-  }
-  (void)missions->Write(MissionFor("b1"));
+  const pid_t pid = Spawn({boat_path, "--id", "b1", "--kind", kind, "--domain", domain_text});
+  if (pid == 0) return 1;
   (void)wind->Write(vfleet::msgs::Wind{0, 1.57, 4.0});
-  // Wait for the boat to acknowledge its mission (and so to be matched both ways).
+  // The boat up and matched both ways before its mission: then the shore's acknowledgement
+  // means the first state will be answered.
   const auto deadline = Clock::now() + std::chrono::seconds(30);
-  bool acked = false;
-  while (!acked && Clock::now() < deadline) {
-    shore.Wait(std::chrono::milliseconds(50));
-    for (const auto& s : status->Take()) acked = acked || s.mission_revision == 1;
+  while ((states->matched_readers() == 0 || commands->matched_writers() == 0) && Clock::now() < deadline) {
+    bus.Wait(std::chrono::milliseconds(50));
   }
-  if (!acked) {
-    std::fprintf(stderr, "vfleet-bench-loop: the boat did not acknowledge its mission within 30 s\n");
-    kill(pid, SIGTERM);
-    waitpid(pid, nullptr, 0);
+  char mission_path[] = "/tmp/vfleet-bench-loop-XXXXXX.yaml";
+  const int fd = mkstemps(mission_path, 5);
+  const bool written = fd >= 0 && write(fd, kMission, std::strlen(kMission)) == static_cast<ssize_t>(std::strlen(kMission));
+  if (fd >= 0) close(fd);
+  const std::string boat_dir = boat_path.find('/') == std::string::npos ? "." : boat_path.substr(0, boat_path.rfind('/'));
+  const pid_t shore = written ? Spawn({boat_dir + "/vfleet-shore", "push", "--id", "b1", "--domain", domain_text,
+                                       "--ack-timeout", "30", mission_path})
+                              : 0;
+  int shore_status = -1;
+  if (shore != 0) waitpid(shore, &shore_status, 0);
+  std::remove(mission_path);
+  if (shore == 0 || !WIFEXITED(shore_status) || WEXITSTATUS(shore_status) != 0) {
+    std::fprintf(stderr, "vfleet-bench-loop: the boat did not acknowledge its mission (vfleet-shore push failed)\n");
+    Stop(pid);
     return 1;
   }
   std::vector<double> rtt_us;
@@ -143,8 +151,7 @@ int main(int argc, char** argv) {
     }
     if (k >= warmup) rtt_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
-  kill(pid, SIGTERM);
-  waitpid(pid, nullptr, 0);
+  Stop(pid);
   std::printf("vfleet-bench-loop: physics -> vfleet-boat (%s, mission with live contacts) -> physics\n", kind.c_str());
   std::printf("  transport: %s\n", bus.transport_description().c_str());
   std::printf("  domain %d, %zu round trips after %d warm-up, %d lost\n", domain, rtt_us.size(), warmup, lost);
