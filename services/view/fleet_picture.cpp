@@ -147,6 +147,7 @@ json FleetPicture::Fleet(Clock::TimePoint now) const {
                 {"y_m", Milli(s.y_m)},
                 {"heading_deg", CentiDeg(s.heading_rad)},
                 {"speed_mps", Milli(std::hypot(s.vx_mps, s.vy_mps))},
+                {"intent", nullptr},
                 {"length_m", s.length_m},
                 {"phase", ""},
                 {"mode", "idle"},
@@ -159,6 +160,11 @@ json FleetPicture::Fleet(Clock::TimePoint now) const {
                 {"rejection", ""},
                 {"state_age_s", Age(fleet_at_, now)},
                 {"status_age_s", nullptr}};
+      // What its controller steered for at the step before (docs/conventions.md, "Intent").
+      if (s.has_intent) {
+        b["intent"] = {{"course_deg", CentiDeg(std::atan2(s.intent_vy_mps, s.intent_vx_mps))},
+                       {"speed_mps", Milli(std::hypot(s.intent_vx_mps, s.intent_vy_mps))}};
+      }
       if (auto it = statuses_.find(s.vehicle_id); it != statuses_.end()) {
         const msgs::BoatStatus& st = it->second.status;
         b["phase"] = st.phase;

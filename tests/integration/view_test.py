@@ -108,6 +108,9 @@ def test_live(out):
         b = fleet["boats"][0]
         keys = {"id", "kind", "x_m", "y_m", "heading_deg", "speed_mps", "phase", "mode", "revision"}
         check(keys <= set(b) and b["revision"] == 1 and b["phase"] != "", f"a boat has {sorted(keys)}: {b}")
+        intents = [b["intent"] for b in fleet["boats"]]
+        check(all(i is not None and math.isfinite(i["course_deg"]) and i["speed_mps"] > 0 for i in intents),
+              f"every boat under way shows its intent (the velocity its controller steers for): {intents}")
         check(fleet["source"] == "live" and fleet["wind"] is not None, "a live picture with the wind")
         check(len(fleet["contacts"]) == 2 and all({"id", "x_m", "y_m", "course_deg", "speed_mps", "stale"} <= set(c)
                                                   for c in fleet["contacts"]),

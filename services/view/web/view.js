@@ -727,6 +727,14 @@
         c.beginPath(); c.moveTo(X, Y); c.lineTo(X + L * Math.cos(a), Y + L * Math.sin(a));
         c.strokeStyle = colorOf(b.id); c.lineWidth = 1.4; c.globalAlpha = 0.9; c.stroke(); c.globalAlpha = 1;
       }
+      // its intent (what its controller steers for), dotted, where it differs from how it goes
+      const it = b.intent;
+      if (it && finite(it.speed_mps) && it.speed_mps > 0.02 && finite(it.course_deg)) {
+        const a = -rad(it.course_deg), L = Math.max(size * 0.6, it.speed_mps * VECTOR_S * k);
+        c.beginPath(); c.moveTo(X, Y); c.lineTo(X + L * Math.cos(a), Y + L * Math.sin(a));
+        c.strokeStyle = colorOf(b.id); c.lineWidth = 1.2; c.globalAlpha = 0.75; c.setLineDash([2, 4]); c.stroke();
+        c.setLineDash([]); c.globalAlpha = 1;
+      }
     }
     const sel = drawn.find((d) => d.id === st.selected);
     if (sel) { // desired heading of the selected boat
@@ -834,6 +842,7 @@
     if (h.kind === 'boat') {
       return `${o.id} (${o.kind})  ${o.mode}\nphase ${o.phase}  mission ${o.mission || '—'} r${o.revision}\n` +
         `hdg ${fmt3(compass(o.heading_deg))}°T  ${(+o.speed_mps).toFixed(2)} m/s\n` +
+        (o.intent ? `intent ${fmt3(compass(o.intent.course_deg))}°T  ${(+o.intent.speed_mps).toFixed(2)} m/s\n` : '') +
         `x ${o.x_m.toFixed(1)}  y ${o.y_m.toFixed(1)} m` + (o.failsafe ? `\nFAILSAFE ${o.failsafe}` : '') + (o.rejection ? `\nrejected: ${o.rejection}` : '');
     }
     if (h.kind === 'contact') {
