@@ -263,6 +263,12 @@ const BoatConfig* Scenario::FindBoat(const std::string& id) const {
   return nullptr;
 }
 
+std::vector<std::string> Scenario::BoatIds() const {
+  std::vector<std::string> ids;
+  for (const auto& b : boats) ids.push_back(b.id);
+  return ids;
+}
+
 Result<Scenario> LoadScenario(const std::string& path) {
   Errors errors;
   auto root = config::LoadFile(path, errors);

@@ -143,6 +143,7 @@ struct Scenario {
   std::optional<std::array<double, 4>> plot_extent;
 
   const BoatConfig* FindBoat(const std::string& id) const;
+  std::vector<std::string> BoatIds() const;  // in the file's order
 };
 
 Result<Scenario> LoadScenario(const std::string& path);

@@ -22,17 +22,17 @@ std::string BoatIdOf(std::string_view role) {
 Result<Grant> GrantOf(std::string_view role) {
   if (role == "shore") {
     return Grant{{Name(kMissionTopic.name), Name(kFleetCommandTopic.name), Name(kShoreHeartbeatTopic.name)},
-                 {Name(kBoatStatusTopic.name), Name(kRunStateTopic.name)},
+                 {Name(kRunStateTopic.name)},
                  {},
-                 {}};
+                 {{Name(kBoatStatusTopic.name), "*"}}};
   }
   if (role == "physics") {
     return Grant{{Name(kVehicleStateTopic.name), Name(kFleetStateTopic.name), Name(kSimClockTopic.name),
                   Name(kRunStateTopic.name), Name(kWindTopic.name), Name(kPhysicsHeartbeatTopic.name),
                   Name(kEventTopic.name)},
-                 {Name(kBoatStatusTopic.name), Name(kContactListTopic.name)},
+                 {Name(kContactListTopic.name)},
                  {},
-                 {{Name(kActuatorCommandTopic.name), "*"}}};
+                 {{Name(kActuatorCommandTopic.name), "*"}, {Name(kBoatStatusTopic.name), "*"}}};
   }
   if (role == "ais") {
     return Grant{{Name(kContactListTopic.name)},
@@ -42,10 +42,10 @@ Result<Grant> GrantOf(std::string_view role) {
   }
   if (role == "launch") {
     return Grant{{Name(kEventTopic.name)},
-                 {Name(kBoatStatusTopic.name), Name(kContactListTopic.name), Name(kEventTopic.name),
-                  Name(kFleetStateTopic.name), Name(kRunStateTopic.name)},
+                 {Name(kContactListTopic.name), Name(kEventTopic.name), Name(kFleetStateTopic.name),
+                  Name(kRunStateTopic.name)},
                  {},
-                 {}};
+                 {{Name(kBoatStatusTopic.name), "*"}}};
   }
   if (role == "observer") {  // every topic, read only: recorders and viewers
     Grant g;
@@ -60,12 +60,14 @@ Result<Grant> GrantOf(std::string_view role) {
     if (!msgs::ValidId(id)) {
       return Error{std::string(role), "'" + id + "' is not a boat id (1 to 11 letters, digits, '_' or '-')"};
     }
-    return Grant{{Name(kBoatStatusTopic.name), Name(kEventTopic.name)},
-                 {Name(kBoatStatusTopic.name), Name(kContactListTopic.name), Name(kFleetCommandTopic.name),
-                  Name(kFleetStateTopic.name), Name(kMissionTopic.name), Name(kPhysicsHeartbeatTopic.name),
-                  Name(kRunStateTopic.name), Name(kShoreHeartbeatTopic.name), Name(kWindTopic.name)},
-                 {{Name(kActuatorCommandTopic.name), id}},
-                 {}};
+    // Its own partition only, for its commands and its status; it reads statuses there to find
+    // another process claiming its id.
+    return Grant{{Name(kEventTopic.name)},
+                 {Name(kContactListTopic.name), Name(kFleetCommandTopic.name), Name(kFleetStateTopic.name),
+                  Name(kMissionTopic.name), Name(kPhysicsHeartbeatTopic.name), Name(kRunStateTopic.name),
+                  Name(kShoreHeartbeatTopic.name), Name(kWindTopic.name)},
+                 {{Name(kActuatorCommandTopic.name), id}, {Name(kBoatStatusTopic.name), id}},
+                 {{Name(kBoatStatusTopic.name), id}}};
   }
   return Error{std::string(role), "unknown role (expected shore, physics, ais, launch, observer or boat-ID)"};
 }

@@ -22,14 +22,18 @@ struct Qos {
 };
 
 // A topic, and the DDS partition its endpoints join ("": the default one). Only endpoints of the
-// same partition match. Secure fleets grant a boat its actuator commands in its own partition
-// only (common/security/roles.hpp), so that a boat cannot command another's hull.
+// same partition match; a reader in kAnyPartition matches every named one. Secure fleets grant a
+// boat its actuator commands and its status in its own partition only
+// (common/security/roles.hpp), so that a boat cannot command another's hull or speak for it.
 template <typename T>
 struct Topic {
   std::string_view name;
   Qos qos;
   std::string_view partition{};
 };
+
+// DDS's wildcard: a reader in it hears every partition, but cannot tell which a sample came in.
+inline constexpr std::string_view kAnyPartition = "*";
 
 // `topic` in partition `partition` (which must outlive the endpoint's creation).
 template <typename T>
@@ -79,6 +83,11 @@ inline constexpr Topic<msgs::Heartbeat> kPhysicsHeartbeatTopic{"vf_physics_heart
 inline constexpr Topic<msgs::ActuatorCommand> CommandTopicOf(std::string_view boat_id) {
   return InPartition(kActuatorCommandTopic, boat_id);
 }
+// A boat's status likewise: boat-ID writes it in partition ID; whoever acts on statuses (physics,
+// the shore, the launcher) reads each boat's partition on its own (partition_readers.hpp).
+inline constexpr Topic<msgs::BoatStatus> StatusTopicOf(std::string_view boat_id) {
+  return InPartition(kBoatStatusTopic, boat_id);
+}
 
 // Events: transient local (last 64 per writer), so a recorder that matches a boat late (a boat
 // started late, a slow discovery) still hears its phase changes.
@@ -106,7 +115,9 @@ void ForEachTopic(F&& f) {
   f(kEventTopic);
 }
 
-// Topics whose samples travel in the partition their key names (CommandTopicOf).
-constexpr bool PartitionedByKey(std::string_view topic_name) { return topic_name == kActuatorCommandTopic.name; }
+// Topics whose samples travel in the partition their key names (CommandTopicOf, StatusTopicOf).
+constexpr bool PartitionedByKey(std::string_view topic_name) {
+  return topic_name == kActuatorCommandTopic.name || topic_name == kBoatStatusTopic.name;
+}
 
 }  // namespace vfleet::transport

@@ -52,9 +52,9 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
       run_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
       heartbeat_in_(transport::MakeReader(bus, transport::kShoreHeartbeatTopic)),
       physics_heartbeat_in_(transport::MakeReader(bus, transport::kPhysicsHeartbeatTopic)),
-      status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
+      status_in_(transport::MakeReader(bus, transport::StatusTopicOf(config_.id))),
       command_out_(transport::MakeWriter(bus, transport::CommandTopicOf(config_.id))),
-      status_out_(transport::MakeWriter(bus, transport::kBoatStatusTopic)),
+      status_out_(transport::MakeWriter(bus, transport::StatusTopicOf(config_.id))),
       events_out_(transport::MakeWriter(bus, transport::kEventTopic)),
       helm_(vehicle::MakeHelm(config_.setup ? *config_.setup : vehicle::DefaultBoatSetup(config_.kind))) {
   if (config_.instance == 0) config_.instance = DrawInstance();

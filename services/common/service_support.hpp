@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/transport/bus.hpp"
+#include "common/transport/partition_readers.hpp"
 #include "common/transport/raw_bus.hpp"
 
 namespace vfleet::service {
@@ -45,6 +46,16 @@ bool StopRequested() noexcept;
 
 // "[vfleet-boat sail1] message" on stderr, with wall-clock time.
 void Log(const std::string& who, const std::string& message);
+
+// For transport::PartitionReaders: logs the first five samples dropped for naming another boat
+// than their partition's ("dropped a status for 'm1' written in m2's partition").
+template <typename T>
+typename transport::PartitionReaders<T>::OnForeign LogForeign(const std::string& who, const std::string& what) {
+  auto logged = std::make_shared<int>(0);
+  return [who, what, logged](const T& sample, const std::string& partition) {
+    if ((*logged)++ < 5) Log(who, "dropped " + what + " for '" + sample.vehicle_id + "' written in " + partition + "'s partition");
+  };
+}
 
 // Seconds as logs write them: "12.3".
 std::string Seconds(double t);

@@ -230,7 +230,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   const auto wall_start = std::chrono::steady_clock::now();
   auto bus = service::MakeBus(o.dds, "launch", "vfleet-launch");
   if (!bus) return 2;
-  Recorder recorder(*bus);
+  Recorder recorder(*bus, s.BoatIds());
   auto events_out = transport::MakeWriter(*bus, transport::kEventTopic);
   for (const auto& b : s.boats) recorder.Know(b.id);
   for (const auto& ob : s.obstacles) recorder.Know(ob.id);
@@ -491,6 +491,10 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     passed = passed && c.passed;
   }
   for (const auto& p : info.problems) out << "  [FAIL] " << p << "\n";
+  if (const std::uint64_t forged = recorder.foreign_statuses()) {
+    out << "  [WARN] " << forged << " status(es) naming another boat than their partition's were dropped "
+        << "(a fault or a forgery; physics' and the shore's logs name them)\n";
+  }
   const bool record_died = std::any_of(info.faults.begin(), info.faults.end(), [](const Fault& f) { return f.process == "record"; });
   out << "  " << o.out_dir << "/summary.json, states.csv, contacts.csv, events.jsonl"
       << (plotted ? ", tracks.png" : " (plot failed: " + plot_error + ")")

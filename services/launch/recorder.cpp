@@ -6,19 +6,19 @@
 
 namespace vfleet::launch {
 
-Recorder::Recorder(transport::Bus& bus)
+Recorder::Recorder(transport::Bus& bus, const std::vector<std::string>& boats)
     : bus_(bus),
       states_(transport::MakeReader(bus, transport::kFleetStateTopic)),
       contacts_(transport::MakeReader(bus, transport::kContactListTopic)),
       events_(transport::MakeReader(bus, transport::kEventTopic)),
-      status_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
+      status_(bus, transport::kBoatStatusTopic, boats),
       clock_(transport::MakeReader(bus, transport::kRunStateTopic)) {
   // The run's record is written in batches (the launcher's loop wakes at least every 100 ms):
   // a sample per step each waking the launcher would cost the fleet a context switch per step.
   // Events (faults, collisions) and the end of the run still wake it.
   states_->SetWakes(false);
   contacts_->SetWakes(false);
-  status_->SetWakes(false);
+  status_.SetWakes(false);
 }
 
 void Recorder::Take(Record& r, std::ostream* log) {
@@ -50,7 +50,7 @@ void Recorder::Take(Record& r, std::ostream* log) {
     }
     r.events.push_back(std::move(e));
   }
-  for (auto& s : status_->Take()) {
+  for (auto& s : status_.Take()) {
     r.statuses.push_back({static_cast<double>(s.stamp_ns) * 1e-9, s.vehicle_id, s.mode, s.phase, s.mission_revision,
                           s.failsafe, s.nearest_contact, s.nearest_contact_m, s.dead_end});
     const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first

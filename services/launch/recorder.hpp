@@ -8,15 +8,18 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "common/transport/bus.hpp"
+#include "common/transport/partition_readers.hpp"
 #include "services/launch/record.hpp"
 
 namespace vfleet::launch {
 
 class Recorder {
  public:
-  explicit Recorder(transport::Bus& bus);
+  // `boats`: the run's, whose statuses are each read in the boat's partition (partition_readers.hpp).
+  Recorder(transport::Bus& bus, const std::vector<std::string>& boats);
 
   // Adds what arrived to `r`; collisions and refused missions are also written to `log`.
   void Take(Record& r, std::ostream* log);
@@ -25,7 +28,8 @@ class Recorder {
   // known: a stray process on the same domain must not put events in the record.
   void Know(const std::string& id) { known_.insert(id); }
   // The boats' event and status writers it has matched (each boat has one of each).
-  int matched_boats() const { return std::min(events_->matched_writers(), status_->matched_writers()); }
+  int matched_boats() const { return std::min(events_->matched_writers(), status_.matched_writers()); }
+  std::uint64_t foreign_statuses() const noexcept { return status_.foreign(); }
   int matched_broadcasters() const { return contacts_->matched_writers(); }
 
  private:
@@ -33,7 +37,7 @@ class Recorder {
   std::unique_ptr<transport::Reader<msgs::FleetState>> states_;
   std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_;
   std::unique_ptr<transport::Reader<msgs::Event>> events_;
-  std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_;
+  transport::PartitionReaders<msgs::BoatStatus> status_;
   std::unique_ptr<transport::Reader<msgs::SimClock>> clock_;
   std::set<std::string> known_;
 };

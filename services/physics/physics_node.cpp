@@ -41,8 +41,11 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
       state_out_(transport::MakeWriter(bus, transport::kVehicleStateTopic)),
       event_out_(transport::MakeWriter(bus, transport::kEventTopic)),
       heartbeat_(bus, transport::kPhysicsHeartbeatTopic, "physics", clock),
+      commands_in_(bus, transport::kActuatorCommandTopic, scenario_.BoatIds(),
+                   service::LogForeign<msgs::ActuatorCommand>(who_, "a command")),
       contacts_in_(transport::MakeReader(bus, transport::kContactListTopic)),
-      status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
+      status_in_(bus, transport::kBoatStatusTopic, scenario_.BoatIds(),
+                 service::LogForeign<msgs::BoatStatus>(who_, "a status")),
       wind_(vehicle::Wind{scenario_.wind.from_rad, scenario_.wind.speed_mps}, GustsOf(scenario_.wind)) {
   period_ns_ = static_cast<std::uint64_t>(std::llround(scenario_.clock.period_s * 1e9));
   const double duration = options_.duration_s.value_or(scenario_.clock.duration_s);
@@ -60,39 +63,26 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
     boat.heard = clock_.Now();
     boats_.push_back(std::move(boat));
   }
-  for (const auto& b : boats_) commands_in_.push_back(transport::MakeReader(bus, transport::CommandTopicOf(b.config.id)));
   deadline_ = clock_.Now() + Span(options_.start_timeout_s);
 }
 
 std::vector<msgs::ActuatorCommand> PhysicsNode::TakeCommandSamples() {
-  std::vector<msgs::ActuatorCommand> out;
-  for (std::size_t i = 0; i < boats_.size(); ++i) {
-    for (auto& c : commands_in_[i]->Take()) {
-      if (c.vehicle_id == boats_[i].config.id) {
-        if (c.has_intent && !(std::isfinite(c.intent_vx_mps) && std::isfinite(c.intent_vy_mps))) {
-          // A broken controller's intent would poison every peer's prediction: not passed on.
-          if (!boats_[i].warned_intent) {
-            service::Log(who_, c.vehicle_id + ": a command's intent is not finite; not passed on (reported once)");
-          }
-          boats_[i].warned_intent = true;
-          c.has_intent = false;
-        }
-        out.push_back(std::move(c));
-        continue;
-      }
-      // Only boat-ID may write in ID's partition on a secure fleet; a plain one has no such
-      // guard, and a writer there naming another boat is a fault or a forgery either way.
-      if (stats_.foreign_commands++ < 5) {
-        service::Log(who_, "dropped a command for '" + c.vehicle_id + "' written in " + boats_[i].config.id +
-                               "'s partition");
-      }
+  std::vector<msgs::ActuatorCommand> out = commands_in_.Take();
+  for (auto& c : out) {
+    if (!c.has_intent || (std::isfinite(c.intent_vx_mps) && std::isfinite(c.intent_vy_mps))) continue;
+    // A broken controller's intent would poison every peer's prediction: not passed on.
+    for (auto& b : boats_) {
+      if (b.config.id != c.vehicle_id) continue;
+      if (!b.warned_intent) service::Log(who_, c.vehicle_id + ": a command's intent is not finite; not passed on (reported once)");
+      b.warned_intent = true;
     }
+    c.has_intent = false;
   }
   return out;
 }
 
 void PhysicsNode::TakeStatuses() {
-  for (const auto& s : status_in_->Take()) {
+  for (const auto& s : status_in_.Take()) {
     acked_revision_[s.vehicle_id] = s.mission_revision;
     status_stamp_[s.vehicle_id] = s.stamp_ns;
   }
@@ -120,7 +110,7 @@ bool PhysicsNode::FleetReady() {
 void PhysicsNode::ReportStart() {
   // Statuses matter for the start (the mission acks FleetReady waits for); from now on they are
   // taken with each step's commands and need no wake-up of their own.
-  status_in_->SetWakes(false);
+  status_in_.SetWakes(false);
   msgs::SimClock start;
   start.period_ns = period_ns_;
   start.mode = scenario_.clock.mode;
@@ -485,7 +475,12 @@ bool PhysicsNode::Spin(std::chrono::nanoseconds max_wait) {
   return !finished();
 }
 
-RunStats PhysicsNode::stats() const { return stats_; }
+RunStats PhysicsNode::stats() const {
+  RunStats out = stats_;
+  out.foreign_commands = commands_in_.foreign();
+  out.foreign_statuses = status_in_.foreign();
+  return out;
+}
 
 void PhysicsNode::Finish(bool hurry) {
   if (stage_ == Stage::kFinished) return;

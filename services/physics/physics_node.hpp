@@ -30,6 +30,7 @@
 #include "common/msgs/messages.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/transport/bus.hpp"
+#include "common/transport/partition_readers.hpp"
 #include "common/vehicle/vessel.hpp"
 #include "common/vehicle/wind.hpp"
 #include "services/common/heartbeat.hpp"
@@ -50,6 +51,7 @@ struct RunStats {
   std::uint64_t late_steps = 0;
   std::optional<std::uint64_t> taken_up_at;  // the step a restarted physics went on from
   std::uint64_t foreign_commands = 0;        // commands for another boat in a boat's partition: dropped
+  std::uint64_t foreign_statuses = 0;        // statuses alike
   double wall_s = 0;
   std::uint64_t collisions = 0;
 };
@@ -133,12 +135,14 @@ class PhysicsNode {
   std::unique_ptr<transport::Writer<msgs::VehicleState>> state_out_;
   std::unique_ptr<transport::Writer<msgs::Event>> event_out_;
   service::HeartbeatSender heartbeat_;
-  // One per boat, in that boat's partition (transport::CommandTopicOf), in the order of boats_.
-  std::vector<std::unique_ptr<transport::Reader<msgs::ActuatorCommand>>> commands_in_;
-  // Every boat's new commands; one that names another boat than its partition's is dropped.
+  // One per boat, in that boat's partition (transport::CommandTopicOf): only boat-ID may write
+  // there on a secure fleet, and a command there naming another boat is dropped and counted.
+  transport::PartitionReaders<msgs::ActuatorCommand> commands_in_;
+  // Every boat's new commands, boat by boat.
   std::vector<msgs::ActuatorCommand> TakeCommandSamples();
   std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_in_;
-  std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_in_;
+  // One per boat, in its partition (transport::StatusTopicOf): a boat cannot ack for another.
+  transport::PartitionReaders<msgs::BoatStatus> status_in_;
 
   std::vector<Boat> boats_;
   vehicle::WindModel wind_;

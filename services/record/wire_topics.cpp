@@ -10,6 +10,7 @@ namespace {
 
 // The key a partitioned topic's sample names its partition with.
 std::string KeyOf(const msgs::ActuatorCommand& c) { return c.vehicle_id; }
+std::string KeyOf(const msgs::BoatStatus& s) { return s.vehicle_id; }
 template <typename T>
 std::string KeyOf(const T&) { return {}; }
 

@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
   vfleet::service::InstallStopHandlers();
   try {
     std::vector<vfleet::msgs::Mission> missions;
+    std::vector<std::string> boats;  // whose statuses count, each read in its partition (none: any boat's)
     if (*run) {
       auto scenario = vfleet::scenario::LoadScenario(scenario_path);
       if (!scenario) {
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
       for (const auto& b : scenario->boats) {
         if (b.mission) missions.push_back(vfleet::msgs::Mission{b.id, 0, *b.mission, {}});
       }
+      boats = scenario->BoatIds();
     } else if (*push) {
       auto m = vfleet::mission::ParseMissionFile(
           mission_path, unchecked ? vfleet::mission::Checks::kStructureOnly : vfleet::mission::Checks::kChecked);
@@ -84,6 +86,7 @@ int main(int argc, char** argv) {
         return 2;
       }
       missions.push_back(vfleet::msgs::Mission{id, 0, *m, {}});
+      boats = {id};
     } else if (*command && verb == "operator" && argument.empty()) {
       std::cerr << "vfleet-shore command operator: give the command NAME\n";
       return 2;
@@ -97,7 +100,8 @@ int main(int argc, char** argv) {
       vfleet::service::Log("vfleet-shore", "up on domain " + std::to_string(dds.domain_id) + " (" +
                                                bus->transport_description() + ")");
     }
-    vfleet::shore::ShoreStation shore(*bus);
+    if (*command && target != "*") boats = {target};
+    vfleet::shore::ShoreStation shore(*bus, vfleet::SystemClock(), boats);
     const auto ack_ms = std::chrono::milliseconds(static_cast<long>(ack_timeout * 1000));
     const auto command_ms = std::chrono::milliseconds(static_cast<long>(command_timeout * 1000));
 

@@ -11,13 +11,13 @@ namespace vfleet::shore {
 
 using msgs::ModeName;
 
-ShoreStation::ShoreStation(transport::Bus& bus, Clock& clock)
+ShoreStation::ShoreStation(transport::Bus& bus, Clock& clock, const std::vector<std::string>& boats)
     : bus_(bus),
       clock_(clock),
       missions_out_(transport::MakeWriter(bus, transport::kMissionTopic)),
       commands_out_(transport::MakeWriter(bus, transport::kFleetCommandTopic)),
       heartbeat_(bus, transport::kShoreHeartbeatTopic, "shore", clock),
-      status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
+      status_in_(bus, transport::kBoatStatusTopic, boats, service::LogForeign<msgs::BoatStatus>("vfleet-shore", "a status")),
       clock_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
       command_sequence_(static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                                        std::chrono::system_clock::now().time_since_epoch())
@@ -41,7 +41,7 @@ void ShoreStation::KeepResume(const msgs::BoatStatus& s) {
 void ShoreStation::Update(std::ostream* out) {
   heartbeat_.Beat();
   for (auto& c : clock_in_->Take()) finished_ = finished_ || c.finished;
-  for (auto& s : status_in_->Take()) {
+  for (auto& s : status_in_.Take()) {
     auto it = fleet_.find(s.vehicle_id);
     if (out) {
       const bool known = it != fleet_.end();

@@ -21,6 +21,7 @@
 #include "common/core/clock.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/transport/bus.hpp"
+#include "common/transport/partition_readers.hpp"
 #include "services/common/heartbeat.hpp"
 
 namespace vfleet::shore {
@@ -35,7 +36,10 @@ using Sent = std::map<std::string, std::uint32_t>;
 
 class ShoreStation {
  public:
-  explicit ShoreStation(transport::Bus& bus, Clock& clock = SystemClock());
+  // `boats`: the boats whose statuses it acts on, each read in its own partition, where only that
+  // boat may write on a secure fleet (a status there naming another boat is dropped and counted);
+  // none: every boat it hears, in any partition (`status`, a command to every boat).
+  explicit ShoreStation(transport::Bus& bus, Clock& clock = SystemClock(), const std::vector<std::string>& boats = {});
 
   // Takes new statuses; prints changes of phase, mode or revision when `out` is given.
   void Update(std::ostream* out);
@@ -86,7 +90,7 @@ class ShoreStation {
   std::unique_ptr<transport::Writer<msgs::Mission>> missions_out_;
   std::unique_ptr<transport::Writer<msgs::FleetCommand>> commands_out_;
   service::HeartbeatSender heartbeat_;
-  std::unique_ptr<transport::Reader<msgs::BoatStatus>> status_in_;
+  transport::PartitionReaders<msgs::BoatStatus> status_in_;
   std::unique_ptr<transport::Reader<msgs::SimClock>> clock_in_;
   msgs::FleetCommand NewCommand(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument);
   bool Send(const msgs::FleetCommand& command);

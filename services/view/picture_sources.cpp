@@ -31,7 +31,7 @@ void Apply(FleetPicture& p, const msgs::Heartbeat&, Now now) { p.OnShoreHeartbea
 template <typename F>
 void ForEachDrawnTopic(F f) {
   f(transport::kFleetStateTopic);
-  f(transport::kBoatStatusTopic);
+  f(transport::InPartition(transport::kBoatStatusTopic, transport::kAnyPartition));  // every boat's partition
   f(transport::kContactListTopic);
   f(transport::kWindTopic);
   f(transport::kMissionTopic);

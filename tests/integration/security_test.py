@@ -6,7 +6,7 @@ keystores made by vfleet-keys.
                 read-only observer: every fleet state and command is in run.mcap): while it runs, (a) an unsecured
                 vfleet-shore, (b) one holding the shore identity of another keystore and (c) one
                 holding boat-m2's identity each try to push m1 a mission and to stop the fleet;
-                (d) a vfleet-boat holding boat-m2's identity tries to command m1's hull.
+                (d) a vfleet-boat holding boat-m2's identity tries to run as m1 (its commands, its status).
                 None is acknowledged or obeyed: the run passes every check, each boat accepted
                 exactly one mission (revision 1) and never stopped. A capture of the loopback
                 interface holds none of the missions' names, field tree words, topic names or
@@ -132,12 +132,13 @@ def test_fleet():
               f"{who}: its push is not acknowledged (exit {code}: {text.strip().splitlines()[-1] if text.strip() else ''})")
         code, text = run(["vfleet-shore", "command", "stop", *domain, *how])
         print(f"  {who}, command stop: exit {code}")
-    # (d) boat-m2's identity driving m1's hull: m1's commands go in m1's partition, which its
-    # permissions do not grant; a command naming m1 in its own partition physics drops
-    # (the physics unit tests).
+    # (d) boat-m2's identity driving m1's hull or speaking for m1: m1's commands and status go in
+    # m1's partition, which its permissions do not grant (the boat's first endpoint there, its
+    # status reader, is refused before its writers); a command or status naming m1 in m2's own
+    # partition physics and the shore drop (the services' unit tests).
     code, text = run(["vfleet-boat", "--id", "m1", *domain, "--security", keys, "--identity", "boat-m2"], timeout=30)
-    check(code == 2 and "may not publish 'vf_actuator_command' in partition 'm1'" in text,
-          f"boat-m2's identity cannot write m1's commands (exit {code}: a set-up error, not restarted)")
+    check(code == 2 and "role 'boat-m2' may not subscribe to 'vf_boat_status' in partition 'm1'" in text,
+          f"boat-m2's identity cannot run as m1 (exit {code}: a set-up error, not restarted)")
     rest = launcher.communicate(timeout=300)[0]
     stop_capture(cap)
     text = "".join(lines) + rest

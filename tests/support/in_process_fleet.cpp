@@ -59,7 +59,7 @@ std::unique_ptr<InProcessFleet::Service<boat::BoatNode>> InProcessFleet::MakeBoa
 void InProcessFleet::MakeShore() {
   shore_ = std::make_unique<Service<shore::ShoreStation>>();
   shore_->bus = domain_.Join("shore");
-  shore_->node = std::make_unique<shore::ShoreStation>(*shore_->bus, clock_);
+  shore_->node = std::make_unique<shore::ShoreStation>(*shore_->bus, clock_, scenario_.BoatIds());
 }
 
 void InProcessFleet::MakePhysics() {

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     vfleet::test::InProcessFleet::Options options;
     if (argc == 4) options.duration_s = std::atof(argv[3]);
     vfleet::test::InProcessFleet fleet(argv[1], options);
-    vfleet::launch::Recorder recorder(fleet.Join("launch"));
+    vfleet::launch::Recorder recorder(fleet.Join("launch"), fleet.scenario().BoatIds());
     for (const auto& b : fleet.scenario().boats) recorder.Know(b.id);
     for (const auto& o : fleet.scenario().obstacles) recorder.Know(o.id);
     vfleet::launch::Record record;

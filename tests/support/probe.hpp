@@ -16,7 +16,7 @@ namespace vfleet::test {
 class Probe {
  public:
   explicit Probe(transport::Bus& bus)
-      : status_in_(transport::MakeReader(bus, transport::kBoatStatusTopic)),
+      : status_in_(transport::MakeReader(bus, transport::InPartition(transport::kBoatStatusTopic, transport::kAnyPartition))),
         events_in_(transport::MakeReader(bus, transport::kEventTopic)),
         fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
         bus_(bus) {}

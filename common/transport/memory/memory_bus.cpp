@@ -56,6 +56,11 @@ class DomainState {
   std::map<std::string, Entry> topics_;
 };
 
+// As DDS matches partitions: the same name, or a reader in the wildcard and a writer in any named one.
+inline bool PartitionsMatch(const std::string& reader, const std::string& writer) {
+  return reader == writer || (reader == kAnyPartition && !writer.empty());
+}
+
 template <typename T>
 class MemoryReader final : public Reader<T> {
  public:
@@ -66,7 +71,7 @@ class MemoryReader final : public Reader<T> {
     topic_->readers.push_back(this);
     if (topic.qos.durability == Durability::kTransientLocal) {
       for (const MemoryWriter<T>* w : topic_->writers) {
-        if (w->partition() == partition_) w->Replay(*this);
+        if (PartitionsMatch(partition_, w->partition())) w->Replay(*this);
       }
     }
   }
@@ -87,7 +92,7 @@ class MemoryReader final : public Reader<T> {
   int matched_writers() const override {
     std::lock_guard<std::mutex> lock(domain_->mutex);
     return static_cast<int>(std::count_if(topic_->writers.begin(), topic_->writers.end(),
-                                          [&](const MemoryWriter<T>* w) { return w->partition() == partition_; }));
+                                          [&](const MemoryWriter<T>* w) { return PartitionsMatch(partition_, w->partition()); }));
   }
   const std::string& partition() const noexcept { return partition_; }
   // A writer of this process is alive for as long as it exists: a killed service's go with it.
@@ -149,7 +154,7 @@ class MemoryWriter final : public Writer<T> {
     if (!errors.empty()) return errors;
     std::lock_guard<std::mutex> lock(domain_->mutex);
     for (MemoryReader<T>* r : topic_->readers) {
-      if (r->partition() == partition_) r->Deliver(value);
+      if (PartitionsMatch(r->partition(), partition_)) r->Deliver(value);
     }
     if (qos_.durability == Durability::kTransientLocal) Keep(value);
     return true;
@@ -157,7 +162,7 @@ class MemoryWriter final : public Writer<T> {
   int matched_readers() const override {
     std::lock_guard<std::mutex> lock(domain_->mutex);
     return static_cast<int>(std::count_if(topic_->readers.begin(), topic_->readers.end(),
-                                          [&](const MemoryReader<T>* r) { return r->partition() == partition_; }));
+                                          [&](const MemoryReader<T>* r) { return PartitionsMatch(r->partition(), partition_); }));
   }
   const std::string& partition() const noexcept { return partition_; }
   bool WaitForAcknowledgments(std::chrono::nanoseconds /*timeout*/) override { return true; }

@@ -53,8 +53,27 @@ TEST_CASE("a boat commands only its own hull: its commands in its own partition,
   CHECK_FALSE(GrantOf("shore")->Allows(commands, "m1", true));
   // The partition is the boat's id, as the transport names it.
   CHECK(transport::CommandTopicOf("m1").partition == "m1");
-  CHECK(Publishers(transport::kBoatStatusTopic.name) == std::set<std::string>{"boat-m1", "boat-s1"});
   CHECK(m1.Allows(transport::kMissionTopic.name, "", false));
+}
+
+TEST_CASE("a boat speaks only for itself: its status in its own partition, read there by who acts on it",
+          "[security]") {
+  const std::string status(transport::kBoatStatusTopic.name);
+  CHECK(Publishers(status).empty());  // nobody in the default partition
+  const Grant m1 = GrantOf("boat-m1").value();
+  CHECK(m1.Allows(status, "m1", true));
+  CHECK_FALSE(m1.Allows(status, "s1", true));
+  // It hears its own partition only: another process claiming its id writes there.
+  CHECK(m1.Allows(status, "m1", false));
+  CHECK_FALSE(m1.Allows(status, "s1", false));
+  for (const char* reader : {"physics", "shore", "launch", "observer"}) {
+    INFO(reader);
+    CHECK(GrantOf(reader)->Allows(status, "m1", false));
+    CHECK(GrantOf(reader)->Allows(status, "s1", false));
+    CHECK_FALSE(GrantOf(reader)->Allows(status, "m1", true));
+  }
+  CHECK_FALSE(GrantOf("ais")->Allows(status, "m1", false));
+  CHECK(transport::StatusTopicOf("m1").partition == "m1");
 }
 
 TEST_CASE("the observer reads every topic, every boat's commands included, and publishes nothing", "[security]") {

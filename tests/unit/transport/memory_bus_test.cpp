@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/transport/memory/memory_bus.hpp"
+#include "common/transport/partition_readers.hpp"
 #include "tests/support/convert_properties.hpp"
 
 namespace vfleet::transport::test {
@@ -138,6 +139,61 @@ TEST_CASE("memory bus: a late reader of a volatile topic gets nothing written be
   CHECK(late->Take().empty());
   REQUIRE(w->Write(c).ok());
   CHECK(late->Take().size() == 1);
+}
+
+TEST_CASE("memory bus: partitions match by name, a wildcard reader hears every named one", "[transport][memory]") {
+  MemoryDomain domain;
+  auto boats = domain.Join("boats");
+  auto shore = domain.Join("shore");
+  auto m1 = MakeWriter(*boats, StatusTopicOf("m1"));
+  auto m2 = MakeWriter(*boats, StatusTopicOf("m2"));
+  auto plain = MakeWriter(*boats, kBoatStatusTopic);
+  REQUIRE(m1->Write(Status("m1", 1)).ok());
+  // Transient local: late readers get what each writer of their partition kept.
+  auto of_m1 = MakeReader(*shore, StatusTopicOf("m1"));
+  auto any = MakeReader(*shore, InPartition(kBoatStatusTopic, kAnyPartition));
+  auto default_only = MakeReader(*shore, kBoatStatusTopic);
+  CHECK(of_m1->matched_writers() == 1);
+  CHECK(any->matched_writers() == 2);  // m1's and m2's, not the default partition's
+  CHECK(default_only->matched_writers() == 1);
+  REQUIRE(m2->Write(Status("m2", 2)).ok());
+  REQUIRE(plain->Write(Status("x", 3)).ok());
+  const auto first = of_m1->Take();
+  REQUIRE(first.size() == 1);
+  CHECK(first[0].vehicle_id == "m1");
+  std::vector<std::string> heard;
+  for (const auto& s : any->Take()) heard.push_back(s.vehicle_id);
+  CHECK(heard == std::vector<std::string>{"m1", "m2"});
+  const auto rest = default_only->Take();
+  REQUIRE(rest.size() == 1);
+  CHECK(rest[0].vehicle_id == "x");
+}
+
+TEST_CASE("partition readers: each boat's partition on its own, a sample naming another boat dropped and counted",
+          "[transport][memory]") {
+  MemoryDomain domain;
+  auto boats = domain.Join("boats");
+  auto shore = domain.Join("shore");
+  std::vector<std::string> dropped;
+  PartitionReaders<msgs::BoatStatus> of_fleet(*shore, kBoatStatusTopic, {"m1", "m2"},
+                                              [&](const msgs::BoatStatus& s, const std::string& partition) {
+                                                dropped.push_back(s.vehicle_id + " in " + partition);
+                                              });
+  PartitionReaders<msgs::BoatStatus> of_any(*shore, kBoatStatusTopic, {});
+  auto m2 = MakeWriter(*boats, StatusTopicOf("m2"));
+  auto m3 = MakeWriter(*boats, StatusTopicOf("m3"));
+  REQUIRE(m2->Write(Status("m2", 1)).ok());
+  REQUIRE(m2->Write(Status("m1", 2)).ok());  // m2's writer speaking for m1
+  REQUIRE(m3->Write(Status("m3", 3)).ok());  // a boat this reader was not told of
+  std::vector<std::string> kept;
+  for (const auto& s : of_fleet.Take()) kept.push_back(s.vehicle_id);
+  CHECK(kept == std::vector<std::string>{"m2"});
+  CHECK(of_fleet.foreign() == 1);
+  CHECK(dropped == std::vector<std::string>{"m1 in m2"});
+  CHECK(of_fleet.matched_writers() == 1);
+  // Without boats named: every partition, every sample, no way to tell the forgery.
+  CHECK(of_any.Take().size() == 3);
+  CHECK(of_any.foreign() == 0);
 }
 
 TEST_CASE("memory bus: a topic name carries one message type", "[transport][memory]") {

@@ -1,0 +1,64 @@
+#pragma once
+// Reading a topic that is partitioned by key (topics.hpp, PartitionedByKey): boat-ID's samples
+// travel in partition ID, where on a secure fleet only boat-ID may write. One reader per boat
+// whose samples count, each on that boat's partition: a sample there that names another boat is a
+// fault or a forgery (any identity of a plain fleet, or boat-ID speaking for another), so it is
+// dropped and counted. With no boats named, one reader of every partition (kAnyPartition), for
+// the tools that list whatever boats there are; that reader cannot tell who wrote a sample.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/transport/bus.hpp"
+#include "common/transport/topics.hpp"
+
+namespace vfleet::transport {
+
+template <typename T>
+class PartitionReaders {
+ public:
+  // Told of each dropped sample, with the partition it came in.
+  using OnForeign = std::function<void(const T& sample, const std::string& partition)>;
+
+  PartitionReaders(Bus& bus, const Topic<T>& topic, const std::vector<std::string>& boats, OnForeign on_foreign = {})
+      : on_foreign_(std::move(on_foreign)) {
+    if (boats.empty()) readers_.emplace_back("", MakeReader(bus, InPartition(topic, kAnyPartition)));
+    for (const auto& id : boats) readers_.emplace_back(id, MakeReader(bus, InPartition(topic, id)));
+  }
+
+  // Every boat's samples since the last Take(), boat by boat in the order given.
+  std::vector<T> Take() {
+    std::vector<T> out;
+    for (auto& [id, reader] : readers_) {
+      for (auto& sample : reader->Take()) {
+        if (id.empty() || sample.vehicle_id == id) {
+          out.push_back(std::move(sample));
+          continue;
+        }
+        ++foreign_;
+        if (on_foreign_) on_foreign_(sample, id);
+      }
+    }
+    return out;
+  }
+  void SetWakes(bool wakes) {
+    for (auto& [id, reader] : readers_) reader->SetWakes(wakes);
+  }
+  int matched_writers() const {
+    int n = 0;
+    for (const auto& [id, reader] : readers_) n += reader->matched_writers();
+    return n;
+  }
+  std::uint64_t foreign() const noexcept { return foreign_; }
+
+ private:
+  std::vector<std::pair<std::string, std::unique_ptr<Reader<T>>>> readers_;
+  OnForeign on_foreign_;
+  std::uint64_t foreign_ = 0;
+};
+
+}  // namespace vfleet::transport
