@@ -120,8 +120,8 @@ std::string Summary(const std::vector<Row>& rows, const Options& o, double wall_
     for (const auto& x : r.e.others) boats += x.fleet_boat;
   }
   md << rows.size() << " encounters (seed " << o.seed << "; " << sail << " with a sailboat, " << rows.size() - sail
-     << " with a motorboat; " << boats << " of the others are fleet boats), each run alone, with the reactive "
-     << "with the predictive avoidance and with the predictive one where no boat shares its intent, lock-step on "
+     << " with a motorboat; " << boats << " of the others are fleet boats), each run alone, with the reactive avoidance"
+     << ", with the predictive one, and with the predictive one where no boat shares its intent, lock-step on "
         "the in-process fleet; " << escapable
      << " where escape is kinematically possible; " << Fmt("%.0f", wall_s) << " s wall in all.\n\n";
   md << "| avoidance | collisions | in escapable encounters | in the others | smallest clearance (m) | "
