@@ -21,8 +21,9 @@ namespace vfleet::transport {
 template <typename T>
 class PartitionReaders {
  public:
-  // Told of each dropped sample, with the partition it came in.
-  using OnForeign = std::function<void(const T& sample, const std::string& partition)>;
+  // Told of each dropped sample, with the partition it came in and how many were dropped so far
+  // (this one included).
+  using OnForeign = std::function<void(const T& sample, const std::string& partition, std::uint64_t dropped)>;
 
   PartitionReaders(Bus& bus, const Topic<T>& topic, const std::vector<std::string>& boats, OnForeign on_foreign = {})
       : on_foreign_(std::move(on_foreign)) {
@@ -40,7 +41,7 @@ class PartitionReaders {
           continue;
         }
         ++foreign_;
-        if (on_foreign_) on_foreign_(sample, id);
+        if (on_foreign_) on_foreign_(sample, id, foreign_);
       }
     }
     return out;

@@ -51,9 +51,8 @@ void Log(const std::string& who, const std::string& message);
 // than their partition's ("dropped a status for 'm1' written in m2's partition").
 template <typename T>
 typename transport::PartitionReaders<T>::OnForeign LogForeign(const std::string& who, const std::string& what) {
-  auto logged = std::make_shared<int>(0);
-  return [who, what, logged](const T& sample, const std::string& partition) {
-    if ((*logged)++ < 5) Log(who, "dropped " + what + " for '" + sample.vehicle_id + "' written in " + partition + "'s partition");
+  return [who, what](const T& sample, const std::string& partition, std::uint64_t dropped) {
+    if (dropped <= 5) Log(who, "dropped " + what + " for '" + sample.vehicle_id + "' written in " + partition + "'s partition");
   };
 }
 

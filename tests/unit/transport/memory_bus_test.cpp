@@ -176,7 +176,8 @@ TEST_CASE("partition readers: each boat's partition on its own, a sample naming 
   auto shore = domain.Join("shore");
   std::vector<std::string> dropped;
   PartitionReaders<msgs::BoatStatus> of_fleet(*shore, kBoatStatusTopic, {"m1", "m2"},
-                                              [&](const msgs::BoatStatus& s, const std::string& partition) {
+                                              [&](const msgs::BoatStatus& s, const std::string& partition,
+                                                  std::uint64_t /*dropped so far*/) {
                                                 dropped.push_back(s.vehicle_id + " in " + partition);
                                               });
   PartitionReaders<msgs::BoatStatus> of_any(*shore, kBoatStatusTopic, {});
