@@ -76,4 +76,13 @@ bool ValidId(std::string_view id) noexcept {
   return true;
 }
 
+bool ServiceName(std::string_view id) noexcept {
+  for (std::string_view service : {"shore", "physics", "ais", "launch", "observer"}) {
+    if (id == service) return true;
+  }
+  return false;
+}
+
+bool ValidBoatId(std::string_view id) noexcept { return ValidId(id) && !ServiceName(id); }
+
 }  // namespace vfleet::msgs

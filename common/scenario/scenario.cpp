@@ -47,7 +47,7 @@ void ReadBoat(const YAML::Node& node, const std::string& path, const std::string
   MapReader r(node, path, errors);
   BoatConfig b;
   b.id = r.String("id", Need::kRequired).value_or("");
-  if (r.ok() && !msgs::ValidId(b.id)) r.Fail("id", "'" + b.id + "': 1 to 11 letters, digits, '_' or '-'");
+  if (r.ok() && !msgs::ValidBoatId(b.id)) r.Fail("id", "'" + b.id + "': " + std::string(msgs::kBoatIdRule));
   const std::string kind = r.String("kind", std::string(vehicle::KindName(b.kind)));
   if (auto parsed = vehicle::ParseVesselKind(kind)) b.kind = *parsed;
   else r.Fail("kind", "expected " + std::string(vehicle::kVesselKindNames) + ", got '" + kind + "'");

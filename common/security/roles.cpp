@@ -28,10 +28,9 @@ Result<Grant> GrantOf(std::string_view role) {
   }
   if (role == "physics") {
     return Grant{{Name(kVehicleStateTopic.name), Name(kFleetStateTopic.name), Name(kSimClockTopic.name),
-                  Name(kRunStateTopic.name), Name(kWindTopic.name), Name(kPhysicsHeartbeatTopic.name),
-                  Name(kEventTopic.name)},
+                  Name(kRunStateTopic.name), Name(kWindTopic.name), Name(kPhysicsHeartbeatTopic.name)},
                  {Name(kContactListTopic.name)},
-                 {},
+                 {{Name(kEventTopic.name), Name(kPhysicsSource)}},
                  {{Name(kActuatorCommandTopic.name), "*"}, {Name(kBoatStatusTopic.name), "*"}}};
   }
   if (role == "ais") {
@@ -41,11 +40,10 @@ Result<Grant> GrantOf(std::string_view role) {
                  {}};
   }
   if (role == "launch") {
-    return Grant{{Name(kEventTopic.name)},
-                 {Name(kContactListTopic.name), Name(kEventTopic.name), Name(kFleetStateTopic.name),
-                  Name(kRunStateTopic.name)},
-                 {},
-                 {{Name(kBoatStatusTopic.name), "*"}}};
+    return Grant{{},
+                 {Name(kContactListTopic.name), Name(kFleetStateTopic.name), Name(kRunStateTopic.name)},
+                 {{Name(kEventTopic.name), Name(kLauncherSource)}},
+                 {{Name(kBoatStatusTopic.name), "*"}, {Name(kEventTopic.name), "*"}}};
   }
   if (role == "observer") {  // every topic, read only: recorders and viewers
     Grant g;
@@ -57,16 +55,16 @@ Result<Grant> GrantOf(std::string_view role) {
   }
   const std::string id = BoatIdOf(role);
   if (!id.empty()) {
-    if (!msgs::ValidId(id)) {
-      return Error{std::string(role), "'" + id + "' is not a boat id (1 to 11 letters, digits, '_' or '-')"};
+    if (!msgs::ValidBoatId(id)) {
+      return Error{std::string(role), "'" + id + "' is not a boat id (" + std::string(msgs::kBoatIdRule) + ")"};
     }
-    // Its own partition only, for its commands and its status; it reads statuses there to find
-    // another process claiming its id.
-    return Grant{{Name(kEventTopic.name)},
+    // Its own partition only, for its commands, its status and its events; it reads statuses
+    // there to find another process claiming its id.
+    return Grant{{},
                  {Name(kContactListTopic.name), Name(kFleetCommandTopic.name), Name(kFleetStateTopic.name),
                   Name(kMissionTopic.name), Name(kPhysicsHeartbeatTopic.name), Name(kRunStateTopic.name),
                   Name(kShoreHeartbeatTopic.name), Name(kWindTopic.name)},
-                 {{Name(kActuatorCommandTopic.name), id}, {Name(kBoatStatusTopic.name), id}},
+                 {{Name(kActuatorCommandTopic.name), id}, {Name(kBoatStatusTopic.name), id}, {Name(kEventTopic.name), id}},
                  {{Name(kBoatStatusTopic.name), id}}};
   }
   return Error{std::string(role), "unknown role (expected shore, physics, ais, launch, observer or boat-ID)"};

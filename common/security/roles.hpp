@@ -4,16 +4,18 @@
 // subscribes only to what it uses.
 //
 //   shore     missions and fleet commands (and its heartbeat); reads the boats' statuses
-//   physics   vehicle and fleet states, wind, clock, run state, its heartbeat, events
+//   physics   vehicle and fleet states, wind, clock, run state, its heartbeat, its events
 //   ais       contact lists
-//   launch    events (faults); reads what it records
+//   launch    its events (faults); reads what it records
 //   boat-ID   its commands, its status and its events; reads what its controller needs
 //   observer  nothing; reads every topic (vfleet-record, viewers)
 //
-// DDS permissions restrict topics and partitions, not instance keys. Actuator commands travel in
-// each boat's partition (transport::CommandTopicOf), so boat-ID may command only ID's hull, and
-// physics drops a command in ID's partition that names another boat. Statuses and events are
-// one topic for all: a boat identity may write one under another boat's id.
+// DDS permissions restrict topics and partitions, not instance keys. So what a boat writes
+// travels in its own partition (transport::CommandTopicOf, StatusTopicOf, EventTopicOf): boat-ID
+// may command only ID's hull and speak only as ID, and a reader that acts on it (physics, the
+// shore, the launcher) drops a sample in ID's partition that names another writer. Physics' and
+// the launcher's events go in partitions "physics" and "launch", which no boat id may be
+// (msgs::ValidBoatId): a boat cannot report a collision in physics' name.
 
 #include <string>
 #include <string_view>

@@ -1,10 +1,11 @@
 #pragma once
 // Reading a topic that is partitioned by key (topics.hpp, PartitionedByKey): boat-ID's samples
-// travel in partition ID, where on a secure fleet only boat-ID may write. One reader per boat
-// whose samples count, each on that boat's partition: a sample there that names another boat is a
-// fault or a forgery (any identity of a plain fleet, or boat-ID speaking for another), so it is
-// dropped and counted. With no boats named, one reader of every partition (kAnyPartition), for
-// the tools that list whatever boats there are; that reader cannot tell who wrote a sample.
+// travel in partition ID (a service's events in its name's), where on a secure fleet only that
+// identity may write. One reader per writer whose samples count, each on that writer's
+// partition: a sample there whose key (PartitionKeyOf) names another is a fault or a forgery (any
+// identity of a plain fleet, or boat-ID speaking for another), so it is dropped and counted. With
+// no writers named, one reader of every partition (kAnyPartition), for the tools that list
+// whatever boats there are; that reader cannot tell who wrote a sample.
 
 #include <cstdint>
 #include <functional>
@@ -36,7 +37,7 @@ class PartitionReaders {
     std::vector<T> out;
     for (auto& [id, reader] : readers_) {
       for (auto& sample : reader->Take()) {
-        if (id.empty() || sample.vehicle_id == id) {
+        if (id.empty() || PartitionKeyOf(sample) == id) {
           out.push_back(std::move(sample));
           continue;
         }

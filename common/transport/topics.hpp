@@ -92,6 +92,14 @@ inline constexpr Topic<msgs::BoatStatus> StatusTopicOf(std::string_view boat_id)
 // Events: transient local (last 64 per writer), so a recorder that matches a boat late (a boat
 // started late, a slow discovery) still hears its phase changes.
 inline constexpr Topic<msgs::Event> kEventTopic{"vf_event", {Reliability::kReliable, Durability::kTransientLocal, 64}};
+// Each writer's events travel in the partition of their source: boat-ID's in partition ID,
+// physics' in "physics", the launcher's in "launch" (no boat may take a service's name:
+// msgs::ValidBoatId). A secure fleet's permissions let each identity write in its own only, so a
+// boat cannot report a collision as physics, nor a phase as another boat.
+inline constexpr Topic<msgs::Event> EventTopicOf(std::string_view source) { return InPartition(kEventTopic, source); }
+// The event sources of the two services that write events.
+inline constexpr std::string_view kPhysicsSource = "physics";
+inline constexpr std::string_view kLauncherSource = "launch";
 
 }  // namespace vfleet::transport
 
@@ -115,9 +123,17 @@ void ForEachTopic(F&& f) {
   f(kEventTopic);
 }
 
-// Topics whose samples travel in the partition their key names (CommandTopicOf, StatusTopicOf).
-constexpr bool PartitionedByKey(std::string_view topic_name) {
-  return topic_name == kActuatorCommandTopic.name || topic_name == kBoatStatusTopic.name;
+// Topics whose samples travel in the partition one of their members names (CommandTopicOf,
+// StatusTopicOf, EventTopicOf): that member's name, or empty for the others.
+constexpr std::string_view PartitionKeyField(std::string_view topic_name) {
+  if (topic_name == kActuatorCommandTopic.name || topic_name == kBoatStatusTopic.name) return "vehicle_id";
+  if (topic_name == kEventTopic.name) return "source";
+  return {};
 }
+constexpr bool PartitionedByKey(std::string_view topic_name) { return !PartitionKeyField(topic_name).empty(); }
+// The partition a sample of such a topic travels in (the member PartitionKeyField names).
+inline const std::string& PartitionKeyOf(const msgs::ActuatorCommand& c) { return c.vehicle_id; }
+inline const std::string& PartitionKeyOf(const msgs::BoatStatus& s) { return s.vehicle_id; }
+inline const std::string& PartitionKeyOf(const msgs::Event& e) { return e.source; }
 
 }  // namespace vfleet::transport

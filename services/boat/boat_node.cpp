@@ -55,7 +55,7 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
       status_in_(transport::MakeReader(bus, transport::StatusTopicOf(config_.id))),
       command_out_(transport::MakeWriter(bus, transport::CommandTopicOf(config_.id))),
       status_out_(transport::MakeWriter(bus, transport::StatusTopicOf(config_.id))),
-      events_out_(transport::MakeWriter(bus, transport::kEventTopic)),
+      events_out_(transport::MakeWriter(bus, transport::EventTopicOf(config_.id))),
       helm_(vehicle::MakeHelm(config_.setup ? *config_.setup : vehicle::DefaultBoatSetup(config_.kind))) {
   if (config_.instance == 0) config_.instance = DrawInstance();
   // Taken at every pass: their writers' liveliness, and a claim's rival, need no wake-up of

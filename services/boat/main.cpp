@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/msgs/names.hpp"
 #include "common/vehicle/controller_tuning.hpp"
 #include "services/boat/boat_node.hpp"
 #include "services/boat/boat_replay.hpp"
@@ -59,8 +60,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (config.id.empty() || config.id.size() > vfleet::msgs::kMaxIdLength) {
-    std::cerr << "vfleet-boat: --id must be 1 to 11 characters\n";
+  if (!vfleet::msgs::ValidBoatId(config.id)) {
+    std::cerr << "vfleet-boat: --id '" << config.id << "' is not a boat id (" << vfleet::msgs::kBoatIdRule << ")\n";
     return 2;
   }
   config.kind = *vfleet::vehicle::ParseVesselKind(kind);

@@ -47,12 +47,12 @@ bool StopRequested() noexcept;
 // "[vfleet-boat sail1] message" on stderr, with wall-clock time.
 void Log(const std::string& who, const std::string& message);
 
-// For transport::PartitionReaders: logs the first five samples dropped for naming another boat
+// For transport::PartitionReaders: logs the first five samples dropped for naming another writer
 // than their partition's ("dropped a status for 'm1' written in m2's partition").
 template <typename T>
 typename transport::PartitionReaders<T>::OnForeign LogForeign(const std::string& who, const std::string& what) {
   return [who, what](const T& sample, const std::string& partition, std::uint64_t dropped) {
-    if (dropped <= 5) Log(who, "dropped " + what + " for '" + sample.vehicle_id + "' written in " + partition + "'s partition");
+    if (dropped <= 5) Log(who, "dropped " + what + " for '" + transport::PartitionKeyOf(sample) + "' written in " + partition + "'s partition");
   };
 }
 

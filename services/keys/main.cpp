@@ -126,8 +126,8 @@ int main(int argc, char** argv) {
     } else {
       ids = SplitIds(ids_text);
       for (const auto& i : ids) {
-        if (!vfleet::msgs::ValidId(i)) {
-          std::cerr << "vfleet-keys init: --ids: '" << i << "' is not a boat id (1 to 11 letters, digits, '_', '-')\n";
+        if (!vfleet::msgs::ValidBoatId(i)) {
+          std::cerr << "vfleet-keys init: --ids: '" << i << "' is not a boat id (" << vfleet::msgs::kBoatIdRule << ")\n";
           return 2;
         }
       }
@@ -151,8 +151,8 @@ int main(int argc, char** argv) {
     return rc;
   }
   if (*add) {
-    if (!vfleet::msgs::ValidId(id)) {
-      std::cerr << "vfleet-keys add-boat: '" << id << "' is not a boat id (1 to 11 letters, digits, '_', '-')\n";
+    if (!vfleet::msgs::ValidBoatId(id)) {
+      std::cerr << "vfleet-keys add-boat: '" << id << "' is not a boat id (" << vfleet::msgs::kBoatIdRule << ")\n";
       return 2;
     }
     return Issue(k, {"boat-" + id}, validity);

@@ -231,7 +231,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   auto bus = service::MakeBus(o.dds, "launch", "vfleet-launch");
   if (!bus) return 2;
   Recorder recorder(*bus, s.BoatIds());
-  auto events_out = transport::MakeWriter(*bus, transport::kEventTopic);
+  auto events_out = transport::MakeWriter(*bus, transport::EventTopicOf(transport::kLauncherSource));
   for (const auto& b : s.boats) recorder.Know(b.id);
   for (const auto& ob : s.obstacles) recorder.Know(ob.id);
   Record record;
@@ -379,7 +379,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     msgs::Event e;
     e.stamp_ns = static_cast<std::uint64_t>(std::llround(record.last_t_s * 1e9));
     e.kind = kind;
-    e.source = "launch";
+    e.source = transport::kLauncherSource;
     e.subject = f.process.substr(0, msgs::kMaxNameLength);
     e.other = f.Cause().substr(0, msgs::kMaxNameLength);
     e.detail = what.substr(0, msgs::kMaxTextLength);
@@ -491,9 +491,9 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     passed = passed && c.passed;
   }
   for (const auto& p : info.problems) out << "  [FAIL] " << p << "\n";
-  if (const std::uint64_t forged = recorder.foreign_statuses()) {
-    out << "  [WARN] " << forged << " status(es) naming another boat than their partition's were dropped "
-        << "(a fault or a forgery; physics' and the shore's logs name them)\n";
+  if (const std::uint64_t forged = recorder.foreign_samples()) {
+    out << "  [WARN] " << forged << " status(es) or event(s) naming another writer than their partition's were dropped "
+        << "(a fault or a forgery; the first five of each are logged above)\n";
   }
   const bool record_died = std::any_of(info.faults.begin(), info.faults.end(), [](const Fault& f) { return f.process == "record"; });
   out << "  " << o.out_dir << "/summary.json, states.csv, contacts.csv, events.jsonl"

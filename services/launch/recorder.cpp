@@ -4,14 +4,18 @@
 #include <cmath>
 #include <cstdio>
 
+#include "services/common/service_support.hpp"
+
 namespace vfleet::launch {
 
 Recorder::Recorder(transport::Bus& bus, const std::vector<std::string>& boats)
     : bus_(bus),
       states_(transport::MakeReader(bus, transport::kFleetStateTopic)),
       contacts_(transport::MakeReader(bus, transport::kContactListTopic)),
-      events_(transport::MakeReader(bus, transport::kEventTopic)),
-      status_(bus, transport::kBoatStatusTopic, boats),
+      boat_events_(bus, transport::kEventTopic, boats, service::LogForeign<msgs::Event>("vfleet-launch", "an event")),
+      physics_events_(bus, transport::kEventTopic, {std::string(transport::kPhysicsSource)},
+                      service::LogForeign<msgs::Event>("vfleet-launch", "an event")),
+      status_(bus, transport::kBoatStatusTopic, boats, service::LogForeign<msgs::BoatStatus>("vfleet-launch", "a status")),
       clock_(transport::MakeReader(bus, transport::kRunStateTopic)) {
   // The run's record is written in batches (the launcher's loop wakes at least every 100 ms):
   // a sample per step each waking the launcher would cost the fleet a context switch per step.
@@ -38,10 +42,13 @@ void Recorder::Take(Record& r, std::ostream* log) {
       r.contacts.push_back({t, list.step, c.contact_id, c.source, c.x_m, c.y_m, c.course_rad, c.speed_mps, c.radius_m});
     }
   }
-  for (auto& e : events_->Take()) {
+  // Physics' first: in lock-step a step's collision comes before what the boats report of it.
+  auto events = physics_events_.Take();
+  for (auto& e : boat_events_.Take()) events.push_back(std::move(e));
+  // The launcher's own (faults, restarts) are recorded where they happen, so not read here.
+  for (auto& e : events) {
     // Only this run's: a stray process on the same domain must not put events in its record.
-    // The launcher's own (faults, restarts) are recorded where they happen.
-    if (e.source == "launch" || (!known_.empty() && !known_.count(e.subject))) continue;
+    if (!known_.empty() && !known_.count(e.subject)) continue;
     if (log && (e.kind == msgs::EventKind::kCollision || e.kind == msgs::EventKind::kMissionRejected)) {
       char t[32];
       std::snprintf(t, sizeof t, "t=%.1f s", static_cast<double>(e.stamp_ns) * 1e-9);

@@ -28,15 +28,20 @@ class Recorder {
   // known: a stray process on the same domain must not put events in the record.
   void Know(const std::string& id) { known_.insert(id); }
   // The boats' event and status writers it has matched (each boat has one of each).
-  int matched_boats() const { return std::min(events_->matched_writers(), status_.matched_writers()); }
-  std::uint64_t foreign_statuses() const noexcept { return status_.foreign(); }
+  int matched_boats() const { return std::min(boat_events_.matched_writers(), status_.matched_writers()); }
+  // Samples dropped for naming another writer than their partition's: a fault or a forgery.
+  std::uint64_t foreign_samples() const noexcept {
+    return status_.foreign() + boat_events_.foreign() + physics_events_.foreign();
+  }
   int matched_broadcasters() const { return contacts_->matched_writers(); }
 
  private:
   transport::Bus& bus_;
   std::unique_ptr<transport::Reader<msgs::FleetState>> states_;
   std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_;
-  std::unique_ptr<transport::Reader<msgs::Event>> events_;
+  // Events, each writer's in its partition (topics.hpp, EventTopicOf).
+  transport::PartitionReaders<msgs::Event> boat_events_;
+  transport::PartitionReaders<msgs::Event> physics_events_;
   transport::PartitionReaders<msgs::BoatStatus> status_;
   std::unique_ptr<transport::Reader<msgs::SimClock>> clock_;
   std::set<std::string> known_;

@@ -39,7 +39,7 @@ PhysicsNode::PhysicsNode(scenario::Scenario scenario, PhysicsOptions options, tr
       fleet_out_(transport::MakeWriter(bus, transport::kFleetStateTopic)),
       wind_out_(transport::MakeWriter(bus, transport::kWindTopic)),
       state_out_(transport::MakeWriter(bus, transport::kVehicleStateTopic)),
-      event_out_(transport::MakeWriter(bus, transport::kEventTopic)),
+      event_out_(transport::MakeWriter(bus, transport::EventTopicOf(transport::kPhysicsSource))),
       heartbeat_(bus, transport::kPhysicsHeartbeatTopic, "physics", clock),
       commands_in_(bus, transport::kActuatorCommandTopic, scenario_.BoatIds(),
                    service::LogForeign<msgs::ActuatorCommand>(who_, "a command")),
@@ -248,7 +248,7 @@ void PhysicsNode::DetectCollisions() {
       msgs::Event e;
       e.stamp_ns = step_ * period_ns_;
       e.kind = msgs::EventKind::kCollision;
-      e.source = "physics";
+      e.source = transport::kPhysicsSource;
       e.subject = bodies[i].id;
       e.other = bodies[j].id;
       e.x_m = (bodies[i].p.x() + bodies[j].p.x()) / 2;
@@ -311,7 +311,7 @@ void PhysicsNode::ReportWatchdog(const std::string& boat, const std::string& wha
   msgs::Event e;
   e.stamp_ns = step_ * period_ns_;
   e.kind = msgs::EventKind::kWatchdog;
-  e.source = "physics";
+  e.source = transport::kPhysicsSource;
   e.subject = boat;
   e.other = what;
   e.detail = detail;

@@ -24,7 +24,9 @@ Result<std::unique_ptr<McapRecorder>> McapRecorder::Create(transport::RawBus& bu
     auto schema = schemas.find(t.type);
     if (schema == schemas.end()) schema = schemas.emplace(t.type, out.AddSchema(t.type, "omgidl", transport::WireIdlText())).first;
     std::map<std::string, std::string> metadata;
-    if (transport::PartitionedByKey(t.name)) metadata["partition"] = "the sample's key (vehicle_id)";
+    if (transport::PartitionedByKey(t.name)) {
+      metadata["partition"] = "the sample's " + std::string(transport::PartitionKeyField(t.name));
+    }
     const auto id = out.AddChannel(schema->second, t.name, "cdr", metadata);
     r->channels_.push_back({t.name, id, t.open_reader(bus)});
   }

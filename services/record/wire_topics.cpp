@@ -1,6 +1,7 @@
 #include "services/record/wire_topics.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "common/transport/topics.hpp"
 #include "services/record/csv_rows.hpp"
@@ -8,11 +9,16 @@
 namespace vfleet::record {
 namespace {
 
-// The key a partitioned topic's sample names its partition with.
-std::string KeyOf(const msgs::ActuatorCommand& c) { return c.vehicle_id; }
-std::string KeyOf(const msgs::BoatStatus& s) { return s.vehicle_id; }
+// The partition a sample travels in: named by its key on a partitioned topic.
 template <typename T>
-std::string KeyOf(const T&) { return {}; }
+std::string PartitionOf(const T& sample) {
+  if constexpr (std::is_same_v<T, msgs::ActuatorCommand> || std::is_same_v<T, msgs::BoatStatus> ||
+                std::is_same_v<T, msgs::Event>) {
+    return transport::PartitionKeyOf(sample);
+  } else {
+    return {};
+  }
+}
 
 template <typename T>
 WireTopic Entry(const transport::Topic<T>& topic) {
@@ -26,7 +32,7 @@ WireTopic Entry(const transport::Topic<T>& topic) {
   w.partition_of = [by_key](const std::vector<std::uint8_t>& cdr) -> Result<std::string> {
     auto value = transport::DecodeCdr<T>(cdr);
     if (!value) return value.errors();
-    return by_key ? KeyOf(*value) : std::string();
+    return by_key ? PartitionOf(*value) : std::string();
   };
   // A replayer's writer keeps kReplayHistory samples per instance, so that what it sends in a
   // burst is not overwritten before every reader has it.

@@ -35,7 +35,7 @@ void ForEachDrawnTopic(F f) {
   f(transport::kContactListTopic);
   f(transport::kWindTopic);
   f(transport::kMissionTopic);
-  f(transport::kEventTopic);
+  f(transport::InPartition(transport::kEventTopic, transport::kAnyPartition));  // every writer's
   f(transport::kRunStateTopic);
   f(transport::kShoreHeartbeatTopic);
 }

@@ -23,7 +23,8 @@ keystores made by vfleet-keys.
                 one way round.
   certificates  an expired and a not yet valid boat identity, a revoked one, a LAN profile
                 without --security: each refused at start (exit 2) with a message that names
-                the file and the date or the reason; `vfleet-keys check` says the same.
+                the file and the date or the reason; `vfleet-keys check` says the same. No
+                identity is issued for a boat named after a service (its partition is the service's).
 
 Usage: security_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE [OTHER_BIN_DIR]
 Exit 0 pass, 1 fail, 77 skipped (the capture needs root and tcpdump).
@@ -178,6 +179,9 @@ def test_certificates():
     check(code == 0, "an identity valid in January 2020 is issued")
     code, text = run(["vfleet-keys", "add-boat", keys, "later", "--valid-from", "2099-01-01", "--days", "30"])
     check(code == 0, "an identity valid from 2099 is issued")
+    # boat-physics would write in physics' event partition: a service's name is no boat id.
+    code, text = run(["vfleet-keys", "add-boat", keys, "physics"])
+    check(code == 2 and "none of shore, physics" in text, f"no identity for a boat named physics (exit {code})")
     code, text = run(["vfleet-keys", "add-boat", keys, "gone"])
     code, text = run(["vfleet-keys", "revoke", keys, "gone"])
     check(code == 0 and "revoked" in text, "a boat is revoked")

@@ -17,7 +17,7 @@ class Probe {
  public:
   explicit Probe(transport::Bus& bus)
       : status_in_(transport::MakeReader(bus, transport::InPartition(transport::kBoatStatusTopic, transport::kAnyPartition))),
-        events_in_(transport::MakeReader(bus, transport::kEventTopic)),
+        events_in_(transport::MakeReader(bus, transport::InPartition(transport::kEventTopic, transport::kAnyPartition))),
         fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
         bus_(bus) {}
 

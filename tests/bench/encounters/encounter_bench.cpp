@@ -53,7 +53,7 @@ RunResult Run(const scenario::Scenario& s, bool share_intent = true) {
   test::InProcessFleet fleet(s, options);
   transport::Bus& probe = fleet.Join("bench");
   auto states = transport::MakeReader(probe, transport::kFleetStateTopic);
-  auto events = transport::MakeReader(probe, transport::kEventTopic);
+  auto events = transport::MakeReader(probe, transport::InPartition(transport::kEventTopic, transport::kAnyPartition));
   RunResult r;
   auto take = [&] {
     for (const auto& e : events->Take()) {

@@ -79,6 +79,7 @@ boats:
   - {id: this-id-is-too-long, kind: submarine, start: {x: 0}}
   - {id: b, start: {x: 0, y: 0}, mission: {phases: [{name: a, field: wobble}]}}
   - {id: b, start: {x: 1, y: 1}}
+  - {id: launch, start: {x: 2, y: 2}}
 obstacles:
   - {id: z, radius_m: -1, waypoints: [{t_s: 0, x: 0, y: 0}]}
 checks:
@@ -93,6 +94,7 @@ colour: blue
   INFO(all);
   for (const char* fragment : {"clock.mode", "clock.period_s", "boats[0].id", "boats[0].kind", "boats[0].start.y",
                                "boats[1].mission.phases[0].field: unknown field 'wobble'", "duplicate id 'b'",
+                               "boats[3].id: 'launch': 1 to 11 letters, digits, '_' or '-', and none of shore",
                                "obstacles[0].radius_m", "obstacles[0].waypoints", "unknown boat 'nobody'",
                                "unknown check 'teleport'", "unknown key 'colour'"}) {
     CHECK_THAT(all, Catch::Contains(fragment));

@@ -76,6 +76,28 @@ TEST_CASE("a boat speaks only for itself: its status in its own partition, read 
   CHECK(transport::StatusTopicOf("m1").partition == "m1");
 }
 
+TEST_CASE("each writer's events in its own partition: no boat writes as physics, the launcher or another boat",
+          "[security]") {
+  const std::string events(transport::kEventTopic.name);
+  CHECK(Publishers(events).empty());  // nobody in the default partition
+  const Grant m1 = GrantOf("boat-m1").value();
+  CHECK(m1.Allows(events, "m1", true));
+  for (const char* other : {"s1", "physics", "launch"}) {
+    INFO(other);
+    CHECK_FALSE(m1.Allows(events, other, true));
+  }
+  CHECK(GrantOf("physics")->Allows(events, "physics", true));
+  CHECK_FALSE(GrantOf("physics")->Allows(events, "m1", true));
+  CHECK(GrantOf("launch")->Allows(events, "launch", true));
+  CHECK_FALSE(GrantOf("launch")->Allows(events, "physics", true));
+  CHECK(GrantOf("launch")->Allows(events, "m1", false));
+  CHECK(GrantOf("launch")->Allows(events, "physics", false));
+  // The partitions are the sources the services write (transport::EventTopicOf).
+  CHECK(transport::EventTopicOf(transport::kPhysicsSource).partition == "physics");
+  CHECK(transport::EventTopicOf(transport::kLauncherSource).partition == "launch");
+  CHECK(transport::PartitionKeyField(events) == "source");
+}
+
 TEST_CASE("the observer reads every topic, every boat's commands included, and publishes nothing", "[security]") {
   const Grant g = GrantOf("observer").value();
   CHECK(g.publish.empty());
@@ -97,6 +119,14 @@ TEST_CASE("roles are named exactly, and a boat role needs a valid boat id", "[se
   CHECK_FALSE(GrantOf("Shore").ok());
   CHECK_FALSE(GrantOf("boat-").ok());
   CHECK_FALSE(GrantOf("boat-this-id-is-too-long").ok());
+  // A service's name is no boat id: boat-physics would write in physics' partition.
+  for (const char* service : {"boat-shore", "boat-physics", "boat-ais", "boat-launch", "boat-observer"}) {
+    INFO(service);
+    const auto g = GrantOf(service);
+    REQUIRE_FALSE(g.ok());
+    CHECK(ToString(g.errors()).find("none of shore, physics") != std::string::npos);
+  }
+  CHECK(GrantOf("boat-physics2").ok());
   CHECK(BoatIdOf("boat-m1") == "m1");
   CHECK(BoatIdOf("shore").empty());
   CHECK(FleetRoles({"a"}) == std::vector<std::string>{"shore", "physics", "ais", "launch", "observer", "boat-a"});
