@@ -19,6 +19,10 @@ struct Qos {
   // a writer's process is gone within it (Reader::alive_writers), long before the participant's
   // own lease of 10 to 20 s (docs/dds.md §6).
   int liveliness_lease_ms = 0;
+  // A writer that waits for its readers' acknowledgements (a lock-step replayer) asks for them
+  // within milliseconds rather than at the fleet's 100 ms heartbeat (Fast DDS; Cyclone's writers
+  // already ask as soon as they hold unacknowledged data).
+  bool prompt_acknowledgments = false;
 };
 
 // A topic, and the DDS partition its endpoints join ("": the default one). Only endpoints of the

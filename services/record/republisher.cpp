@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -13,6 +14,11 @@
 namespace vfleet::record {
 namespace {
 
+// Lock-step: a writer waits for every reader's acknowledgement once it has sent this many samples
+// since it last did. So no reader has more outstanding than its history holds (a recorder keeps
+// 64 per instance; the writers kReplayHistory). Counted per writer, not over all of them: a wait
+// lasts until the writer's next heartbeat, and every writer's wait then falls in the same few
+// steps of the recording instead of in every batch of a few samples.
 constexpr std::uint64_t kLockstepBatch = 60;
 
 struct Load final : McapVisitor {
@@ -98,7 +104,7 @@ Result<RepublishReport> Republish(const Recording& recording, transport::RawBus&
   const auto start = std::chrono::steady_clock::now();
   auto last_progress = start;
   const std::uint64_t t0 = recording.messages.empty() ? 0 : recording.messages.front().log_time_ns;
-  std::set<transport::RawWriter*> touched;  // written since the last wait for acknowledgments
+  std::map<transport::RawWriter*, std::uint64_t> outstanding;  // sent since its last wait for acknowledgments
   for (std::size_t i = 0; i < recording.messages.size() && !service::StopRequested(); ++i) {
     if (by_message[i] == nullptr) continue;
     const McapMessage& m = recording.messages[i];
@@ -112,12 +118,9 @@ Result<RepublishReport> Republish(const Recording& recording, transport::RawBus&
       continue;
     }
     ++report.sent;
-    // Lock-step: never more outstanding than a reader's history may hold (a recorder keeps 64 per
-    // instance), nor than the writers' (kReplayHistory).
-    touched.insert(by_message[i]);
-    if (o.lockstep && report.sent % kLockstepBatch == 0) {
-      for (auto* writer : touched) writer->WaitForAcknowledgments(std::chrono::seconds(5));
-      touched.clear();
+    if (o.lockstep && ++outstanding[by_message[i]] == kLockstepBatch) {
+      by_message[i]->WaitForAcknowledgments(std::chrono::seconds(5));
+      outstanding[by_message[i]] = 0;
     }
     const auto now = std::chrono::steady_clock::now();
     if (o.progress_every_s > 0 && now - last_progress >= std::chrono::duration<double>(o.progress_every_s)) {

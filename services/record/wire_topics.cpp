@@ -35,9 +35,11 @@ WireTopic Entry(const transport::Topic<T>& topic) {
     return by_key ? PartitionOf(*value) : std::string();
   };
   // A replayer's writer keeps kReplayHistory samples per instance, so that what it sends in a
-  // burst is not overwritten before every reader has it.
+  // burst is not overwritten before every reader has it; a lock-step replay waits for the
+  // readers' acknowledgements, so it asks for them promptly.
   transport::Topic<T> deep = topic;
   deep.qos.history_depth = std::max(deep.qos.history_depth, kReplayHistory);
+  deep.qos.prompt_acknowledgments = true;
   w.open_writer = [deep, partition_of = w.partition_of](transport::RawBus& bus, const std::vector<std::uint8_t>& cdr)
       -> Result<std::unique_ptr<transport::RawWriter>> {
     auto partition = partition_of(cdr);

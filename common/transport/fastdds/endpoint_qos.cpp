@@ -65,7 +65,7 @@ dds::DataWriterQos MakeWriterQos(const Qos& qos, std::uint32_t max_serialized_si
   out.durability_service().history_depth = qos.history_depth;
   // Fast DDS's default is 3 s: a late joiner (or a lost sample's repair) would wait that long for
   // the next heartbeat (docs/dds.md §2).
-  out.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100'000'000);
+  out.reliable_writer_qos().times.heartbeatPeriod = Millis(qos.prompt_acknowledgments ? 2 : 100);
   // A heartbeat on every sample makes each reader schedule an ACKNACK on its event thread (two
   // wake-ups and a packet per sample); a nack suppression of 0 fires a timer per reader at each
   // write. Repairs come from the periodic heartbeat instead (docs/dds.md §7).
