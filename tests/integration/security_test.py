@@ -182,6 +182,8 @@ def test_certificates():
     # boat-physics would write in physics' event partition: a service's name is no boat id.
     code, text = run(["vfleet-keys", "add-boat", keys, "physics"])
     check(code == 2 and "none of shore, physics" in text, f"no identity for a boat named physics (exit {code})")
+    code, text = run(["vfleet-boat", "--id", "launch", "--domain", str(DOMAIN)], timeout=30)
+    check(code == 2 and "none of shore, physics" in text, f"no boat process named launch either (exit {code})")
     code, text = run(["vfleet-keys", "add-boat", keys, "gone"])
     code, text = run(["vfleet-keys", "revoke", keys, "gone"])
     check(code == 0 and "revoked" in text, "a boat is revoked")
