@@ -42,9 +42,11 @@ void Recorder::Take(Record& r, std::ostream* log) {
       r.contacts.push_back({t, list.step, c.contact_id, c.source, c.x_m, c.y_m, c.course_rad, c.speed_mps, c.radius_m});
     }
   }
-  // Physics' first: in lock-step a step's collision comes before what the boats report of it.
+  // Each writer's in its own partition: merged in time order (physics' first within a step).
   auto events = physics_events_.Take();
   for (auto& e : boat_events_.Take()) events.push_back(std::move(e));
+  std::stable_sort(events.begin(), events.end(),
+                   [](const msgs::Event& a, const msgs::Event& b) { return a.stamp_ns < b.stamp_ns; });
   // The launcher's own (faults, restarts) are recorded where they happen, so not read here.
   for (auto& e : events) {
     // Only this run's: a stray process on the same domain must not put events in its record.

@@ -100,9 +100,26 @@ bool PhysicsNode::FleetReady() {
   // A run under way (a boat reports a state past the start): every boat that has answered
   // steps must have its answers in (each boat's come from its own writer, discovered on its
   // own, maybe after its status), so that the run is taken up with all of them rather than
-  // started again from step 0.
+  // started again from step 0. All of them: a writer's history arrives oldest first, and a
+  // take-up from its first part would resume the run steps behind the boats, each then a step
+  // timeout long. The status is of the newest state the boat answered, or of the one after it
+  // that it holds (waiting for that step's contacts or wind).
   for (const auto& [id, stamp] : status_stamp_) {
-    if (stamp > 0 && early_commands_.count(id) == 0) return false;
+    if (stamp == 0) continue;
+    const auto kept = early_commands_.find(id);
+    if (kept == early_commands_.end() || kept->second.empty()) return false;
+    if (kept->second.rbegin()->second.stamp_ns + period_ns_ < stamp) return false;
+  }
+  // In lock-step every boat answered the step physics died in or the one before: a boat whose
+  // newest answer is older is still receiving its history.
+  if (lock_step() && !early_commands_.empty()) {
+    std::uint64_t oldest = UINT64_MAX, newest = 0;
+    for (const auto& [id, kept] : early_commands_) {
+      if (kept.empty()) continue;
+      oldest = std::min(oldest, kept.rbegin()->first);
+      newest = std::max(newest, kept.rbegin()->first);
+    }
+    if (newest > oldest + 1) return false;
   }
   return fleet_out_->matched_readers() >= options_.expect_readers;
 }
