@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <type_traits>
+#include <utility>
 
 #include "common/transport/topics.hpp"
 #include "services/record/csv_rows.hpp"
@@ -9,11 +10,15 @@
 namespace vfleet::record {
 namespace {
 
-// The partition a sample travels in: named by its key on a partitioned topic.
+// The partition a sample travels in: what transport::PartitionKeyOf says, for the types it knows.
+template <typename T, typename = void>
+struct HasPartitionKey : std::false_type {};
+template <typename T>
+struct HasPartitionKey<T, std::void_t<decltype(transport::PartitionKeyOf(std::declval<const T&>()))>> : std::true_type {};
+
 template <typename T>
 std::string PartitionOf(const T& sample) {
-  if constexpr (std::is_same_v<T, msgs::ActuatorCommand> || std::is_same_v<T, msgs::BoatStatus> ||
-                std::is_same_v<T, msgs::Event>) {
+  if constexpr (HasPartitionKey<T>::value) {
     return transport::PartitionKeyOf(sample);
   } else {
     return {};
