@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The test command (README, .ci/run): installs what is missing, builds both DDS variants (Fast DDS
-# into build/, Cyclone DDS into build-cyclone/), runs the decoder fuzzer for a bounded time, then
+# into build/, Cyclone DDS into build-cyclone/), runs the fuzzers for a bounded time, then
 # every test of both builds (the Cyclone build: transport and integration tests; the
 # middleware-free core is tested once, in build/). The Cyclone build's cross-vendor tests (transport interop, the
 # mixed-vendor fleet) take their Fast DDS processes from build/. Exit status non-zero on any failure.
@@ -11,9 +11,8 @@ bash deploy/build.sh
 # The core's tests do not depend on the middleware: the Cyclone build leaves them to build/.
 bash deploy/build.sh --cyclonedds -DVFLEET_INTEROP_BUILD="$PWD/build" -DVFLEET_BUILD_BENCHMARKS=OFF \
   -DVFLEET_BUILD_CORE_TESTS=OFF
-if [[ -x deploy/fuzz-ais.sh ]]; then
-  bash deploy/fuzz-ais.sh "${VFLEET_FUZZ_SECONDS:-60}"
-fi
+# Every parser of untrusted input, for VFLEET_FUZZ_SECONDS each (AIS, MCAP, the YAML files).
+bash deploy/fuzz.sh "${VFLEET_FUZZ_SECONDS:-15}"
 # One build after the other: their integration tests use the same fixed DDS domain ids.
 echo "== tests of the Fast DDS build (build/)"
 ctest --test-dir build --output-on-failure --timeout 600 -j 2

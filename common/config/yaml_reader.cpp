@@ -1,8 +1,14 @@
 #include "common/config/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -13,34 +19,117 @@ std::string LineOf(const YAML::Node& node) {
   return mark.line < 0 ? std::string() : " (line " + std::to_string(mark.line + 1) + ")";
 }
 
+namespace {
+
+// Where each document of a stream starts, and whether it is nothing but a null: enough to count
+// the documents and to see the parser stuck. yaml-cpp 0.7 (Debian 12's) returns another empty
+// document at the same place for ever when a token is left it cannot place, e.g. a ',' after a
+// block sequence (jbeder/yaml-cpp issue 1040, fixed upstream by pull request 1319), and its
+// LoadAll then fills the memory; a stream is therefore walked here, not handed to LoadAll.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  struct Start {
+    YAML::Mark mark;
+    bool lone_null = false;
+  };
+  const std::vector<Start>& starts() const { return starts_; }
+
+  void OnDocumentStart(const YAML::Mark&) override { first_ = true; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Note(mark, true); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Note(mark, false); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    Note(mark, false);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Note(mark, false);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    Note(mark, false);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Note(const YAML::Mark& mark, bool null) {
+    if (first_) starts_.push_back({mark, null});
+    first_ = false;
+  }
+  std::vector<Start> starts_;
+  bool first_ = false;
+};
+
+std::string Where(const YAML::Mark& mark) {
+  return "line " + std::to_string(mark.line + 1) + ", column " + std::to_string(mark.column + 1);
+}
+
+}  // namespace
+
 std::optional<YAML::Node> LoadText(const std::string& text, const std::string& name, Errors& errors) {
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.empty() || docs[0].IsNull()) {
-      errors.push_back({name, "empty file"});
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts documents;
+    while (parser.HandleNextDocument(documents)) {
+      const auto& starts = documents.starts();
+      const std::size_t n = starts.size();
+      if (n >= 2 && starts[n - 1].lone_null && starts[n - 2].lone_null && starts[n - 1].mark.pos == starts[n - 2].mark.pos) {
+        const auto at = static_cast<std::size_t>(starts[n - 1].mark.pos);
+        errors.push_back({name, "not valid YAML: " + Where(starts[n - 1].mark) + ": unexpected '" +
+                                    (at < text.size() ? text.substr(at, 1) : std::string()) + "'"});
+        return std::nullopt;
+      }
+    }
+    const std::size_t count = documents.starts().size();
+    if (count > 1) {
+      errors.push_back({name, "holds " + std::to_string(count) + " YAML documents, expected one"});
       return std::nullopt;
     }
-    if (docs.size() > 1) {
-      errors.push_back({name, "holds " + std::to_string(docs.size()) + " YAML documents, expected one"});
+    YAML::Node root = count == 0 ? YAML::Node() : YAML::Load(text);
+    if (root.IsNull()) {
+      errors.push_back({name, "empty: holds no YAML document"});
       return std::nullopt;
     }
-    return docs[0];
+    return root;
   } catch (const YAML::Exception& e) {
-    errors.push_back({name, "not valid YAML: line " + std::to_string(e.mark.line + 1) + ", column " +
-                                std::to_string(e.mark.column + 1) + ": " + e.msg});
+    errors.push_back({name, "not valid YAML: " + Where(e.mark) + ": " + e.msg});
     return std::nullopt;
   }
 }
 
-std::optional<YAML::Node> LoadFile(const std::string& path, Errors& errors) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    errors.push_back({path, "cannot open file"});
+std::optional<std::string> ReadTextFile(const std::string& path, Errors& errors) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    errors.push_back({path, "is a folder, not a file"});
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return LoadText(text.str(), path, errors);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    errors.push_back({path, std::string("cannot open file: ") + std::strerror(errno)});
+    return std::nullopt;
+  }
+  // Read in blocks up to the bound, so that /dev/zero or a runaway pipe is refused, not swallowed.
+  std::string text;
+  char block[65536];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    text.append(block, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes) {
+      errors.push_back({path, "is larger than " + std::to_string(kMaxTextFileBytes >> 20) +
+                                  " MiB: not a configuration file"});
+      return std::nullopt;
+    }
+  }
+  if (in.bad()) {
+    errors.push_back({path, "cannot read file"});
+    return std::nullopt;
+  }
+  return text;
+}
+
+std::optional<YAML::Node> LoadFile(const std::string& path, Errors& errors) {
+  auto text = ReadTextFile(path, errors);
+  if (!text) return std::nullopt;
+  return LoadText(*text, path, errors);
 }
 
 bool ReadFiniteNumber(const YAML::Node& node, double& out) {

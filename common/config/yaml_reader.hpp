@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,9 +18,14 @@ namespace vfleet::config {
 
 std::string LineOf(const YAML::Node& node);
 
-// Loads a file (or text) as one YAML document; an error names the file and the line.
+// Loads a file (or text) as one YAML document; an error names the file (`name`) and the line. A
+// text that is empty, holds several documents or is not YAML is refused.
 std::optional<YAML::Node> LoadFile(const std::string& path, Errors& errors);
 std::optional<YAML::Node> LoadText(const std::string& text, const std::string& name, Errors& errors);
+
+// A configuration file's text (a scenario, a mission, a field tree), refused beyond this size.
+inline constexpr std::size_t kMaxTextFileBytes = std::size_t{64} << 20;
+std::optional<std::string> ReadTextFile(const std::string& path, Errors& errors);
 
 enum class Need { kOptional, kRequired };
 

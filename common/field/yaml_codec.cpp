@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "common/config/yaml_reader.hpp"
 #include "common/field/kinds.hpp"
 #include "common/field/validate.hpp"
 
@@ -305,28 +304,19 @@ Result<ParsedField> ParseFieldNodeWithVariables(const YAML::Node& node, const st
 }
 
 Result<FieldSpec> ParseFieldYaml(std::string_view text) {
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(std::string(text));
-  } catch (const YAML::Exception& e) {
-    return Error{"(document)", "not valid YAML: line " + std::to_string(e.mark.line + 1) +
-                                   ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg};
-  }
-  if (docs.empty() || docs[0].IsNull()) return Error{"(document)", "empty: expected a field tree"};
-  if (docs.size() > 1) {
-    return Error{"(document)", "holds " + std::to_string(docs.size()) + " YAML documents; a tree file holds one"};
-  }
-  return ParseFieldNode(docs[0], "");
+  Errors errors;
+  auto root = config::LoadText(std::string(text), "(document)", errors);
+  if (!root) return errors;
+  return ParseFieldNode(*root, "");
 }
 
 Result<FieldSpec> ParseFieldYamlFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path, "cannot open file"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  Result<FieldSpec> parsed = ParseFieldYaml(text.str());
+  Errors errors;
+  auto text = config::ReadTextFile(path, errors);
+  if (!text) return errors;
+  Result<FieldSpec> parsed = ParseFieldYaml(*text);
   if (parsed.ok()) return parsed;
-  Errors errors = parsed.errors();
+  errors = parsed.errors();
   for (auto& e : errors) e.where = path + ": " + e.where;
   return errors;
 }

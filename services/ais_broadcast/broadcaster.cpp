@@ -9,9 +9,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <limits>
 
+#include "common/ais/nmea_sentence.hpp"
+#include "services/ais/input.hpp"
 #include "services/ais_broadcast/contact_priority.hpp"
 #include "services/common/service_support.hpp"
 
@@ -53,14 +54,16 @@ Broadcaster::~Broadcaster() {
 bool Broadcaster::Open(std::string& error) {
   // Logged traffic is decoded once at the start, as if all of it had just been heard.
   for (const auto& path : scenario_.ais.files) {
-    std::ifstream in(path);
-    if (!in) {
-      error = "cannot open AIS file " + path;
+    std::string why;
+    auto input = ais_cli::Input::Open(path, why);
+    if (!input) {
+      error = "cannot open AIS file " + why;
       return false;
     }
     std::string line;
     std::size_t n = 0, decoded = 0, rejected = 0;
-    while (std::getline(in, line)) {
+    // Cut at one more than a sentence may hold, so the decoder rejects an overlong line.
+    while (ais_cli::ReadBoundedLine(input->stream(), line, ais::kMaxLineLength + 1)) {
       ais::FeedResult r = decoder_.Feed(line, ++n, 0);
       for (const auto& m : r.messages) logged_.Apply(m);
       decoded += r.messages.size();

@@ -101,6 +101,34 @@ colour: blue
   }
 }
 
+TEST_CASE("a file that is no YAML document is refused with where, and read no further than a bound", "[scenario][errors]") {
+  struct Case {
+    std::string text, expected;
+  };
+  // The first: Debian 12's yaml-cpp loops for ever (and fills the memory) in LoadAll on it.
+  for (const Case& c : {Case{"  - name: x\n  , boats\n", "not valid YAML: line 2, column 3: unexpected ','"},
+                        Case{"- name: x\n, boats\n", "not valid YAML: line 2, column 1: unexpected ','"},
+                        Case{"name: x\n---\nname: y\n", "holds 2 YAML documents, expected one"},
+                        Case{"", "empty: holds no YAML document"}, Case{"# nothing\n", "empty: holds no YAML document"},
+                        Case{"name: [x\n", "not valid YAML: line 2"}}) {
+    const std::string path = Write(c.text);
+    const Result<Scenario> s = LoadScenario(path);
+    std::remove(path.c_str());
+    INFO(c.text);
+    REQUIRE_FALSE(s.ok());
+    CHECK_THAT(ToString(s.errors()), Catch::StartsWith(path + ": ") && Catch::Contains(c.expected));
+  }
+  const Result<Scenario> zero = LoadScenario("/dev/zero");
+  REQUIRE_FALSE(zero.ok());
+  CHECK(ToString(zero.errors()) == "/dev/zero: is larger than 64 MiB: not a configuration file");
+  const Result<Scenario> folder = LoadScenario("/tmp");
+  REQUIRE_FALSE(folder.ok());
+  CHECK(ToString(folder.errors()) == "/tmp: is a folder, not a file");
+  const Result<Scenario> missing = LoadScenario("/nonexistent/s.yaml");
+  REQUIRE_FALSE(missing.ok());
+  CHECK(ToString(missing.errors()) == "/nonexistent/s.yaml: cannot open file: No such file or directory");
+}
+
 TEST_CASE("a boat shares its intent unless the scenario says share_intent: false", "[scenario]") {
   const std::string path = Write(R"(
 name: intents

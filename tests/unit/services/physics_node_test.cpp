@@ -1,12 +1,13 @@
 // vfleet-physics' logic (services/physics/physics_node.hpp) in an in-process fleet: the
 // lock-step protocol (a step integrates only once every boat that is up has answered it), a
-// dead boat slowing the run by step_timeout_s per step without stopping it, collisions as
-// events, and runs that repeat exactly.
+// dead boat slowing the run by step_timeout_s per step without stopping it, a restarted physics
+// taking the run up where the boats are, collisions as events, and runs that repeat exactly.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <map>
 
+#include "common/transport/topics.hpp"
 #include "tests/support/in_process_fleet.hpp"
 #include "tests/support/probe.hpp"
 
@@ -146,6 +147,47 @@ TEST_CASE("a command written in another boat's partition is dropped: m2's writer
     CHECK(forged.states[i].x_m == plain.states[i].x_m);
     CHECK(forged.states[i].y_m == plain.states[i].y_m);
   }
+}
+
+TEST_CASE("a restarted physics waits for a boat's whole history and takes the run up where the boats are",
+          "[services][physics]") {
+  InProcessFleet fleet(ServiceScenario("pair.yaml"));
+  // m1's commands as they were sent, to be sent again by the test standing in for m1.
+  transport::Bus& stand_in = fleet.Join("m1-stand-in");
+  auto heard = transport::MakeReader(stand_in, transport::CommandTopicOf("m1"));
+  Probe probe(fleet.Join("probe"));
+  std::map<std::uint64_t, msgs::ActuatorCommand> sent;
+  REQUIRE(fleet.RunUntil([&] {
+    for (auto& c : heard->Take()) sent[c.step] = c;
+    return fleet.physics().step() >= 60;
+  }));
+  probe.Take();
+  const msgs::BoatStatus status = probe.status("m1");
+  const std::uint64_t newest = sent.rbegin()->first;
+  REQUIRE(newest >= 59);
+  // Physics and m1 die. m1 comes back, to the restarted physics, as a writer whose status (of
+  // step `newest`) arrives at once and whose history of commands arrives in two parts, as a
+  // transient-local history may over DDS: the older part first.
+  fleet.Kill("physics");
+  fleet.Kill("boat-m1");
+  auto status_out = transport::MakeWriter(stand_in, transport::StatusTopicOf("m1"));
+  auto commands_out = transport::MakeWriter(stand_in, transport::CommandTopicOf("m1"));
+  REQUIRE(status_out->Write(status).ok());
+  for (const auto& [step, c] : sent) {
+    if (step + 30 > newest && step + 15 <= newest) REQUIRE(commands_out->Write(c).ok());
+  }
+  fleet.Restart("physics");
+  // A second of the restarted physics' waiting: with only the older part, it has not started.
+  const auto restarted = fleet.clock().Now();
+  fleet.RunUntil([&] { return fleet.clock().Now() - restarted >= std::chrono::seconds(1); });
+  CHECK_FALSE(fleet.physics().stats().taken_up_at.has_value());
+  for (const auto& [step, c] : sent) {
+    if (step + 15 > newest) REQUIRE(commands_out->Write(c).ok());
+  }
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().stats().taken_up_at.has_value(); }));
+  // Taken up at the newest step both boats answered: m2 runs on from where it was, not 15 steps
+  // behind it.
+  CHECK(*fleet.physics().stats().taken_up_at + 1 >= newest);
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ target_compile_definitions(transport_tests PRIVATE
   VFLEET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VFLEET_TRANSPORT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 vfleet_catch_test(transport_dds_tests
-  SOURCES bus_test.cpp ${backend_bus_tests}
+  SOURCES bus_test.cpp raw_decode_test.cpp ${backend_bus_tests}
   DEPS ${backend_deps}
   LABELS integration)
 add_dependencies(transport_dds_tests transport_peer)
