@@ -5,6 +5,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <set>
 
 #include "common/core/clock.hpp"
 #include "common/record/mcap_reader.hpp"
@@ -123,6 +124,7 @@ std::string Undecodable(const RecordedRun& run, const Errors& errors) {
 
 Result<vehicle::VesselKind> RecordedKind(const RecordedRun& run, const std::string& id) {
   std::string undecodable;
+  std::set<std::string> boats;  // the recording's, for the error that names none of them
   for (const auto& r : run.inputs) {
     if (r.topic != transport::kFleetStateTopic.name) continue;
     auto fleet = transport::DecodeCdr<msgs::FleetState>(r.cdr);
@@ -132,10 +134,14 @@ Result<vehicle::VesselKind> RecordedKind(const RecordedRun& run, const std::stri
     }
     for (const auto& s : fleet->states) {
       if (s.vehicle_id == id) return s.kind;
+      boats.insert(s.vehicle_id);
     }
   }
   if (!undecodable.empty()) return Error{run.file, "its fleet states do not decode: " + undecodable};
-  return Error{run.file, "holds no state of boat '" + id + "'"};
+  std::string known;
+  for (const auto& b : boats) known += (known.empty() ? "" : ", ") + b;
+  return Error{run.file, "holds no state of boat '" + id + "'" +
+                             (known.empty() ? std::string(" (no fleet state at all)") : " (its boats: " + known + ")")};
 }
 
 int ReplayBoat(const RecordedRun& rec, const BoatConfig& boat, std::ostream& out) {

@@ -120,7 +120,9 @@ def test_lockstep():
         check(m.group(2) == "steering_rad" and recorded != replayed,
               f"the difference is in the steering, with both values ({recorded} vs {replayed})")
     code, text, err = run(["vfleet-boat", "--replay", mcap, "--id", "zz"])
-    check(code == 2 and "no state of boat 'zz'" in err, f"replay of a boat the recording lacks is refused: {err.strip()}")
+    boats = ", ".join(sorted({r["vehicle"] for r in rows}))
+    check(code == 2 and f"no state of boat 'zz' (its boats: {boats})" in err,
+          f"replay of a boat the recording lacks is refused, naming the boats it holds: {err.strip()}")
     code, _, err = run(["vfleet-boat", "--replay", mcap, "--id", "m1", "--controller", "rudder_gain=3"])
     check(code == 2 and "no such motorboat controller parameter" in err, f"an unknown parameter is refused: {err.strip()}")
 
