@@ -13,13 +13,14 @@
 #include "services/ais/simulate_command.hpp"
 #include "common/scenario/scenario.hpp"
 #include "services/ais_broadcast/broadcast_command.hpp"
+#include "services/common/command_line.hpp"
 
 namespace {
 
 void AddReassemblyOptions(CLI::App* cmd, double& timeout_s, vfleet::ais::ReassemblyLimits& limits) {
   cmd->add_option("--fragment-timeout", timeout_s,
                   "Seconds a multi-sentence message may take to complete (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(vfleet::service::Positive());
   cmd->add_option("--fragment-window", limits.max_sentences_between,
                   "Other sentences tolerated between two fragments of one message (default 40)")
       ->check(CLI::Range(0, 100000));
@@ -90,10 +91,10 @@ int main(int argc, char** argv) {
   contacts_cmd->add_option("--origin", origin_text, "Local frame origin: LAT,LON in degrees")->required();
   contacts_cmd->add_option("--stale-after", stale_after_s,
                            "Seconds without a position report before a contact is stale (default 360)")
-      ->check(CLI::PositiveNumber);
+      ->check(vfleet::service::Positive());
   contacts_cmd->add_option("--forget-after", forget_after_s,
                            "Seconds without any report before a contact is dropped (default 900)")
-      ->check(CLI::PositiveNumber);
+      ->check(vfleet::service::Positive());
   contacts_cmd->add_flag("-q,--quiet", contacts.quiet, "Do not list rejected lines, only the summary");
   AddReassemblyOptions(contacts_cmd, contacts_timeout_s, contacts.reassembly);
 
@@ -113,16 +114,16 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   simulate_cmd->add_option("--seed", simulate.traffic.seed, "Seed of the traffic (default 1)");
   simulate_cmd->add_option("--class-b", simulate.traffic.class_b_share, "Share of class B vessels, 0 to 1 (default 0.3)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(vfleet::service::FiniteIn(0.0, 1.0));
   simulate_cmd->add_option("--radius-m", simulate.traffic.radius_m, "Radius of the traffic's circle (default 2000)")
-      ->check(CLI::PositiveNumber);
+      ->check(vfleet::service::Positive());
   simulate_cmd->add_option("--centre", simulate_centre, "Centre of the circle in the local frame: X,Y in metres (default 0,0)");
   simulate_cmd->add_option("--max-speed", simulate.traffic.max_speed_mps, "Fastest vessel, m/s (default 12)")
-      ->check(CLI::Range(1.6, 50.0));
+      ->check(vfleet::service::FiniteIn(1.6, 50.0));
   simulate_cmd->add_option("--origin", simulate_origin, "Local frame origin: LAT,LON in degrees (default 48.38,-4.49)");
   simulate_cmd->add_option("--scenario", simulate_scenario, "Take the origin from this scenario file");
   simulate_cmd->add_option("--duration", simulate.duration_s, "Seconds to send for (default: until stopped)")
-      ->check(CLI::PositiveNumber);
+      ->check(vfleet::service::Positive());
   simulate_cmd->add_option("--udp", simulate.udp, "Where to send: IPV4:PORT (default 127.0.0.1:10110)");
   simulate_cmd->add_flag("--print", simulate.print, "Write the sentences to stdout instead");
   simulate_cmd->add_flag("--no-pace", no_pace, "With --print and --duration: all at once, not at real rate");
@@ -130,11 +131,7 @@ int main(int argc, char** argv) {
   vfleet::ais_broadcast::BroadcastOptions broadcast;
   auto* broadcast_cmd = vfleet::ais_broadcast::AddBroadcastCommand(app, broadcast);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
 
   try {
     if (*broadcast_cmd) return vfleet::ais_broadcast::RunBroadcast(broadcast);

@@ -12,6 +12,7 @@
 #include "services/boat/boat_node.hpp"
 #include "services/boat/boat_replay.hpp"
 #include "services/common/service_support.hpp"
+#include "services/common/command_line.hpp"
 
 namespace {
 std::string Join(const std::vector<std::string>& names) {
@@ -55,11 +56,7 @@ int main(int argc, char** argv) {
                  "compare its commands with the recorded ones: exit 0 identical, 1 different (the first step that "
                  "differs is printed), 2 unusable recording. --kind defaults to the recorded boat's");
   vfleet::service::AddDdsOptions(app, dds);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
   if (!vfleet::msgs::ValidBoatId(config.id)) {
     std::cerr << "vfleet-boat: --id '" << config.id << "' is not a boat id (" << vfleet::msgs::kBoatIdRule << ")\n";
     return 2;

@@ -108,4 +108,21 @@ std::string Seconds(double t) {
   return buf;
 }
 
+std::optional<ListenAddress> ParseListenAddress(const std::string& text, std::string& why) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0) {
+    why = "expected HOST:PORT, e.g. 127.0.0.1:8080, got '" + text + "'";
+    return std::nullopt;
+  }
+  ListenAddress a{text.substr(0, colon), 0};
+  if (a.host.size() > 2 && a.host.front() == '[' && a.host.back() == ']') a.host = a.host.substr(1, a.host.size() - 2);
+  const std::string port = text.substr(colon + 1);
+  if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos || std::stoi(port) > 65535) {
+    why = "the port of '" + text + "' is not a number from 0 to 65535";
+    return std::nullopt;
+  }
+  a.port = std::stoi(port);
+  return a;
+}
+
 }  // namespace vfleet::service

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -58,5 +59,13 @@ typename transport::PartitionReaders<T>::OnForeign LogForeign(const std::string&
 
 // Seconds as logs write them: "12.3".
 std::string Seconds(double t);
+
+// Where a server listens: "HOST:PORT" (an IPv6 host in brackets), the port from 0 (any free one)
+// to 65535. nullopt, with `why` said, for anything else (vfleet-view --listen, vfleet-launch --view).
+struct ListenAddress {
+  std::string host;
+  int port = 0;
+};
+std::optional<ListenAddress> ParseListenAddress(const std::string& text, std::string& why);
 
 }  // namespace vfleet::service

@@ -5,6 +5,7 @@
 
 #include "services/field/commands.hpp"
 #include "services/field/sim_command.hpp"
+#include "services/common/command_line.hpp"
 
 namespace {
 
@@ -89,11 +90,7 @@ int main(int argc, char** argv) {
       "  --start -20,0,0 --wind 90,5 --duration 240 -o track.csv --plot track.png\n"
       "More, with the commands that draw them: deploy/examples/sim/.");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
 
   try {
     if (*eval) return vfleet::field_cli::Eval(tree, std::cin, std::cerr);

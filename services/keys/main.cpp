@@ -10,6 +10,7 @@
 #include "common/security/keystore.hpp"
 #include "common/security/roles.hpp"
 #include "services/keys/keystore_maker.hpp"
+#include "services/common/command_line.hpp"
 
 namespace {
 
@@ -79,14 +80,14 @@ int main(int argc, char** argv) {
   init->add_option("--scenario", scenario_path, "The fleet's scenario: one boat identity per boat");
   init->add_option("--ids", ids_text, "Boat ids, comma-separated (a fleet without a scenario)");
   init->add_option("--days", days, "Validity of the identities in days (default 365; the CA: 10 years)")
-      ->check(CLI::Range(1.0, 36500.0));
+      ->check(vfleet::service::FiniteIn(1.0, 36500.0));
   init->add_option("--valid-from", valid_from, "YYYY-MM-DD: identities valid from that day (default now)");
   init->add_flag("--force", force, "Replace a keystore already in DIR (a new CA: every old identity stops working)");
 
   auto* add = app.add_subcommand("add-boat", "Issue one more boat's identity from the keystore's CA");
   add->add_option("DIR", dir, "Keystore folder")->required();
   add->add_option("ID", id, "Boat id")->required();
-  add->add_option("--days", days, "Validity in days (default 365)")->check(CLI::Range(-36500.0, 36500.0));
+  add->add_option("--days", days, "Validity in days (default 365)")->check(vfleet::service::FiniteIn(-36500.0, 36500.0));
   add->add_option("--valid-from", valid_from, "YYYY-MM-DD: valid from that day (default now)");
 
   auto* revoke = app.add_subcommand("revoke", "Retire a boat (or another role): its identity is removed and listed "
@@ -97,11 +98,7 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "Explain what is wrong with a keystore, or print every identity's dates");
   check->add_option("DIR", dir, "Keystore folder")->required();
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
   const Keystore k(dir);
   std::time_t from = 0;
   if (!ParseDate(valid_from, from)) {

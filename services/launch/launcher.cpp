@@ -334,42 +334,6 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     if (!o.quiet) out << "  started " << p.name << " (log " << p.log_path << ")\n";
     return true;
   };
-  for (std::size_t i = 0; i + 1 < now.size(); ++i) {
-    if (!start(now[i])) return 1;
-  }
-  // The recorder must hear the run from its first step: physics starts only once the recorder
-  // has matched the boats' writers, and then waits itself until its states have every reader.
-  const int boats_now = static_cast<int>(s.boats.size() - later.size());
-  const auto discovery_deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                             std::chrono::duration<double>(o.start_timeout_s));
-  const auto heard_everyone = [&] {
-    return recorder.matched_boats() >= boats_now && (!broadcaster || recorder.matched_broadcasters() >= 1) &&
-           (!o.record || !supervisor.Running("record") || std::ifstream(ready_file).good());
-  };
-  while (!heard_everyone() && std::chrono::steady_clock::now() < discovery_deadline && !service::StopRequested()) {
-    recorder.Wait(std::chrono::milliseconds(50));
-    recorder.Take(record, nullptr);
-  }
-  if (!heard_everyone()) {
-    out << "vfleet-launch: not every boat and broadcaster was discovered within " << service::Seconds(o.start_timeout_s)
-        << " s (--start-timeout); starting anyway\n";
-  }
-  if (!o.view.empty()) {
-    // By now the view has long been serving (or has said why not, in its log).
-    std::string url;
-    const auto view_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (!(std::ifstream(view_url_file) >> url) && supervisor.Running("view") &&
-           std::chrono::steady_clock::now() < view_deadline) {
-      recorder.Wait(std::chrono::milliseconds(50));
-      recorder.Take(record, nullptr);
-    }
-    if (url.empty()) out << "vfleet-launch: the live view did not start; see " << logs << "/view.log\n";
-    else out << "  live view: " << url << (o.record ? "  (vfleet-view " + o.out_dir + " replays the run after)" : "") << "\n";
-  }
-  if (!start(now.back())) return 1;
-  out.flush();
-
   // A death or a restart: on the progress output, in the record, and on the bus for whoever
   // watches the fleet.
   auto report = [&](msgs::EventKind kind, const Fault& f, const std::string& what) {
@@ -387,24 +351,10 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     (void)events_out->Write(e);
   };
 
-  auto last_progress = std::chrono::steady_clock::now();
-  bool interrupted = false;
-  while (!record.finished) {
-    recorder.Wait(std::chrono::milliseconds(100));
-    recorder.Take(record, &out);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    for (auto it = later.begin(); it != later.end();) {
-      if (wall < it->first) {
-        ++it;
-        continue;
-      }
-      std::string error;
-      if (!supervisor.Start(it->second, policy(it->second.name), error)) info.problems.push_back(error);
-      else if (!o.quiet) out << "  started " << it->second.name << " late, at " << it->first << " s (wall)\n";
-      it = later.erase(it);
-    }
-    // Services exit 0 only once the clock says the run is over (or on SIGTERM); anything else is
-    // a fault, restarted as its policy says while the run goes on.
+  // Services exit 0 only once the clock says the run is over (or on SIGTERM); anything else is
+  // a fault, restarted as its policy says while the run goes on. Also polled while the run
+  // starts, so that a process that dies then is seen at once, not when a wait for it times out.
+  auto poll_processes = [&] {
     const Supervisor::Changes changes = supervisor.Poll(record.last_t_s);
     for (std::size_t i : changes.died) {
       const Fault& f = supervisor.faults()[i];
@@ -426,6 +376,63 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       info.problems.push_back(error);
       out << "vfleet-launch: " << error << "\n";
     }
+  };
+
+  for (std::size_t i = 0; i + 1 < now.size(); ++i) {
+    if (!start(now[i])) return 1;
+  }
+  // The recorder must hear the run from its first step: physics starts only once the recorder
+  // has matched the boats' writers, and then waits itself until its states have every reader.
+  const int boats_now = static_cast<int>(s.boats.size() - later.size());
+  const auto discovery_deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                             std::chrono::duration<double>(o.start_timeout_s));
+  const auto heard_everyone = [&] {
+    return recorder.matched_boats() >= boats_now && (!broadcaster || recorder.matched_broadcasters() >= 1) &&
+           (!o.record || !supervisor.Running("record") || std::ifstream(ready_file).good());
+  };
+  while (!heard_everyone() && std::chrono::steady_clock::now() < discovery_deadline && !service::StopRequested()) {
+    recorder.Wait(std::chrono::milliseconds(50));
+    recorder.Take(record, nullptr);
+    poll_processes();
+  }
+  if (!heard_everyone()) {
+    out << "vfleet-launch: not every boat and broadcaster was discovered within " << service::Seconds(o.start_timeout_s)
+        << " s (--start-timeout); starting anyway\n";
+  }
+  if (!o.view.empty()) {
+    // By now the view has long been serving (or has said why not, in its log).
+    std::string url;
+    const auto view_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!(std::ifstream(view_url_file) >> url) && supervisor.Running("view") &&
+           std::chrono::steady_clock::now() < view_deadline) {
+      recorder.Wait(std::chrono::milliseconds(50));
+      recorder.Take(record, nullptr);
+      poll_processes();
+    }
+    if (url.empty()) out << "vfleet-launch: the live view did not start; see " << logs << "/view.log\n";
+    else out << "  live view: " << url << (o.record ? "  (vfleet-view " + o.out_dir + " replays the run after)" : "") << "\n";
+  }
+  if (!start(now.back())) return 1;
+  out.flush();
+
+  auto last_progress = std::chrono::steady_clock::now();
+  bool interrupted = false;
+  while (!record.finished) {
+    recorder.Wait(std::chrono::milliseconds(100));
+    recorder.Take(record, &out);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    for (auto it = later.begin(); it != later.end();) {
+      if (wall < it->first) {
+        ++it;
+        continue;
+      }
+      std::string error;
+      if (!supervisor.Start(it->second, policy(it->second.name), error)) info.problems.push_back(error);
+      else if (!o.quiet) out << "  started " << it->second.name << " late, at " << it->first << " s (wall)\n";
+      it = later.erase(it);
+    }
+    poll_processes();
     // Without physics nothing moves: the run cannot end once it is gone for good.
     if (supervisor.GaveUp("physics") || (!supervisor.Running("physics") && !supervisor.Restarting("physics"))) {
       recorder.Wait(std::chrono::milliseconds(200));

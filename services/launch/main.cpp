@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include "services/launch/launcher.hpp"
+#include "services/common/command_line.hpp"
+#include "services/common/service_support.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"vfleet-launch: runs a scenario (deploy/scenarios/*.yaml): starts vfleet-physics, vfleet-ais, "
@@ -22,12 +24,12 @@ int main(int argc, char** argv) {
   app.add_option("--bin", bins, "PROCESS=PATH: take one process's executable from elsewhere, e.g. "
                                 "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, record, view, boat-ID, and discovery: "
                                 "the --discovery-server program, by default fast-discovery-server from the PATH)");
-  app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
+  app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)")->check(vfleet::service::Positive());
   app.add_option("--clock", options.clock, "lockstep, realtime or scaled:SPEED in place of the scenario's clock");
   app.add_option("--start-timeout", options.start_timeout_s,
                  "Seconds to wait for every process to be discovered before the run starts anyway "
                  "(default 30; big fleets on one host may need more)")
-      ->check(CLI::Range(1.0, 3600.0));
+      ->check(vfleet::service::FiniteIn(1.0, 3600.0));
   app.add_option("--view", options.view,
                  "Serve the fleet's live chart (vfleet-view) at HOST:PORT, by default 127.0.0.1:8080; prints its URL")
       ->expected(0, 1)
@@ -36,7 +38,7 @@ int main(int argc, char** argv) {
   bool no_record = false;
   app.add_flag("--no-record", no_record, "Do not record the run's DDS traffic to run.mcap (vfleet-record)");
   app.add_option("--progress-every", options.progress_every_s, "Wall seconds between progress lines (default 2)")
-      ->check(CLI::Range(0.05, 3600.0));
+      ->check(vfleet::service::FiniteIn(0.05, 3600.0));
   std::string restart;
   std::vector<std::string> restart_of;
   int max_restarts = -1;
@@ -49,11 +51,7 @@ int main(int argc, char** argv) {
   vfleet::service::AddDdsOptions(app, options.dds,
                                  "DDS domain id (default: the scenario's, else a free one of 20..99; "
                                  "refused if another vfleet-launch of this host runs on it)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
   options.domain_given = app.get_option("--domain")->count() > 0;
   options.record = !no_record;
   for (const auto& b : bins) {
@@ -64,7 +62,7 @@ int main(int argc, char** argv) {
     }
     options.bins[b.substr(0, eq)] = b.substr(eq + 1);
   }
-  if (duration > 0) options.duration_s = duration;
+  if (app.count("--duration") > 0) options.duration_s = duration;
   auto scenario = vfleet::scenario::LoadScenario(path);
   if (!scenario) {
     std::cerr << vfleet::ToString(scenario.errors()) << '\n';
@@ -77,11 +75,9 @@ int main(int argc, char** argv) {
     }
   }
   if (app.get_option("--view")->count() > 0 && options.view.empty()) options.view = "127.0.0.1:8080";
-  if (const auto colon = options.view.rfind(':');
-      !options.view.empty() && (colon == std::string::npos || colon == 0 || colon + 1 == options.view.size() ||
-                                options.view.find_first_not_of("0123456789", colon + 1) != std::string::npos)) {
-    std::cerr << "vfleet-launch: --view takes HOST:PORT (e.g. 127.0.0.1:8080), got '" << options.view
-              << "' (give the scenario before a bare --view)\n";
+  if (std::string why; !options.view.empty() && !vfleet::service::ParseListenAddress(options.view, why)) {
+    std::cerr << "vfleet-launch: --view: " << why
+              << (options.view.find(':') == std::string::npos ? " (give the scenario before a bare --view)" : "") << "\n";
     return 2;
   }
   // The command line over the scenario's supervision: a policy for all, then per process.

@@ -6,6 +6,7 @@
 
 #include "services/common/service_support.hpp"
 #include "services/physics/physics_node.hpp"
+#include "services/common/command_line.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"vfleet-physics: the simulated sea for a scenario's boats (see deploy/scenarios/)."};
@@ -14,25 +15,22 @@ int main(int argc, char** argv) {
   double duration = 0;
   vfleet::service::DdsOptions dds;
   app.add_option("SCENARIO", scenario_path, "Scenario file (YAML)")->required();
-  app.add_option("--start-timeout", options.start_timeout_s, "Seconds to wait for boats and mission acks (default 30)");
+  app.add_option("--start-timeout", options.start_timeout_s, "Seconds to wait for boats and mission acks (default 30)")
+      ->check(vfleet::service::Positive());
   app.add_flag("--expect-contacts", options.expect_contacts, "A contact broadcaster runs: wait for it every lock-step");
-  app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)");
+  app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)")->check(vfleet::service::Positive());
   app.add_option("--expect-readers", options.expect_readers,
                  "Wait (within --start-timeout) until this many processes read the states (default 0)");
   std::string clock;
   app.add_option("--clock", clock, "lockstep, realtime or scaled:SPEED in place of the scenario's clock");
   vfleet::service::AddDdsOptions(app, dds);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
   auto scenario = vfleet::scenario::LoadScenario(scenario_path);
   if (!scenario) {
     std::cerr << vfleet::ToString(scenario.errors()) << '\n';
     return 2;
   }
-  if (duration > 0) options.duration_s = duration;
+  if (app.count("--duration") > 0) options.duration_s = duration;
   if (!clock.empty()) {
     if (auto ok = vfleet::scenario::OverrideClock(scenario.value().clock, clock); !ok) {
       std::cerr << "vfleet-physics: " << vfleet::ToString(ok.errors()) << '\n';

@@ -16,6 +16,7 @@
 #include "services/common/service_support.hpp"
 #include "services/record/mcap_recorder.hpp"
 #include "services/record/wire_topics.hpp"
+#include "services/common/command_line.hpp"
 
 namespace {
 
@@ -236,8 +237,10 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.out, "The MCAP file to write (recording)");
   app.add_option("--topics", o.topics, "Record only these topics (default: all)")->delimiter(',');
   app.add_option("--compression", o.compression, "Chunk compression")->check(CLI::IsMember({"zstd", "none"}));
-  app.add_option("--duration", o.duration_s, "Stop after this many wall seconds (default: at Ctrl-C or SIGTERM)");
-  app.add_option("--progress-every", o.progress_every_s, "Wall seconds between progress lines (0: none)");
+  app.add_option("--duration", o.duration_s, "Stop after this many wall seconds (default: at Ctrl-C or SIGTERM)")
+      ->check(service::Positive());
+  app.add_option("--progress-every", o.progress_every_s, "Wall seconds between progress lines (0: none)")
+      ->check(service::NonNegative());
   app.add_option("--ready-file", o.ready_file,
                  "Create this file once --ready-boats boats' command and status writers are matched");
   app.add_option("--ready-boats", o.ready_boats, "See --ready-file");
@@ -250,7 +253,7 @@ int main(int argc, char** argv) {
   exp->add_option("--topic", topic, "The topic (vfleet-record info lists them)")->required();
   exp->add_flag("--csv", "CSV (the only format)");
   exp->add_option("-o,--output", csv_out, "Write to this file (default: stdout)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
   if (info->parsed()) return Info(file);
   if (exp->parsed()) return Export(file, topic, csv_out);
   if (o.out.empty()) {

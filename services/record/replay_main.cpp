@@ -6,6 +6,7 @@
 
 #include "services/common/service_support.hpp"
 #include "services/record/republisher.hpp"
+#include "services/common/command_line.hpp"
 
 int main(int argc, char** argv) {
   using namespace vfleet;
@@ -17,13 +18,15 @@ int main(int argc, char** argv) {
   record::RepublishOptions o;
   service::DdsOptions dds;
   app.add_option("file", file, "An MCAP file written by vfleet-record")->required();
-  app.add_option("--speed", o.speed, "Recording seconds per wall second (default 1)")->check(CLI::PositiveNumber);
+  app.add_option("--speed", o.speed, "Recording seconds per wall second (default 1)")->check(service::Positive());
   app.add_flag("--lockstep", o.lockstep, "No pacing, as fast as every reliable reader acknowledges (none of them misses a sample)");
   app.add_option("--topics", o.topics, "Only these topics (default: all the recording holds)")->delimiter(',');
-  app.add_option("--wait-for-readers", o.wait_for_readers_s, "Seconds to wait for every topic to have a reader before sending (default 5)");
-  app.add_option("--progress-every", o.progress_every_s, "Wall seconds between progress lines (0: none)");
+  app.add_option("--wait-for-readers", o.wait_for_readers_s, "Seconds to wait for every topic to have a reader before sending (default 5)")
+      ->check(service::NonNegative());
+  app.add_option("--progress-every", o.progress_every_s, "Wall seconds between progress lines (0: none)")
+      ->check(service::NonNegative());
   service::AddDdsOptions(app, dds, "DDS domain id to publish on (default 0); not a running fleet's own");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
   auto recording = record::LoadRecording(file, o.topics);
   if (!recording) {
     std::cerr << "vfleet-replay: " << ToString(recording.errors()) << '\n';

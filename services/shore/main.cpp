@@ -8,6 +8,7 @@
 #include "common/scenario/scenario.hpp"
 #include "services/common/service_support.hpp"
 #include "services/shore/shore_station.hpp"
+#include "services/common/command_line.hpp"
 
 namespace {
 
@@ -29,20 +30,22 @@ int main(int argc, char** argv) {
   std::string scenario_path;
   auto* run = app.add_subcommand("run", "Push every boat's mission from a scenario, then follow the fleet until the run ends");
   run->add_option("SCENARIO", scenario_path, "Scenario file")->required();
-  run->add_option("--ack-timeout", ack_timeout, "Seconds to wait for acknowledgements (default 30)");
+  run->add_option("--ack-timeout", ack_timeout, "Seconds to wait for acknowledgements (default 30)")
+      ->check(vfleet::service::Positive());
 
   std::string id, mission_path;
   auto* push = app.add_subcommand("push", "Push a mission file to one running boat and wait for its answer "
                                           "(exit 0 acknowledged, 1 no answer, 3 refused by the boat)");
   push->add_option("--id", id, "Vehicle id")->required();
   push->add_option("MISSION", mission_path, "Mission file (YAML)")->required();
-  push->add_option("--ack-timeout", ack_timeout, "Seconds to wait for the acknowledgement (default 30)");
+  push->add_option("--ack-timeout", ack_timeout, "Seconds to wait for the acknowledgement (default 30)")
+      ->check(vfleet::service::Positive());
   bool unchecked = false;
   push->add_flag("--unchecked", unchecked, "Send even if the boat's checks would refuse it (to test a boat's own checks)");
 
   double listen = 2.0;
   auto* status = app.add_subcommand("status", "Print the fleet: boat, mode, phase, mission revision, last seen");
-  status->add_option("--listen", listen, "Seconds to listen for statuses (default 2)");
+  status->add_option("--listen", listen, "Seconds to listen for statuses (default 2)")->check(vfleet::service::Positive());
   std::string wait_for;
   status->add_option("--wait-for", wait_for, "Return as soon as this boat has reported (within --listen)");
 
@@ -57,13 +60,10 @@ int main(int argc, char** argv) {
   command->add_option("--id", target, "Target boat (default '*': every boat heard)");
   double command_timeout = 10;
   command->add_option("--ack-timeout", command_timeout,
-                      "Seconds to wait until every targeted boat acknowledges (default 10; resent meanwhile)");
+                      "Seconds to wait until every targeted boat acknowledges (default 10; resent meanwhile)")
+      ->check(vfleet::service::Positive());
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
   vfleet::service::InstallStopHandlers();
   try {
     std::vector<vfleet::msgs::Mission> missions;

@@ -18,6 +18,7 @@
 #include "services/common/service_support.hpp"
 #include "services/view/picture_sources.hpp"
 #include "services/view/view_server.hpp"
+#include "services/common/command_line.hpp"
 
 #ifndef VFLEET_WEB_DIR
 #define VFLEET_WEB_DIR "services/view/web"
@@ -28,28 +29,6 @@ namespace {
 using namespace vfleet;
 constexpr int kRefused = 2;
 const std::string kWho = "vfleet-view";
-
-struct Address {
-  std::string host;
-  int port = 0;
-};
-
-std::optional<Address> ParseAddress(const std::string& text, std::string& why) {
-  const auto colon = text.rfind(':');
-  if (colon == std::string::npos || colon == 0) {
-    why = "expected HOST:PORT, e.g. 127.0.0.1:8080, got '" + text + "'";
-    return std::nullopt;
-  }
-  Address a{text.substr(0, colon), 0};
-  if (a.host.size() > 2 && a.host.front() == '[' && a.host.back() == ']') a.host = a.host.substr(1, a.host.size() - 2);
-  const std::string port = text.substr(colon + 1);
-  if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos || std::stoi(port) > 65535) {
-    why = "the port of '" + text + "' is not a number from 0 to 65535";
-    return std::nullopt;
-  }
-  a.port = std::stoi(port);
-  return a;
-}
 
 bool Loopback(const std::string& host) { return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0; }
 
@@ -100,20 +79,20 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_path, "The fleet's scenario (origin, areas); a run folder's own by default");
   double speed = 1.0;
   app.add_option("--speed", speed, "Replay: simulated seconds per second (default 1; 0: as fast as it reads)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(service::NonNegative());
   double rate_hz = 10;
-  app.add_option("--rate", rate_hz, "Updates a second pushed to each page (default 10)")->check(CLI::Range(0.5, 50.0));
+  app.add_option("--rate", rate_hz, "Updates a second pushed to each page (default 10)")->check(service::FiniteIn(0.5, 50.0));
   std::string web_dir;
   app.add_option("--web-dir", web_dir,
                  "Folder of the page's files (default: ../share/vfleet/web beside the program if installed, "
                  "else the source tree's services/view/web)");
   std::string url_file;
   app.add_option("--url-file", url_file, "Write the page's URL to this file once it is served");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
 
   if (web_dir.empty()) web_dir = DefaultWebDir();
   std::string why;
-  const auto address = ParseAddress(listen, why);
+  const auto address = service::ParseListenAddress(listen, why);
   if (!address) {
     std::cerr << kWho << ": --listen: " << why << "\n";
     return kRefused;

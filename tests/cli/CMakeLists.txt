@@ -15,3 +15,11 @@ add_test(NAME "cli: vfleet-ais exit codes, messages and outputs"
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/ais_cli_test.py $<TARGET_FILE:vfleet-ais>
                  $<TARGET_FILE:ais_gpsdecode_compare> ${PROJECT_SOURCE_DIR}/tests/data/ais)
 set_tests_properties("cli: vfleet-ais exit codes, messages and outputs" PROPERTIES LABELS cli)
+# Every program, so only where the services are built.
+if(TARGET vfleet-launch)
+add_test(NAME "cli: every program refuses a number option that is not a finite number in range"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/number_options_test.py ${CMAKE_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR}/tests/integration/scenarios/two-boats-cross.yaml)
+set_tests_properties("cli: every program refuses a number option that is not a finite number in range"
+                     PROPERTIES LABELS cli)
+endif()

@@ -4,7 +4,7 @@ over DDS (the build's backend) on loopback, each test on a DDS domain of its own
 
 Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST [OTHER_BIN_DIR]
 Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds,
-       ais_simulated, start_timeout, in_process, discovery_server, lan_netns_discovery_server (Fast DDS
+       ais_simulated, start_timeout, view_refused, in_process, discovery_server, lan_netns_discovery_server (Fast DDS
        builds), mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other DDS
        backend)
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
@@ -15,6 +15,7 @@ import os
 import re
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -28,7 +29,8 @@ MISSIONS = os.path.join(SRC, "tests/integration/missions")
 DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic": 143, "in_process": 144,
           "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148,
           "lan_netns": 149, "ais_simulated": 159,
-          "start_timeout": 164, "discovery_server": 169, "lan_netns_discovery_server": 171}[TEST]
+          "start_timeout": 164, "discovery_server": 169, "lan_netns_discovery_server": 171,
+          "view_refused": 179}[TEST]
 failures = []
 
 
@@ -197,6 +199,29 @@ def test_start_timeout():
     check(took < 30, f"each wait ended after 4 s, not the default 30 (the whole run took {took:.1f} s)")
 
 
+def test_view_refused():
+    # The live view cannot serve (its port is taken) and exits at once: the launcher says so and
+    # starts the run without waiting for it, as for any process that dies while the run starts.
+    out = os.path.join(WORK, "view-refused")
+    shutil.rmtree(out, ignore_errors=True)
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        started = time.monotonic()
+        run = subprocess.run([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "two-boats-cross.yaml"),
+                              "--out", out, "--domain", str(DOMAIN), "--quiet", "--no-record", "--duration", "3",
+                              "--view", f"127.0.0.1:{port}"], capture_output=True, text=True, timeout=300)
+        took = time.monotonic() - started
+    print(run.stdout[-2000:], run.stderr[-1000:], sep="\n")
+    check(re.search(r"view died \(exit status 2 .*\), not restarted: it would refuse again", run.stdout) is not None,
+          "the launcher reports the view's refusal, and does not restart it")
+    check("the live view did not start" in run.stdout, "and says the live view did not start")
+    check(run.returncode == 0 and "PASSED" in run.stdout, "the run itself goes on and passes")
+    view_wait = 10  # what the launcher gives a view to start
+    check(took < view_wait, f"the launcher did not wait for the dead view ({took:.1f} s in all, under {view_wait} s)")
+
+
 def test_deterministic():
     a = os.path.join(WORK, "det-a")
     b = os.path.join(WORK, "det-b")
@@ -281,7 +306,6 @@ def test_bad_profile():
 
 
 def test_ais_feeds():
-    import socket
     out = os.path.join(WORK, "ais")
     shutil.rmtree(out, ignore_errors=True)
     run = subprocess.Popen([os.path.join(BIN, "vfleet-launch"), os.path.join(SCENARIOS, "ais-feeds.yaml"), "--out", out,

@@ -1,0 +1,79 @@
+#pragma once
+// The command line as every vfleet program reads it (header-only: the offline tools link no
+// service support).
+//
+// ParseCommandLine: exit 0 after --help, 2 for bad usage (docs/conventions.md), not CLI11's
+// own codes.
+//
+// Validators for the number options. CLI11's own (Range, PositiveNumber, NonNegativeNumber) let
+// "nan" through, since it compares false with every bound, and an unchecked FLOAT option takes
+// "inf" and "-1": a timeout of nan or a duration of inf then runs as something nobody asked for.
+// These refuse every value that is not a finite number in range.
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <string>
+
+namespace vfleet::service {
+
+// nullopt: parsed, go on. Otherwise the exit status (after CLI11 has printed help or the error).
+inline std::optional<int> ParseCommandLine(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  return std::nullopt;
+}
+
+namespace detail {
+
+// True if all of `text` is a finite number, then in `value`.
+inline bool FiniteNumber(const std::string& text, double& value) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && std::isfinite(value);
+}
+
+inline std::string Shown(double v) {
+  std::string s = std::to_string(v);
+  s.erase(s.find_last_not_of('0') + 1);
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+// A validator of a finite number that `accept` takes; `expected` says what it takes.
+template <typename Accept>
+CLI::Validator Number(const std::string& description, const std::string& expected, Accept accept) {
+  return CLI::Validator(
+      [expected, accept](std::string& text) -> std::string {
+        double v = 0;
+        if (FiniteNumber(text, v) && accept(v)) return {};
+        return "expected " + expected + ", got '" + text + "'";
+      },
+      description);
+}
+
+}  // namespace detail
+
+// A finite number from `min` to `max`, both included.
+inline CLI::Validator FiniteIn(double min, double max) {
+  const std::string range = "[" + detail::Shown(min) + ", " + detail::Shown(max) + "]";
+  return detail::Number("in " + range, "a number in " + range, [min, max](double v) { return v >= min && v <= max; });
+}
+
+// A finite number > 0.
+inline CLI::Validator Positive() {
+  return detail::Number("> 0", "a number greater than 0", [](double v) { return v > 0; });
+}
+
+// A finite number >= 0.
+inline CLI::Validator NonNegative() {
+  return detail::Number(">= 0", "a number of 0 or more", [](double v) { return v >= 0; });
+}
+
+}  // namespace vfleet::service
