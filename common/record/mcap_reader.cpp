@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <vector>
@@ -41,6 +42,10 @@ class Reader {
   Reader(const std::string& path, McapVisitor& visitor) : path_(path), visitor_(visitor) {}
 
   Result<McapReadReport> Run() {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path_, ec)) {
+      return Error{path_, "is a folder, not a recording (a run folder holds its recording as run.mcap)"};
+    }
     std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path_.c_str(), "rb"));
     if (!file) return Error{path_, std::string("cannot open: ") + std::strerror(errno)};
     if (std::fseek(file.get(), 0, SEEK_END) != 0) return Error{path_, "cannot seek"};

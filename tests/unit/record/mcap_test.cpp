@@ -172,6 +172,9 @@ TEST_CASE("a file that is not MCAP is refused as such", "[record]") {
   CHECK(ToString(report.errors()).find("not an MCAP file") != std::string::npos);
   std::remove(path.c_str());
   CHECK_FALSE(ReadMcap(TempPath("missing.mcap"), got).ok());
+  auto folder = ReadMcap("/tmp", got);
+  REQUIRE_FALSE(folder.ok());
+  CHECK(ToString(folder.errors()) == "/tmp: is a folder, not a recording (a run folder holds its recording as run.mcap)");
 }
 
 }  // namespace
