@@ -12,15 +12,14 @@
 #include "common/ais/contacts.hpp"
 #include "common/ais/decoder.hpp"
 #include "services/ais/gpsd_json.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
 
 namespace {
 
 using namespace vfleet;
 using namespace vfleet::ais;
 
-void Require(bool condition) {
-  if (!condition) __builtin_trap();
-}
+using fuzz::Require;
 
 void CheckPosition(const std::optional<GeoPoint>& p) {
   if (!p) return;

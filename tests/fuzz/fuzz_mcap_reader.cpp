@@ -5,8 +5,6 @@
 //
 // Seeds: with VFLEET_FUZZ_WRITE_SEEDS=DIR set, the target writes small recordings of vfleet's own
 // writer into DIR (zstd and uncompressed chunks, one cut short) and exits (deploy/fuzz.sh).
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -17,14 +15,14 @@
 
 #include "common/record/mcap_reader.hpp"
 #include "common/record/mcap_writer.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
 
 namespace {
 
+using namespace vfleet;
 using namespace vfleet::record;
 
-void Require(bool condition) {
-  if (!condition) __builtin_trap();
-}
+using fuzz::Require;
 
 class CountingVisitor final : public McapVisitor {
  public:
@@ -63,11 +61,6 @@ void WriteCut(const std::string& from, const std::string& to, long keep) {
   if (std::fclose(out) != 0) std::exit(1);
 }
 
-std::string& ScratchPath() {
-  static std::string path;
-  return path;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -80,22 +73,13 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     std::exit(0);
   }
   // The reader takes a path: each input is written to one scratch file of this process.
-  char name[] = "/tmp/vfleet-fuzz-mcap-XXXXXX";
-  const int fd = mkstemp(name);
-  if (fd < 0) std::abort();
-  close(fd);
-  ScratchPath() = name;
-  std::atexit([] { std::remove(ScratchPath().c_str()); });
+  fuzz::ScratchFile::Create("input.mcap");
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::FILE* f = std::fopen(ScratchPath().c_str(), "wb");
-  if (f == nullptr) std::abort();
-  if (size > 0 && std::fwrite(data, 1, size, f) != size) std::abort();
-  std::fclose(f);
   CountingVisitor visitor;
-  auto report = ReadMcap(ScratchPath(), visitor);
+  auto report = ReadMcap(fuzz::ScratchFile::Write(data, size), visitor);
   if (report) {
     Require(report->messages == visitor.messages);
     Require(report->chunk_bytes <= size);

@@ -16,15 +16,14 @@
 #include "common/field/kinds.hpp"
 #include "common/mission/controller.hpp"
 #include "common/mission/validate_mission.hpp"
+#include "tests/fuzz/fuzz_support.hpp"
 
 namespace {
 
 using namespace vfleet;
 using namespace vfleet::mission;
 
-void Require(bool condition) {
-  if (!condition) __builtin_trap();
-}
+using fuzz::Require;
 
 // Mostly ordinary numbers, sometimes the edges a forged sample may carry.
 double Number(FuzzedDataProvider& in) {
