@@ -1,6 +1,8 @@
 #include "common/mission/validate_mission.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <initializer_list>
 #include <string>
 
@@ -126,6 +128,57 @@ void CheckFailsafes(const MissionSpec& m, Errors& out) {
   }
 }
 
+// Phases that hand over to each other by `time_in_phase_s: 0` alone, round to where they began
+// (a phase back to itself too), would change phase at every tick for ever: a phase-change event
+// and a log line 10 times a second, and nothing gained. Refused at the transition that closes
+// the round.
+void CheckInstantRounds(const MissionSpec& m, Errors& out) {
+  const std::size_t n = m.phases.size();
+  auto index_of = [&](const std::string& name) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (m.phases[i].name == name) return i;
+    }
+    return n;
+  };
+  auto instant = [](const Transition& t) {
+    return t.condition == ConditionKind::kTimeInPhase && t.seconds == 0 && !t.target_phase.empty();
+  };
+  enum class Mark { kNew, kOnPath, kDone };
+  std::vector<Mark> mark(n, Mark::kNew);
+  std::vector<std::size_t> path;
+  // Depth first along instant transitions; a phase met again on the path closes a round.
+  std::function<bool(std::size_t)> visit = [&](std::size_t i) {
+    mark[i] = Mark::kOnPath;
+    path.push_back(i);
+    for (std::size_t j = 0; j < m.phases[i].transitions.size(); ++j) {
+      const Transition& t = m.phases[i].transitions[j];
+      if (!instant(t)) continue;
+      const std::size_t next = index_of(t.target_phase);
+      if (next == n || mark[next] == Mark::kDone) continue;
+      if (mark[next] == Mark::kOnPath) {
+        std::string round;
+        for (auto k = std::find(path.begin(), path.end(), next); k != path.end(); ++k) {
+          round += "'" + m.phases[*k].name + "' -> ";
+        }
+        round += "'" + m.phases[next].name + "'";
+        out.push_back({Index(Index("phases", i) + ".transitions", j),
+                       (next == i ? "goes back to its own phase on time_in_phase_s: 0"
+                                  : "closes the round " + round + ", each on time_in_phase_s: 0") +
+                           ": the phase would change at every tick for ever (give a time above 0; a parameter "
+                           "that follows a contact is a live node)"});
+        return true;
+      }
+      if (visit(next)) return true;
+    }
+    path.pop_back();
+    mark[i] = Mark::kDone;
+    return false;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (mark[i] == Mark::kNew && visit(i)) return;
+  }
+}
+
 // Every check; the compiled trees go to `compiled` when it is given.
 Errors Check(const MissionSpec& m, std::vector<field::Field>* compiled) {
   Errors out;
@@ -160,6 +213,7 @@ Errors Check(const MissionSpec& m, std::vector<field::Field>* compiled) {
     }
     for (const auto& b : phase.bindings) CheckBinding(b, phase.field, tree.ok(), path, out);
   }
+  if (m.phases.size() <= kMaxPhases) CheckInstantRounds(m, out);
   CheckFailsafes(m, out);
   return out;
 }

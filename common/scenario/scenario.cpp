@@ -1,6 +1,9 @@
 #include "common/scenario/scenario.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
 
 #include "common/config/yaml_reader.hpp"
 #include "common/core/angles.hpp"
@@ -14,6 +17,46 @@ using config::MapReader;
 using config::Need;
 
 std::string Index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+// 1000000, 0.001, 31622400: as a scenario would write the bound.
+std::string Shown(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", v);
+  return text;
+}
+
+// Refuses `value` of `key` outside [min, max] (`open_min`: ]min, max]).
+void RequireIn(MapReader& r, const std::string& key, double value, double min, double max, const char* unit,
+               bool open_min = false) {
+  const bool low_ok = open_min ? value > min : value >= min;
+  if (low_ok && value <= max) return;
+  r.Fail(key, "must be in " + std::string(open_min ? "]" : "[") + Shown(min) + ", " + Shown(max) + "]" + unit +
+                  ", got " + Shown(value));
+}
+
+// A whole number in [min, max], e.g. a seed or a port (3.5 is no port: refused, not cut to 3).
+std::optional<double> WholeNumber(MapReader& r, const std::string& key, double fallback, double min, double max) {
+  const double v = r.Number(key, fallback);
+  if (v >= min && v <= max && v == std::floor(v)) return v;
+  r.Fail(key, "must be a whole number in [" + Shown(min) + ", " + Shown(max) + "], got " + Shown(v));
+  return std::nullopt;
+}
+
+void RequireNear(MapReader& r, const std::string& key, const Eigen::Vector2d& p) {
+  if (std::abs(p.x()) <= kFarthestM && std::abs(p.y()) <= kFarthestM) return;
+  r.Fail(key, "(" + Shown(p.x()) + ", " + Shown(p.y()) + ") is more than " + Shown(kFarthestM) +
+                  " m from the origin in x or y");
+}
+
+// A file a scenario names, relative to the scenario's folder unless absolute.
+std::optional<std::string> FileOf(MapReader& r, const std::string& key, const YAML::Node& node,
+                                  const std::string& folder) {
+  if (!node.IsScalar() || node.Scalar().empty()) {
+    r.Fail(key, "expected a file name");
+    return std::nullopt;
+  }
+  return node.Scalar().front() == '/' ? node.Scalar() : folder + "/" + node.Scalar();
+}
 
 std::string Folder(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -34,9 +77,9 @@ void ReadClock(const YAML::Node& node, const std::string& path, ClockConfig& c, 
   c.step_timeout_s = r.Number("step_timeout_s", c.step_timeout_s);
   c.watchdog_s = r.Number("watchdog_s", c.watchdog_s);
   if (!(c.period_s >= 0.001 && c.period_s <= 10)) r.Fail("period_s", "must be in [0.001, 10] s");
-  if (!(c.duration_s > 0)) r.Fail("duration_s", "must be > 0");
-  if (!(c.speed > 0)) r.Fail("speed", "must be > 0");
-  if (!(c.step_timeout_s > 0)) r.Fail("step_timeout_s", "must be > 0");
+  RequireIn(r, "duration_s", c.duration_s, 0, kLongestRunS, " s", true);
+  RequireIn(r, "speed", c.speed, kSlowestClock, kFastestClock, "");
+  RequireIn(r, "step_timeout_s", c.step_timeout_s, 0, kLongestStepTimeoutS, " s", true);
   if (!(c.watchdog_s > 0 && c.watchdog_s <= 3600)) r.Fail("watchdog_s", "must be in ]0, 3600] s");
   if (mode == "realtime") c.speed = 1;
   r.Finish();
@@ -54,22 +97,25 @@ void ReadBoat(const YAML::Node& node, const std::string& path, const std::string
   b.length_m = r.Number("length_m", vehicle::DefaultLengthM(b.kind));
   if (!(b.length_m > 0 && b.length_m < 100)) r.Fail("length_m", "must be in ]0, 100[ m");
   b.start_delay_s = r.Number("start_delay_s", 0.0);
-  if (b.start_delay_s < 0) r.Fail("start_delay_s", "must be >= 0");
+  RequireIn(r, "start_delay_s", b.start_delay_s, 0, kLongestRunS, " s");
   b.share_intent = r.Bool("share_intent", true);
   const YAML::Node start = r.Node("start");
   if (start.IsDefined()) {
     MapReader sr(start, r.PathOf("start"), errors);
     b.start = {sr.Number("x", Need::kRequired).value_or(0), sr.Number("y", Need::kRequired).value_or(0)};
     b.heading_rad = DegToRad(sr.Number("heading_deg", 0.0));
+    if (sr.ok()) RequireNear(r, "start", b.start);
     sr.Finish();
   } else if (r.ok()) {
     r.Fail("start", "missing ({x, y, heading_deg})");
   }
   const YAML::Node mission = r.Node("mission");
   if (mission.IsScalar()) {
-    b.mission_path = mission.Scalar().front() == '/' ? mission.Scalar() : folder + "/" + mission.Scalar();
-    Result<mission::MissionSpec> m = mission::ParseMissionFile(b.mission_path);
-    if (m) b.mission = *m; else errors.insert(errors.end(), m.errors().begin(), m.errors().end());
+    if (auto file = FileOf(r, "mission", mission, folder)) {
+      b.mission_path = *file;
+      Result<mission::MissionSpec> m = mission::ParseMissionFile(b.mission_path);
+      if (m) b.mission = *m; else errors.insert(errors.end(), m.errors().begin(), m.errors().end());
+    }
   } else if (mission.IsDefined()) {
     Result<mission::MissionSpec> m = mission::ParseMission(mission, r.PathOf("mission"));
     if (m) b.mission = *m; else errors.insert(errors.end(), m.errors().begin(), m.errors().end());
@@ -85,13 +131,19 @@ void ReadObstacle(const YAML::Node& node, const std::string& path, Scenario& s, 
   if (r.ok() && !msgs::ValidId(o.id)) r.Fail("id", "'" + o.id + "': 1 to 11 letters, digits, '_' or '-'");
   o.name = r.String("name", o.id);
   o.radius_m = r.Number("radius_m", 1.0);
-  if (!(o.radius_m > 0)) r.Fail("radius_m", "must be > 0");
+  RequireIn(r, "radius_m", o.radius_m, 0, kLargestObstacleM, " m", true);
   if (auto p = r.Node("start"); p.IsDefined()) {
-    if (auto v = config::ReadPoint(p, r.PathOf("start"), errors)) o.start = *v;
+    if (auto v = config::ReadPoint(p, r.PathOf("start"), errors)) {
+      o.start = *v;
+      RequireNear(r, "start", o.start);
+    }
   }
   if (auto v = r.Node("velocity"); v.IsDefined()) {
     MapReader vr(v, r.PathOf("velocity"), errors);
     o.velocity = {vr.Number("x_mps", 0.0), vr.Number("y_mps", 0.0)};
+    if (const double speed = std::hypot(o.velocity.x(), o.velocity.y()); speed > kFastestObstacleMps) {
+      r.Fail("velocity", "speed " + Shown(speed) + " m/s is above " + Shown(kFastestObstacleMps) + " m/s");
+    }
     vr.Finish();
   }
   const YAML::Node wps = r.Node("waypoints");
@@ -104,6 +156,8 @@ void ReadObstacle(const YAML::Node& node, const std::string& path, Scenario& s, 
         Waypoint w;
         w.t_s = wr.Number("t_s", Need::kRequired).value_or(0);
         w.p = {wr.Number("x", Need::kRequired).value_or(0), wr.Number("y", Need::kRequired).value_or(0)};
+        RequireIn(wr, "t_s", w.t_s, -kLongestRunS, kLongestRunS, " s");
+        RequireNear(wr, "x", w.p);
         if (!o.waypoints.empty() && !(w.t_s > o.waypoints.back().t_s)) wr.Fail("t_s", "times must increase");
         wr.Finish();
         o.waypoints.push_back(w);
@@ -290,14 +344,17 @@ Result<Scenario> LoadScenario(const std::string& path) {
     s.wind.from_rad = DegToRad(wr.Number("from_deg", 0.0));
     s.wind.speed_mps = wr.Number("speed_mps", 0.0);
     s.wind.gust_mps = wr.Number("gust_mps", 0.0);
-    s.wind.seed = static_cast<unsigned>(wr.Number("seed", 1.0));
-    if (s.wind.speed_mps < 0 || s.wind.speed_mps > 40) wr.Fail("speed_mps", "must be in [0, 40]");
-    if (s.wind.gust_mps < 0) wr.Fail("gust_mps", "must be >= 0");
+    if (auto seed = WholeNumber(wr, "seed", 1.0, 0, std::numeric_limits<unsigned>::max())) s.wind.seed = static_cast<unsigned>(*seed);
+    RequireIn(wr, "speed_mps", s.wind.speed_mps, 0, kStrongestWindMps, " m/s");
+    RequireIn(wr, "gust_mps", s.wind.gust_mps, 0, kStrongestWindMps, " m/s");
     wr.Finish();
   }
   if (auto c = r.Node("current"); c.IsDefined()) {
     MapReader cr(c, "current", errors);
     s.current_mps = {cr.Number("x_mps", 0.0), cr.Number("y_mps", 0.0)};
+    if (const double speed = std::hypot(s.current_mps.x(), s.current_mps.y()); speed > kStrongestCurrentMps) {
+      r.Fail("current", "speed " + Shown(speed) + " m/s is above " + Shown(kStrongestCurrentMps) + " m/s");
+    }
     cr.Finish();
   }
   ReadClock(r.Node("clock"), "clock", s.clock, errors);
@@ -324,11 +381,13 @@ Result<Scenario> LoadScenario(const std::string& path) {
     MapReader ar(a, "ais", errors);
     if (auto files = ar.Node("files"); files.IsDefined()) {
       if (!files.IsSequence()) ar.Fail("files", "expected a list of NMEA files");
-      else for (const auto& f : files) s.ais.files.push_back(f.Scalar().front() == '/' ? f.Scalar() : folder + "/" + f.Scalar());
+      else for (std::size_t i = 0; i < files.size(); ++i) {
+        if (auto file = FileOf(ar, Index("files", i), files[i], folder)) s.ais.files.push_back(*file);
+      }
     }
-    s.ais.udp_port = static_cast<int>(ar.Number("udp_port", 0.0));
+    if (auto port = WholeNumber(ar, "udp_port", 0.0, 0, 65535)) s.ais.udp_port = static_cast<int>(*port);
     s.ais.stale_after_s = ar.Number("stale_after_s", 60.0);
-    if (s.ais.udp_port < 0 || s.ais.udp_port > 65535) ar.Fail("udp_port", "must be a port number");
+    RequireIn(ar, "stale_after_s", s.ais.stale_after_s, 0, kLongestStaleAfterS, " s", true);
     ar.Finish();
   }
   if (auto checks = r.Node("checks"); checks.IsDefined()) {
@@ -394,8 +453,9 @@ Result<bool> OverrideClock(ClockConfig& clock, const std::string& text) {
     } catch (const std::exception&) {
       return wrong;
     }
-    if (used != number.size() || !(speed > 0 && speed <= 1000)) {
-      return Error{"--clock", "the speed of '" + text + "' must be a number in ]0, 1000]"};
+    if (used != number.size() || !(speed >= kSlowestClock && speed <= kFastestClock)) {
+      return Error{"--clock", "the speed of '" + text + "' must be a number in [" + Shown(kSlowestClock) + ", " +
+                                  Shown(kFastestClock) + "]"};
     }
     clock.mode = msgs::ClockMode::kScaled;
     clock.speed = speed;

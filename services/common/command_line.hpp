@@ -66,14 +66,25 @@ inline CLI::Validator FiniteIn(double min, double max) {
   return detail::Number("in " + range, "a number in " + range, [min, max](double v) { return v >= min && v <= max; });
 }
 
-// A finite number > 0.
-inline CLI::Validator Positive() {
-  return detail::Number("> 0", "a number greater than 0", [](double v) { return v > 0; });
+// The largest number a Positive or NonNegative option takes: a billion (seconds: 31 years, far
+// from the overflow of a nanosecond clock; metres: beyond any sea).
+inline constexpr double kLargestOption = 1e9;
+
+// A finite number > 0, at most `max`.
+inline CLI::Validator Positive(double max = kLargestOption) {
+  const std::string range = "]0, " + detail::Shown(max) + "]";
+  return detail::Number("in " + range, "a number in " + range, [max](double v) { return v > 0 && v <= max; });
 }
 
-// A finite number >= 0.
-inline CLI::Validator NonNegative() {
-  return detail::Number(">= 0", "a number of 0 or more", [](double v) { return v >= 0; });
+// A finite number >= 0, at most `max`.
+inline CLI::Validator NonNegative(double max = kLargestOption) {
+  return FiniteIn(0, max);
+}
+
+// 0 (a mode of its own, e.g. "as fast as it goes") or a number in [min, max].
+inline CLI::Validator ZeroOrIn(double min, double max) {
+  const std::string range = "0 or a number in [" + detail::Shown(min) + ", " + detail::Shown(max) + "]";
+  return detail::Number(range, range, [min, max](double v) { return v == 0 || (v >= min && v <= max); });
 }
 
 }  // namespace vfleet::service

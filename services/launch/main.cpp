@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "common/scenario/scenario.hpp"
 #include "services/launch/launcher.hpp"
 #include "services/common/command_line.hpp"
 #include "services/common/service_support.hpp"
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
   app.add_option("--bin", bins, "PROCESS=PATH: take one process's executable from elsewhere, e.g. "
                                 "boat-sail1=build-cyclone/bin/vfleet-boat (processes: physics, ais, shore, record, view, boat-ID, and discovery: "
                                 "the --discovery-server program, by default fast-discovery-server from the PATH)");
-  app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)")->check(vfleet::service::Positive());
+  app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)")
+      ->check(vfleet::service::Positive(vfleet::scenario::kLongestRunS));
   app.add_option("--clock", options.clock, "lockstep, realtime or scaled:SPEED in place of the scenario's clock");
   app.add_option("--start-timeout", options.start_timeout_s,
                  "Seconds to wait for every process to be discovered before the run starts anyway "

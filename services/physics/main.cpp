@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "common/scenario/scenario.hpp"
 #include "services/common/service_support.hpp"
 #include "services/physics/physics_node.hpp"
 #include "services/common/command_line.hpp"
@@ -18,7 +19,8 @@ int main(int argc, char** argv) {
   app.add_option("--start-timeout", options.start_timeout_s, "Seconds to wait for boats and mission acks (default 30)")
       ->check(vfleet::service::Positive());
   app.add_flag("--expect-contacts", options.expect_contacts, "A contact broadcaster runs: wait for it every lock-step");
-  app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)")->check(vfleet::service::Positive());
+  app.add_option("--duration", duration, "Simulated seconds (default: the scenario's)")
+      ->check(vfleet::service::Positive(vfleet::scenario::kLongestRunS));
   app.add_option("--expect-readers", options.expect_readers,
                  "Wait (within --start-timeout) until this many processes read the states (default 0)");
   std::string clock;

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "common/scenario/scenario.hpp"
 #include "services/common/service_support.hpp"
 #include "services/record/republisher.hpp"
 #include "services/common/command_line.hpp"
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
   record::RepublishOptions o;
   service::DdsOptions dds;
   app.add_option("file", file, "An MCAP file written by vfleet-record")->required();
-  app.add_option("--speed", o.speed, "Recording seconds per wall second (default 1)")->check(service::Positive());
+  app.add_option("--speed", o.speed, "Recording seconds per wall second (default 1)")->check(service::FiniteIn(scenario::kSlowestClock, scenario::kFastestClock));
   app.add_flag("--lockstep", o.lockstep, "No pacing, as fast as every reliable reader acknowledges (none of them misses a sample)");
   app.add_option("--topics", o.topics, "Only these topics (default: all the recording holds)")->delimiter(',');
   app.add_option("--wait-for-readers", o.wait_for_readers_s, "Seconds to wait for every topic to have a reader before sending (default 5)")

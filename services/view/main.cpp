@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_path, "The fleet's scenario (origin, areas); a run folder's own by default");
   double speed = 1.0;
   app.add_option("--speed", speed, "Replay: simulated seconds per second (default 1; 0: as fast as it reads)")
-      ->check(service::NonNegative());
+      ->check(service::ZeroOrIn(scenario::kSlowestClock, scenario::kFastestClock));
   double rate_hz = 10;
   app.add_option("--rate", rate_hz, "Updates a second pushed to each page (default 10)")->check(service::FiniteIn(0.5, 50.0));
   std::string web_dir;

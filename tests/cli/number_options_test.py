@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Every vfleet program refuses a number option that is not a finite number in range (nan, inf,
 a negative duration) at once, naming the option and the value, before it joins any fleet: CLI11's
-own range checks let "nan" through, and an unchecked option took "-1" and "inf" as something else.
+own range checks let "nan" through, and an unchecked option took "-1" and "inf" as something else
+(and 1e300 seconds overflowed the nanosecond clocks).
 
 Usage: number_options_test.py BIN_DIR SCENARIO
 """
@@ -14,19 +15,19 @@ failures = []
 
 # (program and arguments before the option, option, bad values)
 CASES = [
-    (["vfleet-launch", scenario], "--duration", ["nan", "inf", "-1", "0"]),
+    (["vfleet-launch", scenario], "--duration", ["nan", "inf", "-1", "0", "1e300", "4e7"]),
     (["vfleet-launch", scenario], "--start-timeout", ["nan", "0.5", "1e9"]),
     (["vfleet-launch", scenario], "--progress-every", ["nan", "-inf"]),
-    (["vfleet-physics", scenario], "--duration", ["nan", "-1"]),
+    (["vfleet-physics", scenario], "--duration", ["nan", "-1", "1e300"]),
     (["vfleet-physics", scenario], "--start-timeout", ["nan", "-3"]),
-    (["vfleet-record", "-o", "/nonexistent/x.mcap"], "--duration", ["nan", "-1"]),
+    (["vfleet-record", "-o", "/nonexistent/x.mcap"], "--duration", ["nan", "-1", "1e300"]),
     (["vfleet-record", "-o", "/nonexistent/x.mcap"], "--progress-every", ["nan", "-1"]),
-    (["vfleet-replay", "/nonexistent.mcap"], "--speed", ["nan", "inf", "0"]),
+    (["vfleet-replay", "/nonexistent.mcap"], "--speed", ["nan", "inf", "0", "1e-300", "5000"]),
     (["vfleet-replay", "/nonexistent.mcap"], "--wait-for-readers", ["nan", "-1"]),
     (["vfleet-shore", "push", "/nonexistent.yaml", "--id", "m1"], "--ack-timeout", ["nan", "-1"]),
-    (["vfleet-shore", "status"], "--listen", ["nan", "0"]),
+    (["vfleet-shore", "status"], "--listen", ["nan", "0", "1e300"]),
     (["vfleet-view", "/nonexistent.mcap"], "--rate", ["nan", "100"]),
-    (["vfleet-view", "/nonexistent.mcap"], "--speed", ["nan", "-1"]),
+    (["vfleet-view", "/nonexistent.mcap"], "--speed", ["nan", "-1", "1e-300"]),
     (["vfleet-keys", "init", "/nonexistent/keys", "--ids", "m1"], "--days", ["nan", "0"]),
     (["vfleet-ais", "simulate"], "--class-b", ["nan", "1.5"]),
     (["vfleet-ais", "simulate"], "--duration", ["nan", "inf"]),

@@ -107,6 +107,43 @@ phases:
   CHECK_THAT(all, Catch::Contains("phases[0].transitions[0].goto: unknown phase 'b' (line 6)"));
 }
 
+TEST_CASE("phases that hand over at once, round to where they began, are refused at the closing transition",
+          "[mission][validate]") {
+  const auto errors_of = [](const std::string& text) { return ToString(Parse(text).errors()); };
+  // Back to itself at once.
+  CHECK_THAT(errors_of(R"(name: m
+phases:
+  - {name: run, field: go_x, transitions: [{when: {within: {x: 0, y: 0, radius_m: 5}}, goto: run}, {when: {time_in_phase_s: 0}, goto: run}]}
+)"),
+             Catch::Contains("phases[0].transitions[1]: goes back to its own phase on time_in_phase_s: 0"));
+  // A round of three, closed by the last phase's transition.
+  CHECK_THAT(errors_of(R"(name: m
+phases:
+  - {name: a, field: go_x, transitions: [{when: {time_in_phase_s: 0}, goto: b}]}
+  - {name: b, field: go_x, transitions: [{when: {time_in_phase_s: 60}, goto: a}, {when: {time_in_phase_s: 0}, goto: c}]}
+  - {name: c, field: go_x, transitions: [{when: {time_in_phase_s: 0}, goto: a}]}
+)"),
+             Catch::Contains("phases[2].transitions[0]: closes the round 'a' -> 'b' -> 'c' -> 'a', each on time_in_phase_s: 0"));
+  // What is not such a round: a pass-through phase, a restart after a time, a round that waits somewhere.
+  for (const char* fine : {R"(name: m
+phases:
+  - {name: a, field: go_x, transitions: [{when: {time_in_phase_s: 0}, goto: b}]}
+  - {name: b, field: go_x}
+)",
+                           R"(name: m
+phases:
+  - {name: a, field: go_x, transitions: [{when: {time_in_phase_s: 30}, goto: a}]}
+)",
+                           R"(name: m
+phases:
+  - {name: a, field: go_x, transitions: [{when: {time_in_phase_s: 0}, goto: b}]}
+  - {name: b, field: go_x, transitions: [{when: {time_in_phase_s: 0.5}, goto: a}]}
+)"}) {
+    INFO(fine);
+    CHECK(Parse(fine).ok());
+  }
+}
+
 TEST_CASE("names longer than the wire carries are refused by the checks, not cut", "[mission][validate]") {
   MissionSpec m = Parse(kGood).value();
   m.phases[0].transitions[0].contact_id = std::string(40, 'z');

@@ -101,6 +101,61 @@ colour: blue
   }
 }
 
+TEST_CASE("numbers beyond what a scenario may ask for are refused with the key and the bound", "[scenario][errors]") {
+  const std::string boat = "boats: [{id: m1, start: {x: 0, y: 0}}]\n";
+  struct Bad {
+    const char* yaml;
+    const char* fragment;
+  };
+  // Each was run before as something nobody meant: a duration of 1e300 ran 0 s and passed, a
+  // seed of -1 or a port of 3.5 were cut to another number, a current of 1e300 m/s moved the
+  // boat to 1e299 m.
+  for (const Bad& b : std::vector<Bad>{
+           {"clock: {duration_s: 1e300}\n", "clock.duration_s: must be in ]0, 31622400] s, got 1e+300"},
+           {"clock: {mode: scaled, speed: 1e-300}\n", "clock.speed: must be in [0.001, 1000], got 1e-300"},
+           {"clock: {step_timeout_s: 1e300}\n", "clock.step_timeout_s: must be in ]0, 3600] s"},
+           {"wind: {seed: -1}\n", "wind.seed: must be a whole number in [0, 4294967295], got -1"},
+           {"wind: {seed: 2.5}\n", "wind.seed: must be a whole number"},
+           {"wind: {gust_mps: 1e300}\n", "wind.gust_mps: must be in [0, 40] m/s"},
+           {"current: {x_mps: 30, y_mps: 40}\n", "current: speed 50 m/s is above 10 m/s"},
+           {"ais: {udp_port: 3.5}\n", "ais.udp_port: must be a whole number in [0, 65535], got 3.5"},
+           {"ais: {stale_after_s: -1}\n", "ais.stale_after_s: must be in ]0, 86400] s"},
+           {"ais: {files: ['']}\n", "ais.files[0]: expected a file name"},
+           {"obstacles: [{id: z, radius_m: 1e300}]\n", "obstacles[0].radius_m: must be in ]0, 10000] m"},
+           {"obstacles: [{id: z, start: [2e6, 0]}]\n", "obstacles[0].start: (2000000, 0) is more than 1000000 m"},
+           {"obstacles: [{id: z, velocity: {x_mps: 0, y_mps: 150}}]\n", "obstacles[0].velocity: speed 150 m/s is above 100"},
+           {"obstacles: [{id: z, waypoints: [{t_s: 0, x: 0, y: 0}, {t_s: 1e300, x: 0, y: 0}]}]\n",
+            "obstacles[0].waypoints[1].t_s: must be in [-31622400, 31622400] s"},
+       }) {
+    const std::string path = Write(std::string(b.yaml) + boat);
+    const Result<Scenario> s = LoadScenario(path);
+    std::remove(path.c_str());
+    INFO(b.yaml);
+    REQUIRE_FALSE(s.ok());
+    CHECK_THAT(ToString(s.errors()), Catch::Contains(b.fragment));
+  }
+  for (const char* bad_boat : {"boats: [{id: m1, start: {x: 0, y: -1e7}}]\n", "boats: [{id: m1, start: {x: 0, y: 0}, mission: ''}]\n",
+                               "boats: [{id: m1, start: {x: 0, y: 0}, start_delay_s: 1e300}]\n"}) {
+    const std::string path = Write(bad_boat);
+    const Result<Scenario> s = LoadScenario(path);
+    std::remove(path.c_str());
+    INFO(bad_boat);
+    REQUIRE_FALSE(s.ok());
+    CHECK_THAT(ToString(s.errors()), Catch::Contains("boats[0]."));
+  }
+  // The bounds themselves are accepted.
+  const std::string path = Write("clock: {mode: scaled, speed: 1000, duration_s: 31622400, step_timeout_s: 3600}\n"
+                                 "wind: {seed: 4294967295, speed_mps: 40, gust_mps: 40}\ncurrent: {x_mps: 6, y_mps: 8}\n"
+                                 "ais: {udp_port: 65535, stale_after_s: 86400}\n"
+                                 "obstacles: [{id: z, radius_m: 10000, start: [1e6, -1e6], velocity: {x_mps: 60, y_mps: 80}}]\n"
+                                 "boats: [{id: m1, start: {x: -1e6, y: 1e6}, start_delay_s: 31622400}]\n");
+  const Result<Scenario> s = LoadScenario(path);
+  std::remove(path.c_str());
+  INFO((s ? std::string() : ToString(s.errors())));
+  REQUIRE(s.ok());
+  CHECK(s->wind.seed == 4294967295u);
+}
+
 TEST_CASE("a file that is no YAML document is refused with where, and read no further than a bound", "[scenario][errors]") {
   struct Case {
     std::string text, expected;
@@ -178,7 +233,7 @@ TEST_CASE("a command line's clock replaces the scenario's, and a malformed one i
   CHECK(c.speed == 1);
   REQUIRE(OverrideClock(c, "lockstep"));
   CHECK(c.mode == msgs::ClockMode::kLockStep);
-  for (const char* bad : {"", "scaled", "scaled:", "scaled:0", "scaled:-1", "scaled:2x", "scaled:5000", "fast"}) {
+  for (const char* bad : {"", "scaled", "scaled:", "scaled:0", "scaled:-1", "scaled:2x", "scaled:5000", "scaled:1e-300", "fast"}) {
     ClockConfig before;
     before.speed = 3;
     ClockConfig d = before;
