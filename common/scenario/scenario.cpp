@@ -9,6 +9,7 @@
 #include "common/core/angles.hpp"
 #include "common/mission/mission_yaml.hpp"
 #include "common/msgs/names.hpp"
+#include "common/vehicle/vessel.hpp"
 
 namespace vfleet::scenario {
 namespace {
@@ -345,15 +346,16 @@ Result<Scenario> LoadScenario(const std::string& path) {
     s.wind.speed_mps = wr.Number("speed_mps", 0.0);
     s.wind.gust_mps = wr.Number("gust_mps", 0.0);
     if (auto seed = WholeNumber(wr, "seed", 1.0, 0, std::numeric_limits<unsigned>::max())) s.wind.seed = static_cast<unsigned>(*seed);
-    RequireIn(wr, "speed_mps", s.wind.speed_mps, 0, kStrongestWindMps, " m/s");
-    RequireIn(wr, "gust_mps", s.wind.gust_mps, 0, kStrongestWindMps, " m/s");
+    RequireIn(wr, "speed_mps", s.wind.speed_mps, 0, vehicle::kStrongestWindMps, " m/s");
+    RequireIn(wr, "gust_mps", s.wind.gust_mps, 0, vehicle::kStrongestWindMps, " m/s");
     wr.Finish();
   }
   if (auto c = r.Node("current"); c.IsDefined()) {
     MapReader cr(c, "current", errors);
     s.current_mps = {cr.Number("x_mps", 0.0), cr.Number("y_mps", 0.0)};
-    if (const double speed = std::hypot(s.current_mps.x(), s.current_mps.y()); speed > kStrongestCurrentMps) {
-      r.Fail("current", "speed " + Shown(speed) + " m/s is above " + Shown(kStrongestCurrentMps) + " m/s");
+    const double speed = std::hypot(s.current_mps.x(), s.current_mps.y());
+    if (speed > vehicle::kStrongestCurrentMps) {
+      r.Fail("current", "speed " + Shown(speed) + " m/s is above " + Shown(vehicle::kStrongestCurrentMps) + " m/s");
     }
     cr.Finish();
   }

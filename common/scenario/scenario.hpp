@@ -41,14 +41,13 @@ namespace vfleet::scenario {
 
 // What a scenario may ask for. A value beyond is a typo or a unit slip (cm/s written as m/s), so
 // it is refused, not run as something nobody meant; the bounds also keep every time far from the
-// overflow of the nanosecond clocks (a year is 3.2e16 ns, the clocks hold 1.8e19).
+// overflow of the nanosecond clocks (a year is 3.2e16 ns, the clocks hold 1.8e19). The wind's
+// and the current's are the models' (vehicle::kStrongestWindMps, kStrongestCurrentMps).
 inline constexpr double kFarthestM = 1e6;                 // |x|, |y| of positions: the local plane's reach
 inline constexpr double kLongestRunS = 366.0 * 86400.0;   // durations, delays, waypoint times
 inline constexpr double kLongestStepTimeoutS = 3600;
 inline constexpr double kSlowestClock = 0.001;            // scaled clock: simulated seconds per wall second
 inline constexpr double kFastestClock = 1000;
-inline constexpr double kStrongestWindMps = 40;           // mean speed and gust standard deviation each
-inline constexpr double kStrongestCurrentMps = 10;        // the fastest tidal races run at about 8 m/s
 inline constexpr double kFastestObstacleMps = 100;
 inline constexpr double kLargestObstacleM = 10000;        // radius
 inline constexpr double kLongestStaleAfterS = 86400;

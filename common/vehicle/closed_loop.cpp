@@ -26,22 +26,24 @@ Errors CheckInputs(const Pose& start, const Environment& env, const SimOptions& 
   if (errors.empty()) {
     need(o.duration_s / o.control_period_s <= kMaxTicks, "duration_s",
          "too many control ticks (duration / control period > 1e8)");
+    need(o.sample_period_s <= o.duration_s, "sample_period_s", "must not be longer than the duration");
   }
   need(std::isfinite(start.x_m) && std::isfinite(start.y_m), "start", "position must be finite");
   need(std::isfinite(start.heading_rad), "start", "heading must be finite");
   need(std::isfinite(env.wind.from_rad), "wind", "direction must be finite");
-  need(std::isfinite(env.wind.speed_mps) && env.wind.speed_mps >= 0.0, "wind",
-       "speed must be finite and >= 0");
+  need(std::isfinite(env.wind.speed_mps) && env.wind.speed_mps >= 0.0 && env.wind.speed_mps <= kStrongestWindMps,
+       "wind", "speed must be in [0, 40] m/s");
   const GustParams& g = env.gusts;
-  need(std::isfinite(g.speed_std_mps) && g.speed_std_mps >= 0.0, "gusts.speed_std_mps",
-       "must be finite and >= 0");
+  need(std::isfinite(g.speed_std_mps) && g.speed_std_mps >= 0.0 && g.speed_std_mps <= kStrongestWindMps,
+       "gusts.speed_std_mps", "must be in [0, 40] m/s");
   need(std::isfinite(g.direction_std_rad) && g.direction_std_rad >= 0.0, "gusts.direction_std_rad",
        "must be finite and >= 0");
   need(std::isfinite(g.time_constant_s) && g.time_constant_s > 0.0, "gusts.time_constant_s",
        "must be finite and > 0");
   need(std::isfinite(g.knot_period_s) && g.knot_period_s > 0.0, "gusts.knot_period_s",
        "must be finite and > 0");
-  need(env.current_mps.allFinite(), "current_mps", "must be finite");
+  need(env.current_mps.allFinite() && std::hypot(env.current_mps.x(), env.current_mps.y()) <= kStrongestCurrentMps,
+       "current_mps", "must be finite, at most 10 m/s");
   return errors;
 }
 

@@ -70,6 +70,12 @@ using BoatSetup = std::variant<SailboatSetup, MotorboatSetup>;
 BoatSetup DefaultBoatSetup(VesselKind kind);
 VesselKind KindOf(const BoatSetup& setup) noexcept;
 
+// The strongest wind (its mean speed, and the standard deviation of its gusts) and current a
+// simulation takes. The models are tuned for a working breeze and a tidal stream (the fastest
+// tidal races run at about 8 m/s); a value beyond is a unit slip, refused where it is read.
+inline constexpr double kStrongestWindMps = 40;
+inline constexpr double kStrongestCurrentMps = 10;
+
 // The sea around a hull.
 struct Environment {
   Wind wind;  // the mean true wind (from-direction, speed); a motorboat's hull ignores it

@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
   simulate_cmd->add_option("--class-b", simulate.traffic.class_b_share, "Share of class B vessels, 0 to 1 (default 0.3)")
       ->check(vfleet::service::FiniteIn(0.0, 1.0));
   simulate_cmd->add_option("--radius-m", simulate.traffic.radius_m, "Radius of the traffic's circle (default 2000)")
-      ->check(vfleet::service::Positive());
+      ->check(vfleet::service::Positive(vfleet::scenario::kFarthestM));
   simulate_cmd->add_option("--centre", simulate_centre, "Centre of the circle in the local frame: X,Y in metres (default 0,0)");
   simulate_cmd->add_option("--max-speed", simulate.traffic.max_speed_mps, "Fastest vessel, m/s (default 12)")
       ->check(vfleet::service::FiniteIn(1.6, 50.0));
@@ -157,8 +157,9 @@ int main(int argc, char** argv) {
         double x = 0, y = 0;
         char comma = 0, extra = 0;
         if (std::sscanf(simulate_centre.c_str(), "%lf %c %lf %c", &x, &comma, &y, &extra) != 3 || comma != ',' ||
-            !std::isfinite(x) || !std::isfinite(y)) {
-          std::cerr << "--centre: expected X,Y in metres, got '" << simulate_centre << "'\n";
+            !std::isfinite(x) || !std::isfinite(y) || std::abs(x) > vfleet::scenario::kFarthestM ||
+            std::abs(y) > vfleet::scenario::kFarthestM) {
+          std::cerr << "--centre: expected X,Y in metres, each within 1e6 of the origin, got '" << simulate_centre << "'\n";
           return 2;
         }
         simulate.traffic.centre_m = {x, y};

@@ -121,7 +121,9 @@ bool ParseArgs(const SimArgs& a, Parsed& p, std::ostream& err) {
       return fail("--wind: expected from_deg,speed_mps (the direction the wind blows FROM, degrees "
                   "CCW from east, and its speed), got '" + *a.wind + "'");
     }
-    if (v[1] < 0.0) return fail("--wind: the speed must be >= 0, got " + Num(v[1]));
+    if (!(v[1] >= 0.0 && v[1] <= vehicle::kStrongestWindMps)) {
+      return fail("--wind: the speed must be in [0, " + Num(vehicle::kStrongestWindMps) + "] m/s, got " + Num(v[1]));
+    }
     p.wind = vehicle::Wind{WrapPi(DegToRad(v[0])), v[1]};
     p.environment.wind = *p.wind;
   }

@@ -31,6 +31,8 @@ CASES = [
     (["vfleet-keys", "init", "/nonexistent/keys", "--ids", "m1"], "--days", ["nan", "0"]),
     (["vfleet-ais", "simulate"], "--class-b", ["nan", "1.5"]),
     (["vfleet-ais", "simulate"], "--duration", ["nan", "inf"]),
+    (["vfleet-ais", "simulate"], "--radius-m", ["nan", "0", "2e6"]),
+    (["vfleet-ais", "simulate"], "--centre", ["nan,0", "2e6,0", "0,-1e7"]),
     (["vfleet-ais", "decode", "-"], "--fragment-timeout", ["nan", "0"]),
 ]
 
