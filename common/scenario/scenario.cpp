@@ -345,7 +345,9 @@ Result<Scenario> LoadScenario(const std::string& path) {
     s.wind.from_rad = DegToRad(wr.Number("from_deg", 0.0));
     s.wind.speed_mps = wr.Number("speed_mps", 0.0);
     s.wind.gust_mps = wr.Number("gust_mps", 0.0);
-    if (auto seed = WholeNumber(wr, "seed", 1.0, 0, std::numeric_limits<unsigned>::max())) s.wind.seed = static_cast<unsigned>(*seed);
+    if (auto seed = WholeNumber(wr, "seed", 1.0, 0, std::numeric_limits<unsigned>::max())) {
+      s.wind.seed = static_cast<unsigned>(*seed);
+    }
     RequireIn(wr, "speed_mps", s.wind.speed_mps, 0, vehicle::kStrongestWindMps, " m/s");
     RequireIn(wr, "gust_mps", s.wind.gust_mps, 0, vehicle::kStrongestWindMps, " m/s");
     wr.Finish();

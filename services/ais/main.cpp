@@ -159,7 +159,8 @@ int main(int argc, char** argv) {
         if (std::sscanf(simulate_centre.c_str(), "%lf %c %lf %c", &x, &comma, &y, &extra) != 3 || comma != ',' ||
             !std::isfinite(x) || !std::isfinite(y) || std::abs(x) > vfleet::scenario::kFarthestM ||
             std::abs(y) > vfleet::scenario::kFarthestM) {
-          std::cerr << "--centre: expected X,Y in metres, each within 1e6 of the origin, got '" << simulate_centre << "'\n";
+          std::cerr << "--centre: expected X,Y in metres, each within 1e6 of the origin, got '" << simulate_centre
+                    << "'\n";
           return 2;
         }
         simulate.traffic.centre_m = {x, y};

@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
       "True wind from_deg,speed_mps: the direction it blows FROM (degrees CCW from east) and "
       "its speed (at most 40 m/s). Required for a sailboat; a motorboat ignores it (live field nodes read it)");
   auto* current_opt =
-      sim_cmd->add_option("--current", sim_current, "Water current x,y in m/s, east and north, at most 10 m/s (default 0,0)");
+      sim_cmd->add_option("--current", sim_current,
+                          "Water current x,y in m/s, east and north, at most 10 m/s (default 0,0)");
   sim_cmd->add_option("--gust", sim.gust_speed_std_mps,
                       "Gusts: standard deviation of the wind speed in m/s, at most 40 (default 0, a steady wind)");
   // The check: CLI11 would otherwise wrap "-1" into a huge unsigned seed.

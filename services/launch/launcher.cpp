@@ -148,6 +148,10 @@ bool MakeDirs(const std::string& path) {
 
 }  // namespace
 
+bool RunsBroadcaster(const scenario::Scenario& s) {
+  return !s.obstacles.empty() || !s.ais.files.empty() || s.ais.udp_port != 0;
+}
+
 int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
   if (o.bin_dir.empty()) o.bin_dir = SelfDir();
@@ -255,7 +259,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     return argv;
   };
 
-  const bool broadcaster = !s.obstacles.empty() || !s.ais.files.empty() || s.ais.udp_port != 0;
+  const bool broadcaster = RunsBroadcaster(s);
   std::vector<ProcessSpec> now;
   std::vector<std::pair<double, ProcessSpec>> later;
   if (discovery_server) {

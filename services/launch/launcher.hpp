@@ -29,6 +29,9 @@ struct LaunchOptions {
   scenario::SupervisionConfig supervision;
 };
 
+// Whether the run needs vfleet-ais broadcast: scripted obstacles or AIS inputs to publish.
+bool RunsBroadcaster(const scenario::Scenario& scenario);
+
 // Runs the scenario; returns the exit code: 0 all checks passed, 1 a check failed or the run could
 // not be completed (physics gone for good, Ctrl-C), 2 invalid scenario or options. A process
 // that dies is restarted by its policy and listed in summary.json's faults: a fault alone does

@@ -5,6 +5,7 @@
 
 #include "common/scenario/scenario.hpp"
 #include "services/launch/launcher.hpp"
+#include "services/launch/scenario_summary.hpp"
 #include "services/common/command_line.hpp"
 #include "services/common/service_support.hpp"
 
@@ -37,6 +38,10 @@ int main(int argc, char** argv) {
       ->expected(0, 1)
       ->default_str("127.0.0.1:8080");
   app.add_flag("--quiet", options.quiet, "No progress lines");
+  bool check_only = false;
+  app.add_flag("--check", check_only,
+               "Check the scenario, its missions and the options, print what the run would be, and exit (0 valid, 2 "
+               "not): nothing is started");
   bool no_record = false;
   app.add_flag("--no-record", no_record, "Do not record the run's DDS traffic to run.mcap (vfleet-record)");
   app.add_option("--progress-every", options.progress_every_s, "Wall seconds between progress lines (default 2)")
@@ -117,6 +122,10 @@ int main(int argc, char** argv) {
     }
     auto it = sup.processes.emplace(process, sup.defaults).first;
     if (!parse_policy(r.substr(eq + 1), it->second.restart)) return 2;
+  }
+  if (check_only) {
+    std::cout << vfleet::launch::DescribeRun(*scenario, options);
+    return 0;
   }
   vfleet::service::InstallStopHandlers();
   try {

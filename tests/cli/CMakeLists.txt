@@ -22,4 +22,7 @@ add_test(NAME "cli: every program refuses a number option that is not a finite n
                  ${PROJECT_SOURCE_DIR}/tests/integration/scenarios/two-boats-cross.yaml)
 set_tests_properties("cli: every program refuses a number option that is not a finite number in range"
                      PROPERTIES LABELS cli)
+add_test(NAME "cli: vfleet-launch --check prints the run it would start and starts nothing"
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/launch_check_test.py $<TARGET_FILE:vfleet-launch>)
+set_tests_properties("cli: vfleet-launch --check prints the run it would start and starts nothing" PROPERTIES LABELS cli)
 endif()
