@@ -109,7 +109,7 @@ TEST_CASE("numbers beyond what a scenario may ask for are refused with the key a
   };
   // Each was run before as something nobody meant: a duration of 1e300 ran 0 s and passed, a
   // seed of -1 or a port of 3.5 were cut to another number, a current of 1e300 m/s moved the
-  // boat to 1e299 m.
+  // boat 2e300 m in 2 s.
   for (const Bad& b : std::vector<Bad>{
            {"clock: {duration_s: 1e300}\n", "clock.duration_s: must be in ]0, 31622400] s, got 1e+300"},
            {"clock: {mode: scaled, speed: 1e-300}\n", "clock.speed: must be in [0.001, 1000], got 1e-300"},
@@ -123,7 +123,8 @@ TEST_CASE("numbers beyond what a scenario may ask for are refused with the key a
            {"ais: {files: ['']}\n", "ais.files[0]: expected a file name"},
            {"obstacles: [{id: z, radius_m: 1e300}]\n", "obstacles[0].radius_m: must be in ]0, 10000] m"},
            {"obstacles: [{id: z, start: [2e6, 0]}]\n", "obstacles[0].start: (2000000, 0) is more than 1000000 m"},
-           {"obstacles: [{id: z, velocity: {x_mps: 0, y_mps: 150}}]\n", "obstacles[0].velocity: speed 150 m/s is above 100"},
+           {"obstacles: [{id: z, velocity: {x_mps: 0, y_mps: 150}}]\n",
+            "obstacles[0].velocity: speed 150 m/s is above 100"},
            {"obstacles: [{id: z, waypoints: [{t_s: 0, x: 0, y: 0}, {t_s: 1e300, x: 0, y: 0}]}]\n",
             "obstacles[0].waypoints[1].t_s: must be in [-31622400, 31622400] s"},
        }) {
@@ -134,7 +135,8 @@ TEST_CASE("numbers beyond what a scenario may ask for are refused with the key a
     REQUIRE_FALSE(s.ok());
     CHECK_THAT(ToString(s.errors()), Catch::Contains(b.fragment));
   }
-  for (const char* bad_boat : {"boats: [{id: m1, start: {x: 0, y: -1e7}}]\n", "boats: [{id: m1, start: {x: 0, y: 0}, mission: ''}]\n",
+  for (const char* bad_boat : {"boats: [{id: m1, start: {x: 0, y: -1e7}}]\n",
+                               "boats: [{id: m1, start: {x: 0, y: 0}, mission: ''}]\n",
                                "boats: [{id: m1, start: {x: 0, y: 0}, start_delay_s: 1e300}]\n"}) {
     const std::string path = Write(bad_boat);
     const Result<Scenario> s = LoadScenario(path);
@@ -233,7 +235,8 @@ TEST_CASE("a command line's clock replaces the scenario's, and a malformed one i
   CHECK(c.speed == 1);
   REQUIRE(OverrideClock(c, "lockstep"));
   CHECK(c.mode == msgs::ClockMode::kLockStep);
-  for (const char* bad : {"", "scaled", "scaled:", "scaled:0", "scaled:-1", "scaled:2x", "scaled:5000", "scaled:1e-300", "fast"}) {
+  for (const char* bad :
+       {"", "scaled", "scaled:", "scaled:0", "scaled:-1", "scaled:2x", "scaled:5000", "scaled:1e-300", "fast"}) {
     ClockConfig before;
     before.speed = 3;
     ClockConfig d = before;
