@@ -1,12 +1,12 @@
 #include "common/scenario/scenario.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 
 #include "common/config/yaml_reader.hpp"
 #include "common/core/angles.hpp"
+#include "common/core/number_text.hpp"
 #include "common/mission/mission_yaml.hpp"
 #include "common/msgs/names.hpp"
 #include "common/vehicle/vessel.hpp"
@@ -19,33 +19,26 @@ using config::Need;
 
 std::string Index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
-// 1000000, 0.001, 31622400: as a scenario would write the bound.
-std::string Shown(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.12g", v);
-  return text;
-}
-
 // Refuses `value` of `key` outside [min, max] (`open_min`: ]min, max]).
 void RequireIn(MapReader& r, const std::string& key, double value, double min, double max, const char* unit,
                bool open_min = false) {
   const bool low_ok = open_min ? value > min : value >= min;
   if (low_ok && value <= max) return;
-  r.Fail(key, "must be in " + std::string(open_min ? "]" : "[") + Shown(min) + ", " + Shown(max) + "]" + unit +
-                  ", got " + Shown(value));
+  r.Fail(key, "must be in " + std::string(open_min ? "]" : "[") + ShortNumber(min) + ", " + ShortNumber(max) + "]" +
+                  unit + ", got " + ShortNumber(value));
 }
 
 // A whole number in [min, max], e.g. a seed or a port (3.5 is no port: refused, not cut to 3).
 std::optional<double> WholeNumber(MapReader& r, const std::string& key, double fallback, double min, double max) {
   const double v = r.Number(key, fallback);
   if (v >= min && v <= max && v == std::floor(v)) return v;
-  r.Fail(key, "must be a whole number in [" + Shown(min) + ", " + Shown(max) + "], got " + Shown(v));
+  r.Fail(key, "must be a whole number in [" + ShortNumber(min) + ", " + ShortNumber(max) + "], got " + ShortNumber(v));
   return std::nullopt;
 }
 
 void RequireNear(MapReader& r, const std::string& key, const Eigen::Vector2d& p) {
   if (std::abs(p.x()) <= kFarthestM && std::abs(p.y()) <= kFarthestM) return;
-  r.Fail(key, "(" + Shown(p.x()) + ", " + Shown(p.y()) + ") is more than " + Shown(kFarthestM) +
+  r.Fail(key, "(" + ShortNumber(p.x()) + ", " + ShortNumber(p.y()) + ") is more than " + ShortNumber(kFarthestM) +
                   " m from the origin in x or y");
 }
 
@@ -77,11 +70,11 @@ void ReadClock(const YAML::Node& node, const std::string& path, ClockConfig& c, 
   c.speed = r.Number("speed", c.speed);
   c.step_timeout_s = r.Number("step_timeout_s", c.step_timeout_s);
   c.watchdog_s = r.Number("watchdog_s", c.watchdog_s);
-  if (!(c.period_s >= 0.001 && c.period_s <= 10)) r.Fail("period_s", "must be in [0.001, 10] s");
+  RequireIn(r, "period_s", c.period_s, 0.001, 10, " s");
   RequireIn(r, "duration_s", c.duration_s, 0, kLongestRunS, " s", true);
   RequireIn(r, "speed", c.speed, kSlowestClock, kFastestClock, "");
   RequireIn(r, "step_timeout_s", c.step_timeout_s, 0, kLongestStepTimeoutS, " s", true);
-  if (!(c.watchdog_s > 0 && c.watchdog_s <= 3600)) r.Fail("watchdog_s", "must be in ]0, 3600] s");
+  RequireIn(r, "watchdog_s", c.watchdog_s, 0, 3600, " s", true);
   if (mode == "realtime") c.speed = 1;
   r.Finish();
 }
@@ -143,7 +136,7 @@ void ReadObstacle(const YAML::Node& node, const std::string& path, Scenario& s, 
     MapReader vr(v, r.PathOf("velocity"), errors);
     o.velocity = {vr.Number("x_mps", 0.0), vr.Number("y_mps", 0.0)};
     if (const double speed = std::hypot(o.velocity.x(), o.velocity.y()); speed > kFastestObstacleMps) {
-      r.Fail("velocity", "speed " + Shown(speed) + " m/s is above " + Shown(kFastestObstacleMps) + " m/s");
+      r.Fail("velocity", "speed " + ShortNumber(speed) + " m/s is above " + ShortNumber(kFastestObstacleMps) + " m/s");
     }
     vr.Finish();
   }
@@ -235,13 +228,13 @@ void ReadRestartPolicy(MapReader& r, RestartPolicy& p) {
   const std::string name = r.String("restart", std::string(RestartName(p.restart)));
   if (auto parsed = ParseRestart(name)) p.restart = *parsed;
   else r.Fail("restart", "expected never, on-failure or always, got '" + name + "'");
-  const double max = r.Number("max_restarts", static_cast<double>(p.max_restarts));
-  if (!(max >= 0 && max <= 1000 && max == std::floor(max))) r.Fail("max_restarts", "must be a whole number in [0, 1000]");
-  else p.max_restarts = static_cast<int>(max);
+  if (auto max = WholeNumber(r, "max_restarts", static_cast<double>(p.max_restarts), 0, 1000)) {
+    p.max_restarts = static_cast<int>(*max);
+  }
   p.backoff_s = r.Number("backoff_s", p.backoff_s);
   p.max_backoff_s = r.Number("max_backoff_s", p.max_backoff_s);
-  if (!(p.backoff_s >= 0 && p.backoff_s <= 600)) r.Fail("backoff_s", "must be in [0, 600] s");
-  if (!(p.max_backoff_s >= p.backoff_s && p.max_backoff_s <= 3600)) r.Fail("max_backoff_s", "must be in [backoff_s, 3600] s");
+  RequireIn(r, "backoff_s", p.backoff_s, 0, 600, " s");
+  RequireIn(r, "max_backoff_s", p.max_backoff_s, p.backoff_s, 3600, " s");
 }
 
 void ReadSupervision(const YAML::Node& node, Scenario& s, Errors& errors) {
@@ -357,7 +350,8 @@ Result<Scenario> LoadScenario(const std::string& path) {
     s.current_mps = {cr.Number("x_mps", 0.0), cr.Number("y_mps", 0.0)};
     const double speed = std::hypot(s.current_mps.x(), s.current_mps.y());
     if (speed > vehicle::kStrongestCurrentMps) {
-      r.Fail("current", "speed " + Shown(speed) + " m/s is above " + Shown(vehicle::kStrongestCurrentMps) + " m/s");
+      r.Fail("current",
+             "speed " + ShortNumber(speed) + " m/s is above " + ShortNumber(vehicle::kStrongestCurrentMps) + " m/s");
     }
     cr.Finish();
   }
@@ -458,8 +452,8 @@ Result<bool> OverrideClock(ClockConfig& clock, const std::string& text) {
       return wrong;
     }
     if (used != number.size() || !(speed >= kSlowestClock && speed <= kFastestClock)) {
-      return Error{"--clock", "the speed of '" + text + "' must be a number in [" + Shown(kSlowestClock) + ", " +
-                                  Shown(kFastestClock) + "]"};
+      return Error{"--clock", "the speed of '" + text + "' must be a number in [" + ShortNumber(kSlowestClock) + ", " +
+                                  ShortNumber(kFastestClock) + "]"};
     }
     clock.mode = msgs::ClockMode::kScaled;
     clock.speed = speed;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/core/angles.hpp"
+#include "common/core/number_text.hpp"
 
 namespace vfleet::vehicle {
 namespace {
@@ -17,7 +18,6 @@ Errors CheckInputs(const Pose& start, const Environment& env, const SimOptions& 
   const auto need = [&](bool ok, const char* where, const std::string& message) {
     if (!ok) errors.push_back({where, message});
   };
-  const auto shown = [](double v) { return std::to_string(static_cast<int>(v)); };
   need(std::isfinite(o.duration_s) && o.duration_s > 0.0, "duration_s", "must be finite and > 0");
   need(std::isfinite(o.control_period_s) && o.control_period_s > 0.0, "control_period_s",
        "must be finite and > 0");
@@ -33,10 +33,10 @@ Errors CheckInputs(const Pose& start, const Environment& env, const SimOptions& 
   need(std::isfinite(start.heading_rad), "start", "heading must be finite");
   need(std::isfinite(env.wind.from_rad), "wind", "direction must be finite");
   need(std::isfinite(env.wind.speed_mps) && env.wind.speed_mps >= 0.0 && env.wind.speed_mps <= kStrongestWindMps,
-       "wind", "speed must be in [0, " + shown(kStrongestWindMps) + "] m/s");
+       "wind", "speed must be in [0, " + ShortNumber(kStrongestWindMps) + "] m/s");
   const GustParams& g = env.gusts;
   need(std::isfinite(g.speed_std_mps) && g.speed_std_mps >= 0.0 && g.speed_std_mps <= kStrongestWindMps,
-       "gusts.speed_std_mps", "must be in [0, " + shown(kStrongestWindMps) + "] m/s");
+       "gusts.speed_std_mps", "must be in [0, " + ShortNumber(kStrongestWindMps) + "] m/s");
   need(std::isfinite(g.direction_std_rad) && g.direction_std_rad >= 0.0, "gusts.direction_std_rad",
        "must be finite and >= 0");
   need(std::isfinite(g.time_constant_s) && g.time_constant_s > 0.0, "gusts.time_constant_s",
@@ -44,7 +44,7 @@ Errors CheckInputs(const Pose& start, const Environment& env, const SimOptions& 
   need(std::isfinite(g.knot_period_s) && g.knot_period_s > 0.0, "gusts.knot_period_s",
        "must be finite and > 0");
   need(env.current_mps.allFinite() && std::hypot(env.current_mps.x(), env.current_mps.y()) <= kStrongestCurrentMps,
-       "current_mps", "must be finite, at most " + shown(kStrongestCurrentMps) + " m/s");
+       "current_mps", "must be finite, at most " + ShortNumber(kStrongestCurrentMps) + " m/s");
   return errors;
 }
 

@@ -17,6 +17,8 @@
 #include <optional>
 #include <string>
 
+#include "common/core/number_text.hpp"
+
 namespace vfleet::service {
 
 // nullopt: parsed, go on. Otherwise the exit status (after CLI11 has printed help or the error).
@@ -39,13 +41,6 @@ inline bool FiniteNumber(const std::string& text, double& value) {
   return end == text.c_str() + text.size() && std::isfinite(value);
 }
 
-inline std::string Shown(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
-
 // A validator of a finite number that `accept` takes; `expected` says what it takes.
 template <typename Accept>
 CLI::Validator Number(const std::string& description, const std::string& expected, Accept accept) {
@@ -62,7 +57,7 @@ CLI::Validator Number(const std::string& description, const std::string& expecte
 
 // A finite number from `min` to `max`, both included.
 inline CLI::Validator FiniteIn(double min, double max) {
-  const std::string range = "[" + detail::Shown(min) + ", " + detail::Shown(max) + "]";
+  const std::string range = "[" + ShortNumber(min) + ", " + ShortNumber(max) + "]";
   return detail::Number("in " + range, "a number in " + range, [min, max](double v) { return v >= min && v <= max; });
 }
 
@@ -72,7 +67,7 @@ inline constexpr double kLargestOption = 1e9;
 
 // A finite number > 0, at most `max`.
 inline CLI::Validator Positive(double max = kLargestOption) {
-  const std::string range = "]0, " + detail::Shown(max) + "]";
+  const std::string range = "]0, " + ShortNumber(max) + "]";
   return detail::Number("in " + range, "a number in " + range, [max](double v) { return v > 0 && v <= max; });
 }
 
@@ -83,7 +78,7 @@ inline CLI::Validator NonNegative(double max = kLargestOption) {
 
 // 0 (a mode of its own, e.g. "as fast as it goes") or a number in [min, max].
 inline CLI::Validator ZeroOrIn(double min, double max) {
-  const std::string range = "0 or a number in [" + detail::Shown(min) + ", " + detail::Shown(max) + "]";
+  const std::string range = "0 or a number in [" + ShortNumber(min) + ", " + ShortNumber(max) + "]";
   return detail::Number(range, range, [min, max](double v) { return v == 0 || (v >= min && v <= max); });
 }
 

@@ -1,30 +1,22 @@
 #include "services/launch/scenario_summary.hpp"
 
-#include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <vector>
 
 #include "common/core/angles.hpp"
+#include "common/core/number_text.hpp"
 
 namespace vfleet::launch {
 namespace {
 
-// 0.1, 420, -4.4944: as short as the value allows.
-std::string N(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
-}
+std::string Point(const Eigen::Vector2d& p) { return "(" + ShortNumber(p.x()) + ", " + ShortNumber(p.y()) + ")"; }
 
-std::string Point(const Eigen::Vector2d& p) { return "(" + N(p.x()) + ", " + N(p.y()) + ")"; }
-
-std::string Seconds(double s) { return N(s) + " s"; }
+std::string Seconds(double s) { return ShortNumber(s) + " s"; }
 
 std::string ClockLine(const scenario::ClockConfig& c) {
   std::string mode = "lock-step";
   if (c.mode == msgs::ClockMode::kRealTime) mode = "real time";
-  if (c.mode == msgs::ClockMode::kScaled) mode = "scaled, " + N(c.speed) + " simulated s per wall s";
+  if (c.mode == msgs::ClockMode::kScaled) mode = "scaled, " + ShortNumber(c.speed) + " simulated s per wall s";
   std::string line = mode + ", " + Seconds(c.duration_s) + " simulated at a " + Seconds(c.period_s) + " period";
   if (c.mode == msgs::ClockMode::kLockStep) line += ", a boat waited for up to " + Seconds(c.step_timeout_s);
   return line + ", watchdog " + Seconds(c.watchdog_s);
@@ -42,7 +34,7 @@ std::string MissionText(const scenario::BoatConfig& b) {
 }
 
 std::string ObstacleText(const scenario::ObstacleConfig& o) {
-  std::string text = "radius " + N(o.radius_m) + " m, ";
+  std::string text = "radius " + ShortNumber(o.radius_m) + " m, ";
   if (!o.waypoints.empty()) {
     text += std::to_string(o.waypoints.size()) + " waypoints from t = " + Seconds(o.waypoints.front().t_s) + " to " +
             Seconds(o.waypoints.back().t_s);
@@ -57,8 +49,8 @@ std::string ObstacleText(const scenario::ObstacleConfig& o) {
 std::string PolicyText(const scenario::RestartPolicy& p) {
   std::string text(scenario::RestartName(p.restart));
   if (p.restart != scenario::Restart::kNever) {
-    text += ", at most " + std::to_string(p.max_restarts) + " restarts, after " + Seconds(p.backoff_s) + " doubling to " +
-            Seconds(p.max_backoff_s);
+    text += ", at most " + std::to_string(p.max_restarts) + " restarts, after " + Seconds(p.backoff_s) +
+            " doubling to " + Seconds(p.max_backoff_s);
   }
   return text;
 }
@@ -70,20 +62,20 @@ std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o) {
   out << "scenario '" << s.name << "' (" << s.path << "): valid\n";
   out << "  clock      " << ClockLine(s.clock) << "\n";
   if (o.duration_s) out << "             --duration " << Seconds(*o.duration_s) << " in place of the scenario's\n";
-  out << "  origin     " << N(s.origin.lat_deg) << ", " << N(s.origin.lon_deg) << " (lat, lon)\n";
+  out << "  origin     " << ShortNumber(s.origin.lat_deg) << ", " << ShortNumber(s.origin.lon_deg) << " (lat, lon)\n";
   out << "  wind       ";
   if (s.wind.speed_mps == 0 && s.wind.gust_mps == 0) {
     out << "none\n";
   } else {
-    out << "from " << N(RadToDeg(s.wind.from_rad)) << " deg at " << N(s.wind.speed_mps) << " m/s";
-    if (s.wind.gust_mps > 0) out << ", gusts " << N(s.wind.gust_mps) << " m/s (seed " << s.wind.seed << ")";
+    out << "from " << ShortNumber(RadToDeg(s.wind.from_rad)) << " deg at " << ShortNumber(s.wind.speed_mps) << " m/s";
+    if (s.wind.gust_mps > 0) out << ", gusts " << ShortNumber(s.wind.gust_mps) << " m/s (seed " << s.wind.seed << ")";
     out << "\n";
   }
   out << "  current    " << (s.current_mps.isZero() ? std::string("none") : Point(s.current_mps) + " m/s") << "\n";
   out << "  boats      " << s.boats.size() << "\n";
   for (const auto& b : s.boats) {
-    out << "    " << b.id << ": " << vehicle::KindName(b.kind) << ", " << N(b.length_m) << " m, from " << Point(b.start)
-        << " heading " << N(RadToDeg(b.heading_rad)) << " deg";
+    out << "    " << b.id << ": " << vehicle::KindName(b.kind) << ", " << ShortNumber(b.length_m) << " m, from "
+        << Point(b.start) << " heading " << ShortNumber(RadToDeg(b.heading_rad)) << " deg";
     if (b.start_delay_s > 0) out << ", started " << Seconds(b.start_delay_s) << " late";
     if (!b.share_intent) out << ", shares no intent";
     out << "; " << MissionText(b) << "\n";
@@ -102,7 +94,9 @@ std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o) {
   out << "  checks     " << s.checks.size() << (s.checks.empty() ? " (the run passes if it completes)\n" : "\n");
   for (const auto& c : s.checks) out << "    " << c.name << "\n";
   out << "  restarts   " << PolicyText(o.supervision.defaults) << "\n";
-  for (const auto& [process, policy] : o.supervision.processes) out << "    " << process << ": " << PolicyText(policy) << "\n";
+  for (const auto& [process, policy] : o.supervision.processes) {
+    out << "    " << process << ": " << PolicyText(policy) << "\n";
+  }
   std::vector<std::string> processes;
   if (!o.dds.discovery_server.empty()) processes.push_back("discovery");
   if (o.record) processes.push_back("record");
