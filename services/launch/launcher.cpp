@@ -468,9 +468,18 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   }
   // Let the last samples arrive, then stop everyone (physics has already ended on success).
   if (!interrupted) supervisor.WaitFor("physics", std::chrono::milliseconds(5000));
-  for (int i = 0; i < 3; ++i) {
+  // Physics ends only once its last samples are acknowledged, but the last state may still be on
+  // its way through this process's middleware: it is waited for a little longer than the rest.
+  const auto settled = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  const auto has_last_state = [&] {
+    return !record.finished || (record.last_state_step && *record.last_state_step + 1 >= record.finished_step);
+  };
+  for (int i = 0; i < 3 || (!has_last_state() && std::chrono::steady_clock::now() < settled); ++i) {
     recorder.Wait(std::chrono::milliseconds(100));
     recorder.Take(record, nullptr);
+  }
+  if (record.finished && !has_last_state() && record.last_state_step) {
+    record.missed_state_steps.emplace_back(*record.last_state_step + 1, record.finished_step - 1);
   }
   // A boat that never reported was never part of the run: the others passing says nothing of it.
   for (const auto& b : s.boats) {
@@ -505,6 +514,16 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   if (const std::uint64_t forged = recorder.foreign_samples()) {
     out << "  [WARN] " << forged << " status(es) or event(s) naming another writer than their partition's were dropped "
         << "(a fault or a forgery; the first five of each are logged above)\n";
+  }
+  if (!record.missed_state_steps.empty()) {
+    std::uint64_t missed = 0;
+    std::string which;
+    for (const auto& [first, last] : record.missed_state_steps) {
+      missed += last - first + 1;
+      if (which.size() < 80) which += (which.empty() ? "" : ", ") + std::to_string(first) + (last > first ? "-" + std::to_string(last) : "");
+    }
+    out << "  [WARN] the launcher's record misses " << missed << " fleet state(s), of step(s) " << which
+        << ": states.csv and the checks lack them" << (o.record ? " (run.mcap has what vfleet-record heard)" : "") << "\n";
   }
   const bool record_died = std::any_of(info.faults.begin(), info.faults.end(), [](const Fault& f) { return f.process == "record"; });
   out << "  " << o.out_dir << "/summary.json, states.csv, contacts.csv, events.jsonl"

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/msgs/messages.hpp"
@@ -46,7 +47,11 @@ struct Record {
   std::map<std::string, msgs::BoatStatus> status;  // the latest per boat
   double last_t_s = 0;
   std::optional<std::uint64_t> last_state_step;
+  // Steps whose fleet state the launcher never heard (before the first it heard too: a run
+  // starts at step 0), as ranges [first, last].
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> missed_state_steps;
   bool finished = false;  // the physics clock said the run is over
+  std::uint64_t finished_step = 0;  // the step the finished clock names: the last state is of the one before
 };
 
 }  // namespace vfleet::launch

@@ -29,6 +29,8 @@ void Recorder::Take(Record& r, std::ostream* log) {
   for (auto& fleet : states_->Take()) {
     // A restarted physics publishes again the step it takes the run up at: recorded once.
     if (r.last_state_step && fleet.step <= *r.last_state_step) continue;
+    const std::uint64_t expected = r.last_state_step ? *r.last_state_step + 1 : 0;
+    if (fleet.step > expected) r.missed_state_steps.emplace_back(expected, fleet.step - 1);
     r.last_state_step = fleet.step;
     for (const auto& s : fleet.states) {
       const double t = static_cast<double>(s.stamp_ns) * 1e-9;
@@ -65,7 +67,10 @@ void Recorder::Take(Record& r, std::ostream* log) {
     const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
     r.status[id] = std::move(s);
   }
-  for (auto& c : clock_->Take()) r.finished = r.finished || c.finished;
+  for (auto& c : clock_->Take()) {
+    if (c.finished && !r.finished) r.finished_step = c.step;
+    r.finished = r.finished || c.finished;
+  }
 }
 
 }  // namespace vfleet::launch

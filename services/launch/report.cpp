@@ -67,6 +67,9 @@ void WriteSummary(const scenario::Scenario& s, const Record& r, const std::vecto
   j["simulated_s"] = r.last_t_s;
   j["wall_s"] = info.wall_s;
   j["problems"] = info.problems;
+  // Steps whose fleet state the launcher did not hear (the record and its checks lack them).
+  j["missed_state_steps"] = nlohmann::json::array();
+  for (const auto& [first, last] : r.missed_state_steps) j["missed_state_steps"].push_back({first, last});
   // Each process once: a restarted one's CPU is summed over its runs, its memory the highest.
   nlohmann::json processes = nlohmann::json::object();
   for (const auto& p : info.processes) {

@@ -21,6 +21,11 @@ vehicle::GustParams GustsOf(const scenario::WindConfig& w) {
   return g;
 }
 
+// How long the run's first step waits for every reader of the fleet states to acknowledge them,
+// and the slice of that wait between two heartbeats (the boats' physics lease is a second).
+constexpr std::chrono::milliseconds kFirstStatesAckWait{2000};
+constexpr std::chrono::milliseconds kAckWaitSlice{100};
+
 Clock::Duration Span(double seconds) {
   return std::chrono::duration_cast<Clock::Duration>(std::chrono::duration<double>(seconds));
 }
@@ -417,6 +422,7 @@ bool PhysicsNode::PollContacts() {
     return false;
   }
   PublishStates();
+  if (!first_states_until_) first_states_until_ = clock_.Now() + kFirstStatesAckWait;
   DetectCollisions();
   // The next step's lists (published ahead) wait in their buffer while the boats answer.
   contacts_in_->SetWakes(false);
@@ -425,8 +431,27 @@ bool PhysicsNode::PollContacts() {
   return true;
 }
 
+bool PhysicsNode::FirstStatesAcknowledged() {
+  if (first_states_acked_) return true;
+  const auto left = std::clamp(std::chrono::duration_cast<std::chrono::nanoseconds>(*first_states_until_ - clock_.Now()),
+                               std::chrono::nanoseconds(0), std::chrono::nanoseconds(kAckWaitSlice));
+  const bool all = fleet_out_->WaitForAcknowledgments(left);
+  if (!all && clock_.Now() < *first_states_until_) return false;
+  if (!all) {
+    service::Log(who_, "not every reader acknowledged the first fleet state within " +
+                           std::to_string(kFirstStatesAckWait.count()) + " ms; going on (a reader may miss it)");
+  }
+  first_states_acked_ = true;
+  return true;
+}
+
 bool PhysicsNode::PollCommands() {
   TakeCommands();
+  // A reader that only listens (the launcher's record, vfleet-record, a viewer) can be matched by
+  // the states' writer before it has matched the writer itself, and then asks for the states it
+  // missed: transient local, they wait in the writer's history, but only 32 steps deep, which a
+  // fast lock-step run outpaces. So the first step ends only once every reader has its states.
+  if (!FirstStatesAcknowledged()) return false;
   if (lock_step()) {
     // Every boat that is up answers this step; a boat that joins late answers a step for the
     // first time and is waited for from then on.

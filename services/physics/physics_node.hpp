@@ -108,6 +108,9 @@ class PhysicsNode {
   void ReportWatchdog(const std::string& boat, const std::string& what, const std::string& detail);
   bool PollContacts();
   bool PollCommands();
+  // Whether every reader of the fleet states has the run's first (waited for at most
+  // kFirstStatesAckWait, a slice at a time); see PollCommands.
+  bool FirstStatesAcknowledged();
   void BeginStep();
   // True once the current stage's deadline has passed; counts the step as late and says why.
   bool TimedOut(const char* what);
@@ -153,6 +156,8 @@ class PhysicsNode {
   std::set<std::pair<std::string, std::string>> touching_;  // pairs in contact now
   bool warned_sources_ = false;  // more contact sources than a fleet state names
   bool has_wind_ = false;
+  std::optional<Clock::TimePoint> first_states_until_;  // the run's first states are out; acks awaited until then
+  bool first_states_acked_ = false;
   std::uint64_t wind_stamp_ns_ = 0;  // of the newest wind measurement published
   Stage stage_ = Stage::kWaitingForFleet;
   Clock::TimePoint deadline_;   // of the current stage

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "common/transport/memory/memory_bus.hpp"
 #include "services/launch/recorder.hpp"
 #include "tests/support/in_process_fleet.hpp"
 
@@ -53,6 +54,30 @@ TEST_CASE("an event written in a boat's partition under another source is droppe
   CHECK(std::count_if(record.events.begin(), record.events.end(), [](const msgs::Event& e) {
           return e.kind == msgs::EventKind::kMissionAccepted;
         }) == 2);
+}
+
+TEST_CASE("the launcher's record names the steps whose fleet state it did not hear, before the first heard too",
+          "[services][launch]") {
+  transport::memory::MemoryDomain domain;
+  auto physics_bus = domain.Join("physics");
+  auto launcher_bus = domain.Join("launch");
+  launch::Recorder recorder(*launcher_bus, {"m1"});
+  auto states = transport::MakeWriter(*physics_bus, transport::kFleetStateTopic);
+  launch::Record record;
+  const auto write = [&](std::uint64_t step) {
+    msgs::FleetState f;
+    f.step = step;
+    f.stamp_ns = step * 100'000'000ULL;
+    REQUIRE(states->Write(f).ok());
+  };
+  for (std::uint64_t step : {2, 3, 4, 7}) write(step);
+  recorder.Take(record, nullptr);
+  // A restarted physics publishes again the step it takes the run up at: not a gap, not kept twice.
+  for (std::uint64_t step : {7, 8, 12}) write(step);
+  recorder.Take(record, nullptr);
+  using Range = std::pair<std::uint64_t, std::uint64_t>;
+  CHECK(record.missed_state_steps == std::vector<Range>{{0, 1}, {5, 6}, {9, 11}});
+  CHECK(record.last_state_step == 12u);
 }
 
 }  // namespace
