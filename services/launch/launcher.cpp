@@ -72,11 +72,6 @@ std::string HomeArgument(const Eigen::Vector2d& start) {
   return buf;
 }
 
-// The domains a run takes when neither --domain nor the scenario names one (each run its own:
-// transport::DomainClaim). The tests' fixed and claimed domains are 100 and above.
-constexpr int kFirstDefaultDomain = 20;
-constexpr int kLastDefaultDomain = 99;
-
 std::string SelfDir() {
   char buf[4096];
   const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
@@ -152,33 +147,13 @@ bool RunsBroadcaster(const scenario::Scenario& s) {
   return !s.obstacles.empty() || !s.ais.files.empty() || s.ais.udp_port != 0;
 }
 
-int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
+bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o, std::optional<transport::DiscoveryServer>& discovery_server,
+                  std::string& discovery_program, std::ostream& out) {
   if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
   if (o.bin_dir.empty()) o.bin_dir = SelfDir();
   if (!o.domain_given && s.domain_id) {
     o.dds.domain_id = *s.domain_id;
     o.domain_given = true;
-  }
-  // Held until the run ends: another vfleet-launch of this host neither takes this domain by
-  // default nor runs on it when told to.
-  std::optional<transport::DomainClaim> claim;
-  if (o.domain_given) {
-    claim = transport::DomainClaim::Take(o.dds.domain_id);
-    if (claim->outcome() == transport::DomainClaim::Outcome::kHeld) {
-      out << "vfleet-launch: DDS domain " << o.dds.domain_id << " is in use by another vfleet-launch (or a vfleet "
-          << "test) on this host; give another with --domain\n";
-      return 2;
-    }
-  } else {
-    // From a pid-dependent start, so that launches started at the same moment rarely try the same id.
-    claim = transport::DomainClaim::FirstFree(kFirstDefaultDomain, kLastDefaultDomain,
-                                              kFirstDefaultDomain + static_cast<int>(getpid() % 80));
-    if (!claim) {
-      out << "vfleet-launch: every DDS domain of " << kFirstDefaultDomain << ".." << kLastDefaultDomain
-          << " is in use by another vfleet-launch on this host; give one with --domain\n";
-      return 2;
-    }
-    o.dds.domain_id = claim->domain_id();
   }
   for (const auto& [process, path] : o.bins) {
     const bool known = process == "physics" || process == "ais" || process == "shore" || process == "record" ||
@@ -188,13 +163,8 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     if (!known) {
       out << "vfleet-launch: --bin " << process << "=" << path << ": scenario '" << s.name
           << "' has no process of that name (physics, ais, shore, record, view, discovery, boat-ID)\n";
-      return 2;
+      return false;
     }
-  }
-  const std::string logs = o.out_dir + "/logs";
-  if (!MakeDirs(logs)) {
-    out << "vfleet-launch: cannot create " << logs << "\n";
-    return 2;
   }
   // A secure run: every process's identity checked before any starts, so that a bad keystore
   // is one clear message here rather than a process that dies in a restart loop.
@@ -218,19 +188,49 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
           << ", this build on " << mine
           << ": a secure fleet needs one DDS vendor (their secure handshake fails one way round; docs/dds.md "
              "§3). Take every process from one build, or run the mixed fleet without --security\n";
-      return 2;
+      return false;
     }
     if (!problems.empty()) {
       out << "vfleet-launch: the keystore cannot secure this fleet (vfleet-keys check " << o.dds.security
           << " explains more):\n" << ToString(problems) << "\n";
-      return 2;
+      return false;
     }
   }
   // A discovery server: this launcher runs it, and every process (here or on another host, given
   // the same --discovery-server) is its client.
+  return CheckDiscoveryServer(o, out, discovery_server, discovery_program);
+}
+
+int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   std::optional<transport::DiscoveryServer> discovery_server;
   std::string discovery_program;
-  if (!CheckDiscoveryServer(o, out, discovery_server, discovery_program)) return 2;
+  if (!CheckOptions(s, o, discovery_server, discovery_program, out)) return 2;
+  // Held until the run ends: another vfleet-launch of this host neither takes this domain by
+  // default nor runs on it when told to.
+  std::optional<transport::DomainClaim> claim;
+  if (o.domain_given) {
+    claim = transport::DomainClaim::Take(o.dds.domain_id);
+    if (claim->outcome() == transport::DomainClaim::Outcome::kHeld) {
+      out << "vfleet-launch: DDS domain " << o.dds.domain_id << " is in use by another vfleet-launch (or a vfleet "
+          << "test) on this host; give another with --domain\n";
+      return 2;
+    }
+  } else {
+    // From a pid-dependent start, so that launches started at the same moment rarely try the same id.
+    claim = transport::DomainClaim::FirstFree(kFirstDefaultDomain, kLastDefaultDomain,
+                                              kFirstDefaultDomain + static_cast<int>(getpid() % 80));
+    if (!claim) {
+      out << "vfleet-launch: every DDS domain of " << kFirstDefaultDomain << ".." << kLastDefaultDomain
+          << " is in use by another vfleet-launch on this host; give one with --domain\n";
+      return 2;
+    }
+    o.dds.domain_id = claim->domain_id();
+  }
+  const std::string logs = o.out_dir + "/logs";
+  if (!MakeDirs(logs)) {
+    out << "vfleet-launch: cannot create " << logs << "\n";
+    return 2;
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   auto bus = service::MakeBus(o.dds, "launch", "vfleet-launch");
   if (!bus) return 2;

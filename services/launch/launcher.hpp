@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/scenario/scenario.hpp"
+#include "common/transport/discovery_server.hpp"
 #include "services/common/service_support.hpp"
 
 namespace vfleet::launch {
@@ -23,14 +24,33 @@ struct LaunchOptions {
   bool record = true;                        // vfleet-record writes run.mcap into the run folder
   std::optional<double> duration_s;
   std::string clock;                         // "" or the physics' --clock (already applied to the scenario)
-  double start_timeout_s = 30;               // discovery before the run starts anyway (launcher and physics)
+  double start_timeout_s = 30;               // discovery before the run starts anyway (launcher, physics, shore)
   std::string view;                          // "" or where vfleet-view serves the live chart, HOST:PORT
   // Restart policies: the scenario's, with the command line's overrides (main.cpp).
   scenario::SupervisionConfig supervision;
 };
 
+// The domains a run takes when neither --domain nor the scenario names one, the first free (each
+// run its own: transport::DomainClaim). The tests' fixed and claimed domains are 100 and above.
+inline constexpr int kFirstDefaultDomain = 20;
+inline constexpr int kLastDefaultDomain = 99;
+
+// How long a run waits by default for its processes to discover each other: 30 s, and 1 s more a
+// boat, since discovery grows faster than the fleet (about 70 s for 100 boats on one host).
+inline double DefaultStartTimeout(const scenario::Scenario& s) { return 30.0 + static_cast<double>(s.boats.size()); }
+
 // Whether the run needs vfleet-ais broadcast: scripted obstacles or AIS inputs to publish.
 bool RunsBroadcaster(const scenario::Scenario& scenario);
+
+// Everything the launcher checks of the options before it starts anything, for a run and for
+// --check alike: the --bin process names, every identity of the keystore (--security or
+// $VFLEET_SECURITY) and its DDS vendor, the discovery server (--discovery-server or
+// $VFLEET_DISCOVERY_SERVER: its address, vendor and program). Fills in the defaults (the run
+// folder, the executables' folder, the scenario's domain, the two variables) and the server to
+// run; false, having said why on `out`.
+bool CheckOptions(const scenario::Scenario& scenario, LaunchOptions& options,
+                  std::optional<transport::DiscoveryServer>& discovery_server, std::string& discovery_program,
+                  std::ostream& out);
 
 // Runs the scenario; returns the exit code: 0 all checks passed, 1 a check failed or the run could
 // not be completed (physics gone for good, Ctrl-C), 2 invalid scenario or options. A process

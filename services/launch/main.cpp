@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--clock", options.clock, "lockstep, realtime or scaled:SPEED in place of the scenario's clock");
   app.add_option("--start-timeout", options.start_timeout_s,
                  "Seconds to wait for every process to be discovered before the run starts anyway "
-                 "(default 30; big fleets on one host may need more)")
+                 "(default 30 plus 1 a boat: a 100-boat fleet takes about 70 s to discover itself on one host)")
       ->check(vfleet::service::FiniteIn(1.0, 3600.0));
   app.add_option("--view", options.view,
                  "Serve the fleet's live chart (vfleet-view) at HOST:PORT, by default 127.0.0.1:8080; prints its URL")
@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
     std::cerr << vfleet::ToString(scenario.errors()) << '\n';
     return 2;
   }
+  if (app.count("--start-timeout") == 0) options.start_timeout_s = vfleet::launch::DefaultStartTimeout(*scenario);
   if (!options.clock.empty()) {
     if (auto ok = vfleet::scenario::OverrideClock(scenario.value().clock, options.clock); !ok) {
       std::cerr << "vfleet-launch: " << vfleet::ToString(ok.errors()) << '\n';
@@ -124,7 +125,10 @@ int main(int argc, char** argv) {
     if (!parse_policy(r.substr(eq + 1), it->second.restart)) return 2;
   }
   if (check_only) {
-    std::cout << vfleet::launch::DescribeRun(*scenario, options);
+    std::optional<vfleet::transport::DiscoveryServer> server;
+    std::string server_program;
+    if (!vfleet::launch::CheckOptions(*scenario, options, server, server_program, std::cerr)) return 2;
+    std::cout << vfleet::launch::DescribeRun(*scenario, options, server, server_program);
     return 0;
   }
   vfleet::service::InstallStopHandlers();

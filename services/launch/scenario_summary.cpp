@@ -57,7 +57,9 @@ std::string PolicyText(const scenario::RestartPolicy& p) {
 
 }  // namespace
 
-std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o) {
+std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o,
+                        const std::optional<transport::DiscoveryServer>& discovery_server,
+                        const std::string& discovery_program) {
   std::ostringstream out;
   out << "scenario '" << s.name << "' (" << s.path << "): valid\n";
   out << "  clock      " << ClockLine(s.clock) << "\n";
@@ -97,8 +99,19 @@ std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o) {
   for (const auto& [process, policy] : o.supervision.processes) {
     out << "    " << process << ": " << PolicyText(policy) << "\n";
   }
+  out << "  start      every process discovered within " << Seconds(o.start_timeout_s)
+      << " (--start-timeout), else the run starts without those missing\n";
+  out << "  domain     ";
+  if (o.domain_given) out << o.dds.domain_id << "\n";
+  else out << "the first free of " << kFirstDefaultDomain << ".." << kLastDefaultDomain << " when it starts\n";
+  out << "  security   "
+      << (o.dds.security.empty() ? std::string("none") : "DDS Security from " + o.dds.security + ": every identity valid")
+      << "\n";
+  out << "  discovery  ";
+  if (discovery_server) out << "Fast DDS discovery server on " << discovery_server->ToString() << " (" << discovery_program << ")\n";
+  else out << "simple (each participant announces itself)\n";
   std::vector<std::string> processes;
-  if (!o.dds.discovery_server.empty()) processes.push_back("discovery");
+  if (discovery_server) processes.push_back("discovery");
   if (o.record) processes.push_back("record");
   if (!o.view.empty()) processes.push_back("view");
   if (RunsBroadcaster(s)) processes.push_back("ais");

@@ -2,6 +2,7 @@
 // `vfleet-launch SCENARIO --check`: what a run of the scenario would be, read from the checked
 // scenario and the command line, with nothing started (no process, no DDS participant, no file).
 
+#include <optional>
 #include <string>
 
 #include "common/scenario/scenario.hpp"
@@ -10,7 +11,10 @@
 namespace vfleet::launch {
 
 // Several lines: the clock, the world, each boat with its mission's phases, the obstacles, the
-// AIS inputs, the checks, the restart policies and the processes the launcher would start.
-std::string DescribeRun(const scenario::Scenario& scenario, const LaunchOptions& options);
+// AIS inputs, the checks, the restart policies, the DDS domain, security and discovery, and the
+// processes the launcher would start. `options` as CheckOptions left them.
+std::string DescribeRun(const scenario::Scenario& scenario, const LaunchOptions& options,
+                        const std::optional<transport::DiscoveryServer>& discovery_server,
+                        const std::string& discovery_program);
 
 }  // namespace vfleet::launch

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """vfleet-launch SCENARIO --check: the scenario and its missions checked, what the run would be
 printed (every boat with its kind and mission phases, the obstacles, the checks, the processes),
-exit 0; a broken scenario is exit 2 with the mistake's path; nothing is started and no run folder
-is made either way.
+and the domain, security and discovery it would run with, exit 0; a broken scenario, a --bin of
+no such process, a keystore that cannot secure the fleet (--security or $VFLEET_SECURITY) or a
+discovery server that cannot run ($VFLEET_DISCOVERY_SERVER) is exit 2 with the reason; nothing is
+started and no run folder is made either way.
 
 Usage: launch_check_test.py VFLEET_LAUNCH
 """
@@ -22,8 +24,14 @@ def check(what, ok, detail=""):
         failures.append(f"{what}: {detail}")
 
 
-def run(args):
-    return subprocess.run([launch, *args], capture_output=True, text=True, timeout=30, stdin=subprocess.DEVNULL)
+# The variables the launcher reads in place of --security and --discovery-server: unset, unless
+# a case sets them.
+QUIET_ENV = {k: v for k, v in os.environ.items() if k not in ("VFLEET_SECURITY", "VFLEET_DISCOVERY_SERVER")}
+
+
+def run(args, **env):
+    return subprocess.run([launch, *args], capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL,
+                          env={**QUIET_ENV, **env})
 
 
 tmp = tempfile.mkdtemp(prefix="vfleet-launch-check-")
@@ -66,6 +74,52 @@ check("no run folder made", not os.path.exists(out_dir), out_dir)
 
 r = run([scenario, "--check", "--out", out_dir])
 check("with the recorder: it comes first", f"processes  {len(expected) + 1}: record ais" in r.stdout, r.stdout)
+
+check("no domain given: the first free one", "domain     the first free of 20..99 when it starts" in said, said)
+check("no keystore: no security", "security   none" in said, said)
+check("no discovery server: simple discovery", "discovery  simple" in said, said)
+check("the start waits 30 s and 1 s a boat by default",
+      f"start      every process discovered within {30 + len(boats)} s (--start-timeout)" in said, said)
+r = run([scenario, "--check", "--out", out_dir, "--start-timeout", "5"])
+check("--start-timeout 5: 5 s", "discovered within 5 s (--start-timeout)" in r.stdout, r.stdout)
+r = run([scenario, "--check", "--out", out_dir, "--domain", "7"])
+check("--domain 7: domain 7", "domain     7\n" in r.stdout, r.stdout)
+
+# The options' checks, as a run makes them: each refusal is exit 2 with the reason, no summary, no folder.
+def refused(what, args, reason, **env):
+    r = run([scenario, "--check", "--out", out_dir, *args], **env)
+    check(f"{what}: exit 2, says why", r.returncode == 2 and reason in r.stderr, (r.returncode, r.stderr[-300:]))
+    check(f"{what}: no summary, no run folder", "processes" not in r.stdout and not os.path.exists(out_dir), r.stdout)
+    return r
+
+
+refused("--bin of a process the run has not", ["--bin", "boat-zz=/bin/true"], "has no process of that name")
+missing_keys = os.path.join(tmp, "no-keys")
+refused("--security of a folder that is no keystore", ["--security", missing_keys], missing_keys)
+refused("$VFLEET_SECURITY of a folder that is no keystore", [], missing_keys, VFLEET_SECURITY=missing_keys)
+refused("$VFLEET_DISCOVERY_SERVER that is no address", [], "--discovery-server", VFLEET_DISCOVERY_SERVER="nowhere")
+
+keys = os.path.join(tmp, "keys")
+made = subprocess.run([os.path.join(os.path.dirname(launch), "vfleet-keys"), "init", keys, "--scenario", scenario],
+                      capture_output=True, text=True, timeout=120)
+check("a keystore for the scenario is made", made.returncode == 0, made.stdout + made.stderr)
+r = run([scenario, "--check", "--out", out_dir], VFLEET_SECURITY=keys)
+check("$VFLEET_SECURITY of the scenario's keystore: checked, shown", r.returncode == 0 and
+      f"security   DDS Security from {os.path.realpath(keys)}: every identity valid" in r.stdout, (r.stdout, r.stderr))
+other = os.path.join(tmp, "keys-other")
+made = subprocess.run([os.path.join(os.path.dirname(launch), "vfleet-keys"), "init", other, "--ids", "b0"],
+                      capture_output=True, text=True, timeout=120)
+refused("a keystore without every boat's identity", ["--security", other], "boat-b1")
+
+# A discovery server exists on Fast DDS only; the build under test says which it is.
+r = run([scenario, "--check", "--out", out_dir], VFLEET_DISCOVERY_SERVER="127.0.0.1:11811")
+if "needs a Fast DDS build" in r.stderr:
+    check("$VFLEET_DISCOVERY_SERVER on a Cyclone DDS build: exit 2, no summary",
+          r.returncode == 2 and "processes" not in r.stdout, (r.returncode, r.stdout))
+else:
+    check("$VFLEET_DISCOVERY_SERVER: the server shown and started first", r.returncode == 0 and
+          "discovery  Fast DDS discovery server on 127.0.0.1:11811" in r.stdout and
+          f"processes  {len(expected) + 2}: discovery record" in r.stdout, (r.stdout, r.stderr))
 
 # A broken mission inside: refused with its path, nothing made.
 with open(scenario, "a") as f:
