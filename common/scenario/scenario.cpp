@@ -183,20 +183,20 @@ void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Err
     c.min_m = r.Number("min_m", Need::kRequired).value_or(0);
     c.boat = r.String("boat", "");
     c.other = r.String("other", "");
-    c.name = "separation >= " + std::to_string(c.min_m).substr(0, std::to_string(c.min_m).find('.') + 2) + " m" +
-             (c.boat.empty() ? "" : " for " + c.boat) + (c.other.empty() ? "" : " from " + c.other);
+    c.name = "separation >= " + ShortNumber(c.min_m) + " m" + (c.boat.empty() ? "" : " for " + c.boat) +
+             (c.other.empty() ? "" : " from " + c.other);
   } else if (kind == "phase_reached") {
     c.kind = CheckKind::kPhaseReached;
     c.boat = r.String("boat", Need::kRequired).value_or("");
     c.phase = r.String("phase", Need::kRequired).value_or("");
-    c.before_s = r.Number("before_s", 1e18);
+    c.before_s = r.Number("before_s", kNoTimeLimitS);
     c.name = c.boat + " reaches phase '" + c.phase + "'";
   } else if (kind == "inside_area" || kind == "outside_area") {
     c.kind = kind == "inside_area" ? CheckKind::kInsideArea : CheckKind::kOutsideArea;
     c.boat = r.String("boat", Need::kRequired).value_or("");
     c.polygon = r.Points("polygon", Need::kRequired).value_or(std::vector<Eigen::Vector2d>{});
     c.from_s = r.Number("from_s", 0.0);
-    c.to_s = r.Number("to_s", 1e18);
+    c.to_s = r.Number("to_s", kNoTimeLimitS);
     c.by_m = r.Number("by_m", 0.0);
     c.at_end = r.Bool("at_end", false);
     c.phase = r.String("until_phase", "");
@@ -212,8 +212,8 @@ void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Err
     c.radius_m = r.Number("radius_m", Need::kRequired).value_or(0);
     c.max_m = r.Number("max_m", Need::kRequired).value_or(0);
     c.from_s = r.Number("from_s", 0.0);
-    c.to_s = r.Number("to_s", 1e18);
-    c.name = c.boat + " within " + std::to_string(c.max_m) + " m of the circle";
+    c.to_s = r.Number("to_s", kNoTimeLimitS);
+    c.name = c.boat + " within " + ShortNumber(c.max_m) + " m of the circle";
   } else {
     errors.push_back({sub, "unknown check '" + kind + "'"});
     return;

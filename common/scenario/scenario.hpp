@@ -107,6 +107,9 @@ struct AisConfig {
 };
 
 enum class CheckKind { kNoCollision, kMinSeparation, kPhaseReached, kInsideArea, kOutsideArea, kRadialError };
+// A check's time bound (before_s, to_s) when none is given: later than any run.
+inline constexpr double kNoTimeLimitS = 1e18;
+
 struct CheckConfig {
   CheckKind kind = CheckKind::kNoCollision;
   std::string name;  // as written, e.g. "phase_reached(sail1, done)"

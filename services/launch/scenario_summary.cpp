@@ -46,6 +46,47 @@ std::string ObstacleText(const scenario::ObstacleConfig& o) {
   return o.name != o.id ? text + " ('" + o.name + "')" : text;
 }
 
+std::string Window(double from_s, double to_s) {
+  if (to_s < scenario::kNoTimeLimitS) return ", from t = " + Seconds(from_s) + " to " + Seconds(to_s);
+  return from_s > 0 ? ", from t = " + Seconds(from_s) : "";
+}
+
+// What a check asks, with its limits (its name may be the scenario's own words).
+std::string CheckTerms(const scenario::CheckConfig& c) {
+  using scenario::CheckKind;
+  switch (c.kind) {
+    case CheckKind::kNoCollision:
+      return "no collision";  // the default name says it all
+    case CheckKind::kMinSeparation:
+      if (c.boat.empty() && c.other.empty()) {
+        return "the boats at least " + ShortNumber(c.min_m) + " m (centre to centre) from each other and every contact";
+      }
+      return (c.boat.empty() ? std::string("every boat") : c.boat) + " at least " + ShortNumber(c.min_m) +
+             " m (centre to centre) from " + (c.other.empty() ? std::string("every other boat and contact") : c.other);
+    case CheckKind::kPhaseReached:
+      return c.boat + " enters phase '" + c.phase + "'" +
+             (c.before_s < scenario::kNoTimeLimitS ? " before t = " + Seconds(c.before_s) : std::string());
+    case CheckKind::kInsideArea:
+    case CheckKind::kOutsideArea: {
+      const bool inside = c.kind == CheckKind::kInsideArea;
+      std::string text = c.boat + (c.at_end ? " at the end of the window" : inside ? " always" : " once") +
+                         (inside ? " inside" : " outside") + " a polygon of " + std::to_string(c.polygon.size()) +
+                         " vertices";
+      if (c.by_m > 0) {
+        text += inside ? " (or at most " + ShortNumber(c.by_m) + " m out)"
+                       : (c.at_end ? " by at least " : " by more than ") + ShortNumber(c.by_m) + " m";
+      }
+      text += Window(c.from_s, c.to_s);
+      if (!c.phase.empty()) text += ", until it enters phase '" + c.phase + "'";
+      return text;
+    }
+    case CheckKind::kRadialError:
+      return c.boat + " within " + ShortNumber(c.max_m) + " m of the circle of radius " + ShortNumber(c.radius_m) +
+             " m about " + Point(c.centre) + Window(c.from_s, c.to_s);
+  }
+  return "";
+}
+
 std::string PolicyText(const scenario::RestartPolicy& p) {
   std::string text(scenario::RestartName(p.restart));
   if (p.restart != scenario::Restart::kNever) {
@@ -94,7 +135,10 @@ std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o,
     for (const auto& f : s.ais.files) out << "    " << f << "\n";
   }
   out << "  checks     " << s.checks.size() << (s.checks.empty() ? " (the run passes if it completes)\n" : "\n");
-  for (const auto& c : s.checks) out << "    " << c.name << "\n";
+  for (const auto& c : s.checks) {
+    const std::string terms = CheckTerms(c);
+    out << "    " << c.name << (terms == c.name ? "" : ": " + terms) << "\n";
+  }
   out << "  restarts   " << PolicyText(o.supervision.defaults) << "\n";
   for (const auto& [process, policy] : o.supervision.processes) {
     out << "    " << process << ": " << PolicyText(policy) << "\n";

@@ -51,7 +51,13 @@ for bid, kind, phases in boats:
     lines.append(f"  - {{id: {bid}, kind: {kind}, start: {{x: {rng.randint(-90, 90)}, y: 0}}, "
                  f"mission: {{name: m-{bid}, phases: [{spec}]}}}}")
 lines += ["obstacles:", "  - {id: buoy, radius_m: 3, start: [0, 40]}",
-          "checks:", "  - no_collision: {}", f"  - phase_reached: {{boat: b0, phase: {boats[0][2][-1]}}}"]
+          "checks:", "  - no_collision: {}", f"  - phase_reached: {{boat: b0, phase: {boats[0][2][-1]}}}",
+          f"  - phase_reached: {{boat: b1, phase: {boats[1][2][-1]}, before_s: 60}}",
+          "  - min_separation: {min_m: 0.05}",
+          "  - min_separation: {boat: b0, other: buoy, min_m: 12.5, name: clear of the buoy}",
+          "  - inside_area: {boat: b0, polygon: [[-500, -500], [500, -500], [500, 500]], by_m: 2, to_s: 50}",
+          "  - outside_area: {boat: b1, polygon: [[-5, -5], [5, -5], [5, 5], [-5, 5]], by_m: 1, at_end: true}",
+          "  - radial_error: {boat: b2, centre: [0, 0], radius_m: 50, max_m: 2.5, from_s: 20, to_s: 70}"]
 scenario = os.path.join(tmp, "checked.yaml")
 with open(scenario, "w") as f:
     f.write("\n".join(lines) + "\n")
@@ -67,6 +73,14 @@ for bid, kind, phases in boats:
     check(f"{bid}: every phase, in order", f"({', '.join(phases)})" in line, line)
 check("the obstacle", "buoy: radius 3 m, still at (0, 40)" in said, said)
 check("the checks, by name", "no collision" in said and f"b0 reaches phase '{boats[0][2][-1]}'" in said, said)
+for terms in [f"b1 reaches phase '{boats[1][2][-1]}': b1 enters phase '{boats[1][2][-1]}' before t = 60 s",
+              "separation >= 0.05 m: the boats at least 0.05 m (centre to centre) from each other and every contact",
+              "clear of the buoy: b0 at least 12.5 m (centre to centre) from buoy",
+              "b0 inside the area: b0 always inside a polygon of 3 vertices (or at most 2 m out), from t = 0 s to 50 s",
+              "b1 outside the area at the end: b1 at the end of the window outside a polygon of 4 vertices by at least 1 m",
+              "b2 within 2.5 m of the circle: b2 within 2.5 m of the circle of radius 50 m about (0, 0), "
+              "from t = 20 s to 70 s"]:
+    check(f"a check with its terms: {terms.split(':')[0]}", f"    {terms}\n" in said, said)
 expected = ["ais"] + [f"boat-{b[0]}" for b in boats] + ["shore", "physics"]
 check("the processes (no recorder with --no-record, a broadcaster for the obstacle)",
       f"processes  {len(expected)}: {' '.join(expected)}" in said, said)
