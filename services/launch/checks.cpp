@@ -69,7 +69,8 @@ CheckResult PhaseReached(const scenario::CheckConfig& c, const Record& r) {
   for (const auto& e : r.events) {
     if (e.kind == msgs::EventKind::kPhaseChange && e.subject == c.boat && e.source == c.boat && e.other == c.phase) {
       const double t = static_cast<double>(e.stamp_ns) * 1e-9;
-      return {c.name, t <= c.before_s, Fmt("entered at t=%.1f s", t) + (c.before_s < scenario::kNoTimeLimitS ? Fmt(" (limit %.1f s)", c.before_s) : "")};
+      const bool limited = c.before_s < scenario::kNoTimeLimitS;
+      return {c.name, t <= c.before_s, Fmt("entered at t=%.1f s", t) + (limited ? Fmt(" (limit %.1f s)", c.before_s) : "")};
     }
   }
   return {c.name, false, "never entered"};

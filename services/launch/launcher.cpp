@@ -147,8 +147,9 @@ bool RunsBroadcaster(const scenario::Scenario& s) {
   return !s.obstacles.empty() || !s.ais.files.empty() || s.ais.udp_port != 0;
 }
 
-bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o, std::optional<transport::DiscoveryServer>& discovery_server,
-                  std::string& discovery_program, std::ostream& out) {
+bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o,
+                  std::optional<transport::DiscoveryServer>& discovery_server, std::string& discovery_program,
+                  std::ostream& out) {
   if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
   if (o.bin_dir.empty()) o.bin_dir = SelfDir();
   if (!o.domain_given && s.domain_id) {
@@ -520,7 +521,8 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     std::string which;
     for (const auto& [first, last] : record.missed_state_steps) {
       missed += last - first + 1;
-      if (which.size() < 80) which += (which.empty() ? "" : ", ") + std::to_string(first) + (last > first ? "-" + std::to_string(last) : "");
+      if (which.size() >= 80) continue;  // the count says the rest
+      which += (which.empty() ? "" : ", ") + std::to_string(first) + (last > first ? "-" + std::to_string(last) : "");
     }
     out << "  [WARN] the launcher's record misses " << missed << " fleet state(s), of step(s) " << which
         << ": states.csv and the checks lack them" << (o.record ? " (run.mcap has what vfleet-record heard)" : "") << "\n";
