@@ -138,6 +138,11 @@ std::string ProfileOptionHelp();
 // A build without DDS (-DVFLEET_DDS=none) refuses with an error saying so.
 Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& options);
 
+// What CreateBus verifies of the domain, profile and transport, without creating anything (no
+// participant, no socket): the description of the verified transport, or why it is refused.
+// Security is not part of it (security_policy.hpp checks a keystore).
+Result<std::string> CheckTransport(const BusOptions& options);
+
 #undef VFLEET_DECLARE_ENDPOINTS
 
 // bus.CreateWriter(topic) / CreateReader(topic), the way services spell it.

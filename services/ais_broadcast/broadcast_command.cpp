@@ -41,7 +41,13 @@ int RunBroadcast(const BroadcastOptions& options) {
                                       std::to_string(options.dds.domain_id) + " (" + bus->transport_description() + ")");
   while (!service::StopRequested() && broadcaster.Spin(std::chrono::milliseconds(100))) {
   }
-  service::Log(broadcaster.who(), service::StopRequested() ? "stopped by signal" : "run finished");
+  // The last lists must reach every reader (the recorder may still be taking them in) before
+  // this participant goes away, as a boat's last commands.
+  const bool stopped = service::StopRequested();
+  if (!service::AllAcknowledged(broadcaster.writers(), std::chrono::milliseconds(stopped ? 300 : 1000))) {
+    service::Log(broadcaster.who(), "not every reader acknowledged the last contact lists (a reader's process may be gone)");
+  }
+  service::Log(broadcaster.who(), stopped ? "stopped by signal" : "run finished");
   return 0;
 }
 

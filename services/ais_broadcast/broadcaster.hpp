@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/ais/contacts.hpp"
 #include "common/ais/decoder.hpp"
@@ -37,6 +38,8 @@ class Broadcaster {
   // One pass: takes clock ticks and states, publishes the lists due. False once finished.
   bool Spin(std::chrono::nanoseconds max_wait);
   const std::string& who() const noexcept { return who_; }
+  // What it wrote (the contact lists), for service::AllAcknowledged before the process ends.
+  std::vector<transport::WriterBase*> writers() const { return {contacts_out_.get()}; }
   // Fewer pages per step than kMaxPages (a test of the overflow, a link that carries less).
   void LimitPages(std::size_t pages) noexcept { max_pages_ = std::max<std::size_t>(1, std::min(pages, kMaxPages)); }
   std::size_t real_contacts() const noexcept { return logged_.size() + heard_.size(); }

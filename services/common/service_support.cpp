@@ -1,5 +1,6 @@
 #include "services/common/service_support.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <cstdio>
@@ -88,6 +89,16 @@ void InstallStopHandlers() {
 }
 
 bool StopRequested() noexcept { return g_stop.load(); }
+
+bool AllAcknowledged(const std::vector<transport::WriterBase*>& writers, std::chrono::nanoseconds within) {
+  const auto until = std::chrono::steady_clock::now() + within;
+  bool all = true;
+  for (transport::WriterBase* writer : writers) {
+    const auto left = std::max(std::chrono::steady_clock::duration::zero(), until - std::chrono::steady_clock::now());
+    all = writer->WaitForAcknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(left)) && all;
+  }
+  return all;
+}
 
 void Log(const std::string& who, const std::string& message) {
   static std::mutex mutex;

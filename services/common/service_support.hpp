@@ -4,9 +4,11 @@
 // SIGINT/SIGTERM, and timestamped log lines.
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -56,6 +58,12 @@ typename transport::PartitionReaders<T>::OnForeign LogForeign(const std::string&
     if (dropped <= 5) Log(who, "dropped " + what + " for '" + transport::PartitionKeyOf(sample) + "' written in " + partition + "'s partition");
   };
 }
+
+// Before a process ends: whether every reader has acknowledged what `writers` sent, waited for
+// `within` in all. A reader still taking samples in (a recorder on a busy host) would lose the
+// unacknowledged ones once this participant goes away. A reader whose process died stays
+// matched until its participant's lease runs out and never answers: hence the bound.
+bool AllAcknowledged(const std::vector<transport::WriterBase*>& writers, std::chrono::nanoseconds within);
 
 // Seconds as logs write them: "12.3".
 std::string Seconds(double t);

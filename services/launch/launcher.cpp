@@ -147,9 +147,7 @@ bool RunsBroadcaster(const scenario::Scenario& s) {
   return !s.obstacles.empty() || !s.ais.files.empty() || s.ais.udp_port != 0;
 }
 
-bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o,
-                  std::optional<transport::DiscoveryServer>& discovery_server, std::string& discovery_program,
-                  std::ostream& out) {
+bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o, CheckedOptions& checked, std::ostream& out) {
   if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
   if (o.bin_dir.empty()) o.bin_dir = SelfDir();
   if (!o.domain_given && s.domain_id) {
@@ -199,13 +197,24 @@ bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o,
   }
   // A discovery server: this launcher runs it, and every process (here or on another host, given
   // the same --discovery-server) is its client.
-  return CheckDiscoveryServer(o, out, discovery_server, discovery_program);
+  if (!CheckDiscoveryServer(o, out, checked.discovery_server, checked.discovery_program)) return false;
+  // The profile every process of this build loads (each verifies it again as it starts), on the
+  // domain given or the first a run may take.
+  service::DdsOptions dds = o.dds;
+  if (!o.domain_given) dds.domain_id = kFirstDefaultDomain;
+  auto transport = transport::CheckTransport(service::ToBusOptions(dds, "launch"));
+  if (!transport) {
+    out << "vfleet-launch: " << ToString(transport.errors()) << "\n";
+    return false;
+  }
+  checked.transport = *transport;
+  return true;
 }
 
 int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
-  std::optional<transport::DiscoveryServer> discovery_server;
-  std::string discovery_program;
-  if (!CheckOptions(s, o, discovery_server, discovery_program, out)) return 2;
+  CheckedOptions checked;
+  if (!CheckOptions(s, o, checked, out)) return 2;
+  const std::optional<transport::DiscoveryServer>& discovery_server = checked.discovery_server;
   // Held until the run ends: another vfleet-launch of this host neither takes this domain by
   // default nor runs on it when told to.
   std::optional<transport::DomainClaim> claim;
@@ -267,7 +276,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     // First, so that the clients' first announcements find it (they retry every half second).
     const std::string profile = logs + "/discovery-server.xml";
     std::ofstream(profile) << transport::DiscoveryServerProfileXml(*discovery_server);
-    now.push_back({"discovery", {discovery_program, "-x", profile}, logs + "/discovery.log"});
+    now.push_back({"discovery", {checked.discovery_program, "-x", profile}, logs + "/discovery.log"});
   }
   const std::size_t late_boats = static_cast<std::size_t>(
       std::count_if(s.boats.begin(), s.boats.end(), [](const scenario::BoatConfig& b) { return b.start_delay_s > 0; }));

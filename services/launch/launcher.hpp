@@ -45,11 +45,15 @@ bool RunsBroadcaster(const scenario::Scenario& scenario);
 // Everything the launcher checks of the options before it starts anything, for a run and for
 // --check alike: the --bin process names, every identity of the keystore (--security or
 // $VFLEET_SECURITY) and its DDS vendor, the discovery server (--discovery-server or
-// $VFLEET_DISCOVERY_SERVER: its address, vendor and program). Fills in the defaults (the run
-// folder, the executables' folder, the scenario's domain, the two variables) and the server to
-// run; false, having said why on `out`.
-bool CheckOptions(const scenario::Scenario& scenario, LaunchOptions& options,
-                  std::optional<transport::DiscoveryServer>& discovery_server, std::string& discovery_program,
+// $VFLEET_DISCOVERY_SERVER: its address, vendor and program), the DDS profile's transport
+// (transport::CheckTransport). Fills in the defaults (the run folder, the executables' folder, the
+// scenario's domain, the two variables) and `checked`; false, having said why on `out`.
+struct CheckedOptions {
+  std::optional<transport::DiscoveryServer> discovery_server;  // the one this launcher runs
+  std::string discovery_program;                               // its executable
+  std::string transport;                                       // the verified transport, described
+};
+bool CheckOptions(const scenario::Scenario& scenario, LaunchOptions& options, CheckedOptions& checked,
                   std::ostream& out);
 
 // Runs the scenario; returns the exit code: 0 all checks passed, 1 a check failed or the run could

@@ -125,10 +125,9 @@ int main(int argc, char** argv) {
     if (!parse_policy(r.substr(eq + 1), it->second.restart)) return 2;
   }
   if (check_only) {
-    std::optional<vfleet::transport::DiscoveryServer> server;
-    std::string server_program;
-    if (!vfleet::launch::CheckOptions(*scenario, options, server, server_program, std::cerr)) return 2;
-    std::cout << vfleet::launch::DescribeRun(*scenario, options, server, server_program);
+    vfleet::launch::CheckedOptions checked;
+    if (!vfleet::launch::CheckOptions(*scenario, options, checked, std::cerr)) return 2;
+    std::cout << vfleet::launch::DescribeRun(*scenario, options, checked);
     return 0;
   }
   vfleet::service::InstallStopHandlers();

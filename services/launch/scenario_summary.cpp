@@ -98,9 +98,8 @@ std::string PolicyText(const scenario::RestartPolicy& p) {
 
 }  // namespace
 
-std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o,
-                        const std::optional<transport::DiscoveryServer>& discovery_server,
-                        const std::string& discovery_program) {
+std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o, const CheckedOptions& checked) {
+  const std::optional<transport::DiscoveryServer>& discovery_server = checked.discovery_server;
   std::ostringstream out;
   out << "scenario '" << s.name << "' (" << s.path << "): valid\n";
   out << "  clock      " << ClockLine(s.clock) << "\n";
@@ -148,11 +147,14 @@ std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o,
   out << "  domain     ";
   if (o.domain_given) out << o.dds.domain_id << "\n";
   else out << "the first free of " << kFirstDefaultDomain << ".." << kLastDefaultDomain << " when it starts\n";
+  out << "  transport  " << checked.transport << "\n";
   out << "  security   "
       << (o.dds.security.empty() ? std::string("none") : "DDS Security from " + o.dds.security + ": every identity valid")
       << "\n";
   out << "  discovery  ";
-  if (discovery_server) out << "Fast DDS discovery server on " << discovery_server->ToString() << " (" << discovery_program << ")\n";
+  if (discovery_server) {
+    out << "Fast DDS discovery server on " << discovery_server->ToString() << " (" << checked.discovery_program << ")\n";
+  }
   else out << "simple (each participant announces itself)\n";
   std::vector<std::string> processes;
   if (discovery_server) processes.push_back("discovery");

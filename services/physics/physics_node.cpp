@@ -536,18 +536,12 @@ void PhysicsNode::Finish(bool hurry) {
   clock.finished = true;
   (void)clock_out_->Write(clock);
   (void)run_out_->Write(clock);
-  // The end of the run must reach everyone before this process (and its writers) go away. A
-  // reader whose process died is matched until its participant's lease runs out (10 to 20 s)
-  // and never answers, so the wait is bounded: a second in all, a fraction of it for a process
-  // told to stop (gone within a second).
-  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(hurry ? 300 : 1000);
-  bool all = true;
-  for (auto* writer : {static_cast<transport::WriterBase*>(run_out_.get()), static_cast<transport::WriterBase*>(state_out_.get()),
-                       static_cast<transport::WriterBase*>(fleet_out_.get())}) {
-    const auto left = std::max(std::chrono::steady_clock::duration::zero(), until - std::chrono::steady_clock::now());
-    all = writer->WaitForAcknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(left)) && all;
+  // The end of the run must reach everyone before this process (and its writers) go away: a
+  // second in all, a fraction of it for a process told to stop (gone within a second).
+  if (!service::AllAcknowledged({run_out_.get(), state_out_.get(), fleet_out_.get()},
+                                std::chrono::milliseconds(hurry ? 300 : 1000))) {
+    service::Log(who_, "not every reader acknowledged the end of the run (a reader's process may be gone)");
   }
-  if (!all) service::Log(who_, "not every reader acknowledged the end of the run (a reader's process may be gone)");
   service::Log(who_, "finished at t=" + Seconds(static_cast<double>(clock.stamp_ns) * 1e-9) + " s, " +
                          std::to_string(stats_.collisions) + " collisions, " + std::to_string(stats_.late_steps) +
                          " late steps");

@@ -90,6 +90,8 @@ r = run([scenario, "--check", "--out", out_dir])
 check("with the recorder: it comes first", f"processes  {len(expected) + 1}: record ais" in r.stdout, r.stdout)
 
 check("no domain given: the first free one", "domain     the first free of 20..99 when it starts" in said, said)
+transport = next((l for l in said.splitlines() if l.startswith("  transport  ")), "")
+check("the transport, verified, on loopback", "127.0.0.1" in transport and "[verified]" in transport, transport)
 check("no keystore: no security", "security   none" in said, said)
 check("no discovery server: simple discovery", "discovery  simple" in said, said)
 check("the start waits 30 s and 1 s a boat by default",
@@ -112,6 +114,14 @@ missing_keys = os.path.join(tmp, "no-keys")
 refused("--security of a folder that is no keystore", ["--security", missing_keys], missing_keys)
 refused("$VFLEET_SECURITY of a folder that is no keystore", [], missing_keys, VFLEET_SECURITY=missing_keys)
 refused("$VFLEET_DISCOVERY_SERVER that is no address", [], "--discovery-server", VFLEET_DISCOVERY_SERVER="nowhere")
+# A LAN profile without --lan is refused, as every process of the run would refuse it.
+src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+for lan in ("fastdds-lan.xml", "cyclonedds-lan.xml"):
+    r = run([scenario, "--check", "--out", out_dir, "--dds-profile", os.path.join(src, "deploy", "dds", lan)])
+    check(f"--dds-profile {lan} without --lan: exit 2 with the reason",
+          r.returncode == 2 and r.stderr.strip() and "processes" not in r.stdout, (r.returncode, r.stderr[-300:]))
+missing_profile = os.path.join(tmp, "no-such-profile.xml")
+refused("--dds-profile of no file", ["--dds-profile", missing_profile], missing_profile)
 
 keys = os.path.join(tmp, "keys")
 made = subprocess.run([os.path.join(os.path.dirname(launch), "vfleet-keys"), "init", keys, "--scenario", scenario],

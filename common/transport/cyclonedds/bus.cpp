@@ -23,4 +23,10 @@ Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& options) {
   return CreateParticipantBus<Participant, cyclonedds::CycloneWriter, cyclonedds::CycloneReader>(options);
 }
 
+Result<std::string> CheckTransport(const BusOptions& options) {
+  auto verified = cyclonedds::LoadVerifiedConfig(options);
+  if (!verified) return verified.errors();
+  return verified->description;
+}
+
 }  // namespace vfleet::transport

@@ -119,7 +119,7 @@ std::string ReturnCodeName(dds_return_t code) {
   return std::string(dds_strretcode(code)) + " (" + std::to_string(code) + ")";
 }
 
-Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& options) {
+Result<VerifiedConfig> LoadVerifiedConfig(const BusOptions& options) {
   if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
     return Error{"BusOptions.domain_id",
                  std::to_string(options.domain_id) + " is outside 0.." + std::to_string(kMaxDomainId)};
@@ -138,9 +138,17 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
                                    std::to_string(highest_index) + " would need UDP port " + std::to_string(port) +
                                    ": choose a lower domain id"};
   }
-  auto security = SecurityFor(options, description->find("[LAN allowed") != std::string::npos, loaded->path);
+  return VerifiedConfig{std::move(loaded).value(), std::move(description).value()};
+}
+
+Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& options) {
+  auto verified = LoadVerifiedConfig(options);
+  if (!verified) return verified.errors();
+  const LoadedConfig& loaded = verified->config;
+  const std::string& description = verified->description;
+  auto security = SecurityFor(options, description.find("[LAN allowed") != std::string::npos, loaded.path);
   if (!security) return security.errors();
-  LoadedConfig config = *loaded;
+  LoadedConfig config = loaded;
   if (*security) {
     if (auto added = AddSecurity(config, **security); !added) return added.errors();
   }
@@ -148,7 +156,7 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
 
   std::shared_ptr<Participant> self(new Participant());
   self->domain_id_ = options.domain_id;
-  self->transport_description_ = std::move(description).value() + "; " + DescribeSecurity(*security) +
+  self->transport_description_ = description + "; " + DescribeSecurity(*security) +
                                  (*security ? " [verified]" : "");
   if (*security) self->security_role_ = (*security)->role;
   dds_qos_t* qos = dds_create_qos();
@@ -158,7 +166,7 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
   if (self->participant_ < 0) {
     const dds_return_t rc = self->participant_;
     self->participant_ = 0;
-    return Error{loaded->path, "Cyclone DDS could not create a participant on domain " +
+    return Error{loaded.path, "Cyclone DDS could not create a participant on domain " +
                                    std::to_string(options.domain_id) + ": " + ReturnCodeName(rc) +
                                    (*security ? " with DDS Security (the keystore's files passed vfleet's checks; "
                                                 "its log above says what the middleware refused)"

@@ -16,12 +16,22 @@
 
 #include "common/core/result.hpp"
 #include "common/transport/bus.hpp"
+#include "common/transport/cyclonedds/config.hpp"
 #include "common/transport/data_notifier.hpp"
 
 namespace vfleet::transport::cyclonedds {
 
 // "Bad Parameter (-3)": Cyclone's text for a return code, for error messages.
 std::string ReturnCodeName(dds_return_t code);
+
+// The configuration a participant of `options` would be created from, and the description of
+// its verified transport: the domain id, the configuration (config.hpp) and its ports checked,
+// nothing created.
+struct VerifiedConfig {
+  LoadedConfig config;
+  std::string description;
+};
+Result<VerifiedConfig> LoadVerifiedConfig(const BusOptions& options);
 
 class Participant {
  public:

@@ -23,4 +23,10 @@ Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& options) {
   return CreateParticipantBus<Participant, fastdds::FastWriter, fastdds::FastReader>(options);
 }
 
+Result<std::string> CheckTransport(const BusOptions& options) {
+  auto verified = fastdds::LoadVerifiedProfile(options);
+  if (!verified) return verified.errors();
+  return verified->description;
+}
+
 }  // namespace vfleet::transport

@@ -67,7 +67,7 @@ std::string ReturnCodeName(const ReturnCode& code) {
   return value < std::size(kNames) ? kNames[value] : "return code " + std::to_string(value);
 }
 
-Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& options) {
+Result<VerifiedProfile> LoadVerifiedProfile(const BusOptions& options) {
   if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
     return Error{"BusOptions.domain_id",
                  std::to_string(options.domain_id) + " is outside 0.." + std::to_string(kMaxDomainId)};
@@ -81,13 +81,21 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
   }
   auto description = VerifyTransport(*loaded, options.allow_lan);
   if (!description) return description.errors();
+  return VerifiedProfile{std::move(loaded).value(), std::move(description).value()};
+}
 
-  auto security = SecurityFor(options, description->find("[LAN allowed") != std::string::npos, loaded->path);
+Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& options) {
+  auto verified = LoadVerifiedProfile(options);
+  if (!verified) return verified.errors();
+  const LoadedProfile& loaded = verified->profile;
+  const std::string& description = verified->description;
+
+  auto security = SecurityFor(options, description.find("[LAN allowed") != std::string::npos, loaded.path);
   if (!security) return security.errors();
-  dds::DomainParticipantQos qos = loaded->qos;
+  dds::DomainParticipantQos qos = loaded.qos;
   for (const auto& p : qos.properties().properties()) {
     if (p.name().rfind("dds.sec.", 0) == 0) {
-      return Error{loaded->path, "the profile sets the DDS Security property '" + p.name() +
+      return Error{loaded.path, "the profile sets the DDS Security property '" + p.name() +
                                      "': security comes from --security DIR (a vfleet-keys keystore), not the profile"};
     }
   }
@@ -96,15 +104,15 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
   }
 
   std::shared_ptr<Participant> self(new Participant());
-  self->transport_description_ = std::move(description).value() + "; " + DescribeSecurity(*security);
+  self->transport_description_ = description + "; " + DescribeSecurity(*security);
   if (*security) self->security_role_ = (*security)->role;
   qos.name(AnnouncedName(options, security->has_value()));
   self->factory_ = dds::DomainParticipantFactory::get_shared_instance();
   self->participant_ = self->factory_->create_participant(static_cast<dds::DomainId_t>(options.domain_id),
                                                           qos, nullptr, dds::StatusMask::none());
   if (self->participant_ == nullptr) {
-    return Error{loaded->path, "Fast DDS could not create a participant from profile '" +
-                                   loaded->profile_name + "' on domain " + std::to_string(options.domain_id) +
+    return Error{loaded.path, "Fast DDS could not create a participant from profile '" +
+                                   loaded.profile_name + "' on domain " + std::to_string(options.domain_id) +
                                    (*security ? " with DDS Security (the keystore's files passed vfleet's checks; "
                                                 "its log above says what the middleware refused)"
                                               : " (its log above says why)")};
@@ -115,7 +123,7 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
     for (const auto& [name, value] : SecurityProperties(**security)) {
       const std::string* got = PropertyValue(running, name);
       if (got == nullptr || *got != value) {
-        return Error{loaded->path, "the participant does not run with DDS Security property '" + name + "' = '" +
+        return Error{loaded.path, "the participant does not run with DDS Security property '" + name + "' = '" +
                                        value + "'; refusing to go on"};
       }
     }
@@ -128,7 +136,7 @@ Result<std::shared_ptr<Participant>> Participant::Create(const BusOptions& optio
   self->subscriber_ =
       self->participant_->create_subscriber(dds::SubscriberQos(), nullptr, dds::StatusMask::none());
   if (self->publisher_ == nullptr || self->subscriber_ == nullptr) {
-    return Error{loaded->path, "Fast DDS could not create the publisher or subscriber"};
+    return Error{loaded.path, "Fast DDS could not create the publisher or subscriber"};
   }
   return self;
 }

@@ -26,6 +26,7 @@
 #include "common/core/result.hpp"
 #include "common/transport/bus.hpp"
 #include "common/transport/data_notifier.hpp"
+#include "common/transport/fastdds/profile.hpp"
 
 namespace vfleet::transport::fastdds {
 
@@ -33,6 +34,15 @@ namespace dds = eprosima::fastdds::dds;
 
 // The name of a Fast DDS return code, for error messages.
 std::string ReturnCodeName(const eprosima::fastrtps::types::ReturnCode_t& code);
+
+// The profile a participant of `options` would be created from, and the description of its
+// verified transport: the domain id, the profile (profile.hpp), the discovery server's client
+// set-up and the transport check (transport_check.hpp), nothing created.
+struct VerifiedProfile {
+  LoadedProfile profile;
+  std::string description;
+};
+Result<VerifiedProfile> LoadVerifiedProfile(const BusOptions& options);
 
 class Participant {
  public:

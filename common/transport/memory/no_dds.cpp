@@ -18,6 +18,7 @@ Error NoDds() {
 }  // namespace
 
 Result<std::unique_ptr<Bus>> CreateBus(const BusOptions& /*options*/) { return NoDds(); }
+Result<std::string> CheckTransport(const BusOptions& /*options*/) { return NoDds(); }
 Result<std::unique_ptr<RawBus>> CreateRawBus(const BusOptions& /*options*/) { return NoDds(); }
 
 #define VFLEET_DEFINE_DECODE(Message)                                                                \
