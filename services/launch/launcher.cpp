@@ -176,8 +176,8 @@ bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o, CheckedOptions&
     for (const auto& b : s.boats) ids.push_back(b.id);
     Errors problems;
     for (const auto& role : security::FleetRoles(ids)) {
-      auto checked = security::CheckIdentity(security::Keystore(o.dds.security), role, std::time(nullptr));
-      if (!checked) problems.insert(problems.end(), checked.errors().begin(), checked.errors().end());
+      auto identity = security::CheckIdentity(security::Keystore(o.dds.security), role, std::time(nullptr));
+      if (!identity) problems.insert(problems.end(), identity.errors().begin(), identity.errors().end());
     }
     // Fast DDS 2.9 and Cyclone 0.10 complete a secure handshake only when the Cyclone side starts
     // it (docs/dds.md §3): a mixed secure fleet would stall, so it is refused.

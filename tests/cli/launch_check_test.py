@@ -116,10 +116,13 @@ refused("$VFLEET_SECURITY of a folder that is no keystore", [], missing_keys, VF
 refused("$VFLEET_DISCOVERY_SERVER that is no address", [], "--discovery-server", VFLEET_DISCOVERY_SERVER="nowhere")
 # A LAN profile without --lan is refused, as every process of the run would refuse it.
 src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+said_lan = ""
 for lan in ("fastdds-lan.xml", "cyclonedds-lan.xml"):
     r = run([scenario, "--check", "--out", out_dir, "--dds-profile", os.path.join(src, "deploy", "dds", lan)])
     check(f"--dds-profile {lan} without --lan: exit 2 with the reason",
           r.returncode == 2 and r.stderr.strip() and "processes" not in r.stdout, (r.returncode, r.stderr[-300:]))
+    said_lan += r.stderr
+check("this build's own LAN profile: refused as not loopback-only", "is not loopback-only" in said_lan, said_lan)
 missing_profile = os.path.join(tmp, "no-such-profile.xml")
 refused("--dds-profile of no file", ["--dds-profile", missing_profile], missing_profile)
 
