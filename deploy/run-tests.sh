@@ -13,8 +13,16 @@ bash deploy/build.sh --cyclonedds -DVFLEET_INTEROP_BUILD="$PWD/build" -DVFLEET_B
   -DVFLEET_BUILD_CORE_TESTS=OFF
 # Every parser of untrusted input, for VFLEET_FUZZ_SECONDS each (AIS, MCAP, the YAML files).
 bash deploy/fuzz.sh "${VFLEET_FUZZ_SECONDS:-15}"
-# One build after the other: their integration tests use the same fixed DDS domain ids.
+# One build after the other: their integration tests use the same fixed DDS domain ids. Both
+# run even when the first fails, so that one run reports every failure; the exit status is
+# non-zero if either failed.
+failed=()
 echo "== tests of the Fast DDS build (build/)"
-ctest --test-dir build --output-on-failure --timeout 600 -j 2
+ctest --test-dir build --output-on-failure --timeout 600 -j 2 || failed+=("Fast DDS (build/)")
 echo "== tests of the Cyclone DDS build (build-cyclone/), with the cross-vendor ones"
-ctest --test-dir build-cyclone --output-on-failure --timeout 600 -j 2
+ctest --test-dir build-cyclone --output-on-failure --timeout 600 -j 2 || failed+=("Cyclone DDS (build-cyclone/)")
+if ((${#failed[@]})); then
+  printf '== tests FAILED in:'; printf ' [%s]' "${failed[@]}"; echo
+  exit 1
+fi
+echo "== every test passed in both builds"
