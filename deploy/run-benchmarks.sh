@@ -88,7 +88,7 @@ python3 tests/bench/growth.py out/bench/growth "${VFLEET_BENCH_GROWTH_S:-30}" "$
   "${VFLEET_BENCH_GROWTH_CONTACTS:-0,100,1000}" "${bins[@]}"
 
 echo
-echo "== 10. a thousand AIS targets in real time (50 boats, 1000 vessels from a real-rate NMEA feed over UDP), every build =="
+echo "== 10. a thousand AIS targets in real time (50 boats, 1000 vessels from a real-rate NMEA feed over UDP; then within a 500 m contact range), every build =="
 for bin in "${bins[@]}"; do
   echo "-- $bin"
   python3 tests/bench/ais_sea.py "$bin" "out/bench/ais-sea-$(basename "$(dirname "$bin")")" "${VFLEET_BENCH_BUSY_S:-60}" 50 1000

@@ -13,4 +13,12 @@ inline std::string ShortNumber(double v) {
   return text;
 }
 
+// A number that reads back as the same double, for a value one program passes another on its
+// command line (1500, 0.10000000000000001).
+inline std::string ExactNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
 }  // namespace vfleet

@@ -131,6 +131,10 @@ struct ContactList {
   std::uint16_t page = 0;   // 0-based
   std::uint16_t pages = 1;  // of this source's step
   std::uint32_t overflow = 0;
+  // A boat's own list (vf_boat_contacts, in its partition): its id and the range it was cut to.
+  // "" and 0 on the list of every contact (vf_contacts).
+  std::string recipient_id;
+  double range_m = 0;
 };
 
 // shore -> boat; reliable + transient local, so a late or restarted boat gets it. Keyed by

@@ -386,6 +386,10 @@ Result<Scenario> LoadScenario(const std::string& path) {
     if (auto port = WholeNumber(ar, "udp_port", 0.0, 0, 65535)) s.ais.udp_port = static_cast<int>(*port);
     s.ais.stale_after_s = ar.Number("stale_after_s", 60.0);
     RequireIn(ar, "stale_after_s", s.ais.stale_after_s, 0, kLongestStaleAfterS, " s", true);
+    if (ar.Has("range_m")) {
+      s.ais.range_m = ar.Number("range_m", 0.0);
+      RequireIn(ar, "range_m", s.ais.range_m, 0, kFarthestM, " m", true);
+    }
     ar.Finish();
   }
   if (auto checks = r.Node("checks"); checks.IsDefined()) {

@@ -13,7 +13,7 @@
 //   obstacles:
 //     - {id: zodiac, radius_m: 2, start: {x: -200, y: 0}, velocity: {x_mps: 2, y_mps: 0}}
 //     - {id: buoy, radius_m: 1, waypoints: [{t_s: 0, x: 0, y: 0}, {t_s: 60, x: 50, y: 0}]}
-//   ais: {files: [traffic.nmea], udp_port: 10110, stale_after_s: 60}
+//   ais: {files: [traffic.nmea], udp_port: 10110, stale_after_s: 60, range_m: 2000}
 //   checks:
 //     - {no_collision: {}}
 //     - {min_separation: {min_m: 10}}
@@ -104,6 +104,10 @@ struct AisConfig {
   std::vector<std::string> files;  // NMEA logs, decoded at start
   int udp_port = 0;                // 0: none; else listen on 127.0.0.1:port
   double stale_after_s = 60;
+  // 0: every boat hears every contact. Else each boat hears only the reports within this many
+  // metres of it, sent in a list of its own (transport::kBoatContactsTopic): the field, the
+  // conditions and the status of a boat see nothing farther.
+  double range_m = 0;
 };
 
 enum class CheckKind { kNoCollision, kMinSeparation, kPhaseReached, kInsideArea, kOutsideArea, kRadialError };

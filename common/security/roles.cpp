@@ -34,9 +34,10 @@ Result<Grant> GrantOf(std::string_view role) {
                  {{Name(kActuatorCommandTopic.name), "*"}, {Name(kBoatStatusTopic.name), "*"}}};
   }
   if (role == "ais") {
+    // Every boat's own contact lists, each in the boat's partition.
     return Grant{{Name(kContactListTopic.name)},
                  {Name(kFleetStateTopic.name), Name(kRunStateTopic.name), Name(kSimClockTopic.name)},
-                 {},
+                 {{Name(kBoatContactsTopic.name), "*"}},
                  {}};
   }
   if (role == "launch") {
@@ -59,13 +60,13 @@ Result<Grant> GrantOf(std::string_view role) {
       return Error{std::string(role), "'" + id + "' is not a boat id (" + std::string(msgs::kBoatIdRule) + ")"};
     }
     // Its own partition only, for its commands, its status and its events; it reads statuses
-    // there to find another process claiming its id.
+    // there to find another process claiming its id, and its own contact lists.
     return Grant{{},
                  {Name(kContactListTopic.name), Name(kFleetCommandTopic.name), Name(kFleetStateTopic.name),
                   Name(kMissionTopic.name), Name(kPhysicsHeartbeatTopic.name), Name(kRunStateTopic.name),
                   Name(kShoreHeartbeatTopic.name), Name(kWindTopic.name)},
                  {{Name(kActuatorCommandTopic.name), id}, {Name(kBoatStatusTopic.name), id}, {Name(kEventTopic.name), id}},
-                 {{Name(kBoatStatusTopic.name), id}}};
+                 {{Name(kBoatStatusTopic.name), id}, {Name(kBoatContactsTopic.name), id}}};
   }
   return Error{std::string(role), "unknown role (expected shore, physics, ais, launch, observer or boat-ID)"};
 }

@@ -70,6 +70,11 @@ inline constexpr Topic<msgs::Wind> kWindTopic{"vf_wind", {Reliability::kReliable
 // Contacts: transient local, so that a restarted boat or physics finds the lists of the steps
 // published before it came up (the broadcaster publishes a step ahead, in pages).
 inline constexpr Topic<msgs::ContactList> kContactListTopic{"vf_contacts", {Reliability::kReliable, Durability::kTransientLocal, 16}};
+// A boat's own contact lists, when the scenario gives the contacts a range (ais.range_m): the
+// broadcaster cuts each boat a list of the reports near it and sends it in the boat's partition,
+// so that a boat's cost follows the traffic near it, not all of it. vf_contacts still carries
+// every contact, for physics, the launcher and the viewers.
+inline constexpr Topic<msgs::ContactList> kBoatContactsTopic{"vf_boat_contacts", kContactListTopic.qos};
 // Missions: a late or restarted boat must get its mission.
 inline constexpr Topic<msgs::Mission> kMissionTopic{"vf_mission", {Reliability::kReliable, Durability::kTransientLocal, 1}};
 // Every boat's writer, read by the shore, physics and the recorder; a boat reads it only while
@@ -91,6 +96,10 @@ inline constexpr Topic<msgs::ActuatorCommand> CommandTopicOf(std::string_view bo
 // the shore, the launcher) reads each boat's partition on its own (partition_readers.hpp).
 inline constexpr Topic<msgs::BoatStatus> StatusTopicOf(std::string_view boat_id) {
   return InPartition(kBoatStatusTopic, boat_id);
+}
+// A boat's own contact lists likewise: the broadcaster writes them in partition ID.
+inline constexpr Topic<msgs::ContactList> BoatContactsTopicOf(std::string_view boat_id) {
+  return InPartition(kBoatContactsTopic, boat_id);
 }
 
 // Events: transient local (last 64 per writer), so a recorder that matches a boat late (a boat
@@ -119,6 +128,7 @@ void ForEachTopic(F&& f) {
   f(kRunStateTopic);
   f(kWindTopic);
   f(kContactListTopic);
+  f(kBoatContactsTopic);
   f(kMissionTopic);
   f(kBoatStatusTopic);
   f(kFleetCommandTopic);
@@ -128,10 +138,11 @@ void ForEachTopic(F&& f) {
 }
 
 // Topics whose samples travel in the partition one of their members names (CommandTopicOf,
-// StatusTopicOf, EventTopicOf): that member's name, or empty for the others.
+// StatusTopicOf, EventTopicOf, BoatContactsTopicOf): that member's name, or empty for the others.
 constexpr std::string_view PartitionKeyField(std::string_view topic_name) {
   if (topic_name == kActuatorCommandTopic.name || topic_name == kBoatStatusTopic.name) return "vehicle_id";
   if (topic_name == kEventTopic.name) return "source";
+  if (topic_name == kBoatContactsTopic.name) return "recipient_id";
   return {};
 }
 constexpr bool PartitionedByKey(std::string_view topic_name) { return !PartitionKeyField(topic_name).empty(); }
@@ -139,5 +150,6 @@ constexpr bool PartitionedByKey(std::string_view topic_name) { return !Partition
 inline const std::string& PartitionKeyOf(const msgs::ActuatorCommand& c) { return c.vehicle_id; }
 inline const std::string& PartitionKeyOf(const msgs::BoatStatus& s) { return s.vehicle_id; }
 inline const std::string& PartitionKeyOf(const msgs::Event& e) { return e.source; }
+inline const std::string& PartitionKeyOf(const msgs::ContactList& l) { return l.recipient_id; }
 
 }  // namespace vfleet::transport

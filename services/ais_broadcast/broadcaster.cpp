@@ -12,8 +12,10 @@
 #include <limits>
 
 #include "common/ais/nmea_sentence.hpp"
+#include "common/core/number_text.hpp"
 #include "services/ais/input.hpp"
 #include "services/ais_broadcast/contact_priority.hpp"
+#include "services/ais_broadcast/contact_range.hpp"
 #include "services/common/service_support.hpp"
 
 namespace vfleet::ais_broadcast {
@@ -45,6 +47,21 @@ Broadcaster::Broadcaster(scenario::Scenario scenario, transport::Bus& bus, std::
       logged_(LocalFrame(scenario_.origin), TableOptions(scenario_.ais)),
       heard_(LocalFrame(scenario_.origin), TableOptions(scenario_.ais)) {
   fleet_in_->SetWakes(false);  // the fleet's positions are needed at the next clock tick, not before
+  if (scenario_.ais.range_m > 0) {
+    service::Log(who_, "each boat gets the contacts within " + ShortNumber(scenario_.ais.range_m) +
+                           " m of it in a list of its own");
+    for (const auto& b : scenario_.boats) {
+      boat_lists_.push_back({b.id, b.start, nullptr, 0});
+      // The id lives in the vector's element: the topic's partition must outlive the creation.
+      boat_lists_.back().out = transport::MakeWriter(bus, transport::BoatContactsTopicOf(boat_lists_.back().id));
+    }
+  }
+}
+
+std::vector<transport::WriterBase*> Broadcaster::writers() const {
+  std::vector<transport::WriterBase*> all{contacts_out_.get()};
+  for (const auto& b : boat_lists_) all.push_back(b.out.get());
+  return all;
 }
 
 Broadcaster::~Broadcaster() {
@@ -149,7 +166,27 @@ void Broadcaster::Publish(const msgs::SimClock& clock) {
     heard_.Age(now);
     AddAisContacts(heard_, clock, now, list.contacts);
   }
-  WritePages(std::move(list));
+  WriteBoatLists(list);
+  std::vector<Eigen::Vector2d> fleet;
+  for (const auto& [id, s] : fleet_) fleet.emplace_back(s.x_m, s.y_m);
+  WritePages(std::move(list), *contacts_out_, fleet, reported_overflow_);
+}
+
+void Broadcaster::WriteBoatLists(const msgs::ContactList& all) {
+  for (auto& b : boat_lists_) {
+    msgs::ContactList mine;
+    mine.source_id = all.source_id;
+    mine.stamp_ns = all.stamp_ns;
+    mine.step = all.step;
+    mine.recipient_id = b.id;
+    mine.range_m = scenario_.ais.range_m;
+    // Where it was last heard of, or its start at time 0 (every run begins there).
+    const auto known = fleet_.find(b.id);
+    const Eigen::Vector2d at = known != fleet_.end() ? Eigen::Vector2d(known->second.x_m, known->second.y_m) : b.start;
+    const std::uint64_t known_ns = known != fleet_.end() ? known->second.stamp_ns : 0;
+    mine.contacts = ContactsWithin(all.contacts, at, WidenedRange(scenario_.ais.range_m, known_ns, all.stamp_ns));
+    WritePages(std::move(mine), *b.out, {at}, b.reported_overflow);
+  }
 }
 
 // A vessel heard at wall time h goes out as seen (now - h) before the step's stamp, so that
@@ -176,14 +213,13 @@ void Broadcaster::AddAisContacts(const ais::ContactTable& table, const msgs::Sim
   }
 }
 
-void Broadcaster::WritePages(msgs::ContactList list) {
+void Broadcaster::WritePages(msgs::ContactList list, transport::Writer<msgs::ContactList>& out,
+                             const std::vector<Eigen::Vector2d>& around, std::uint32_t& overflow_reported) {
   // More than one list carries: the pages go out in priority order (contact_priority.hpp), and
   // beyond max_pages_ the rest is counted and left out.
   std::uint32_t overflow = 0;
   if (list.contacts.size() > msgs::kMaxContacts) {
-    std::vector<Eigen::Vector2d> fleet;
-    for (const auto& [id, s] : fleet_) fleet.emplace_back(s.x_m, s.y_m);
-    const std::vector<std::size_t> order = PriorityOrder(list.contacts, fleet);
+    const std::vector<std::size_t> order = PriorityOrder(list.contacts, around);
     const std::size_t carried = std::min(order.size(), max_pages_ * msgs::kMaxContacts);
     std::vector<msgs::Contact> kept;
     kept.reserve(carried);
@@ -191,15 +227,21 @@ void Broadcaster::WritePages(msgs::ContactList list) {
     overflow = static_cast<std::uint32_t>(list.contacts.size() - carried);
     list.contacts = std::move(kept);
   }
-  if (overflow != reported_overflow_) {
-    service::Log(who_, overflow ? std::to_string(overflow) + " contacts beyond the " +
-                                      std::to_string(max_pages_ * msgs::kMaxContacts) +
-                                      " the lists carry: each boat's farthest are left out (counted in each list)"
-                                : "every contact fits the lists again");
-    reported_overflow_ = overflow;
+  if (overflow != overflow_reported) {
+    const std::string carried = std::to_string(max_pages_ * msgs::kMaxContacts);
+    if (list.recipient_id.empty()) {
+      service::Log(who_, overflow ? std::to_string(overflow) + " contacts beyond the " + carried +
+                                        " the lists carry: each boat's farthest are left out (counted in each list)"
+                                  : "every contact fits the lists again");
+    } else {
+      service::Log(who_, overflow ? std::to_string(overflow) + " contacts near " + list.recipient_id + " beyond the " +
+                                        carried + " its list carries: the farthest are left out (counted in each page)"
+                                  : "every contact near " + list.recipient_id + " fits its list again");
+    }
+    overflow_reported = overflow;
   }
   const std::size_t pages = std::max<std::size_t>(1, (list.contacts.size() + msgs::kMaxContacts - 1) / msgs::kMaxContacts);
-  if (pages != reported_pages_) {
+  if (list.recipient_id.empty() && pages != reported_pages_) {
     service::Log(who_, std::to_string(list.contacts.size()) + " contacts in " + std::to_string(pages) + " page" +
                            (pages == 1 ? "" : "s") + " per step");
     reported_pages_ = pages;
@@ -212,11 +254,13 @@ void Broadcaster::WritePages(msgs::ContactList list) {
     page.page = static_cast<std::uint16_t>(p);
     page.pages = static_cast<std::uint16_t>(pages);
     page.overflow = overflow;
+    page.recipient_id = list.recipient_id;
+    page.range_m = list.range_m;
     const std::size_t from = p * msgs::kMaxContacts;
     const std::size_t to = std::min(list.contacts.size(), from + msgs::kMaxContacts);
     page.contacts.assign(std::make_move_iterator(list.contacts.begin() + static_cast<std::ptrdiff_t>(from)),
                          std::make_move_iterator(list.contacts.begin() + static_cast<std::ptrdiff_t>(to)));
-    if (Result<bool> r = contacts_out_->Write(page); !r) service::Log(who_, ToString(r.errors()));
+    if (Result<bool> r = out.Write(page); !r) service::Log(who_, ToString(r.errors()));
   }
 }
 

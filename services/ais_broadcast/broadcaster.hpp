@@ -4,7 +4,9 @@
 // out and counted in every page's `overflow`), following the physics
 // clock (one step ahead: on step k's clock it publishes the lists of k and k + 1): the scenario's scripted obstacles at that step's time (constant velocity or waypoint
 // paths), the fleet's own boats from their states (as AIS class B would report them), and real
-// traffic decoded from NMEA files and a UDP port on 127.0.0.1.
+// traffic decoded from NMEA files and a UDP port on 127.0.0.1. With a contact range (scenario
+// ais.range_m) each boat also gets a list of its own, of the reports near it (contact_range.hpp),
+// in its partition, written before the list of every contact that physics waits for.
 
 #include <algorithm>
 #include <chrono>
@@ -39,7 +41,7 @@ class Broadcaster {
   bool Spin(std::chrono::nanoseconds max_wait);
   const std::string& who() const noexcept { return who_; }
   // What it wrote (the contact lists), for service::AllAcknowledged before the process ends.
-  std::vector<transport::WriterBase*> writers() const { return {contacts_out_.get()}; }
+  std::vector<transport::WriterBase*> writers() const;
   // Fewer pages per step than kMaxPages (a test of the overflow, a link that carries less).
   void LimitPages(std::size_t pages) noexcept { max_pages_ = std::max<std::size_t>(1, std::min(pages, kMaxPages)); }
   std::size_t real_contacts() const noexcept { return logged_.size() + heard_.size(); }
@@ -47,7 +49,19 @@ class Broadcaster {
  private:
   void ReadUdp();
   void Publish(const msgs::SimClock& clock);
-  void WritePages(msgs::ContactList list);
+  // One boat's own list, if the scenario gives the contacts a range.
+  struct BoatLists {
+    std::string id;
+    Eigen::Vector2d start;  // where the boat was at time 0, until a fleet state says more
+    std::unique_ptr<transport::Writer<msgs::ContactList>> out;
+    std::uint32_t reported_overflow = 0;
+  };
+
+  void WriteBoatLists(const msgs::ContactList& all);
+  // Writes `list` in pages to `out`; past the pages, keeps the contacts nearest the boats at
+  // `around` (contact_priority.hpp). `overflow_reported`: the overflow last logged for this list.
+  void WritePages(msgs::ContactList list, transport::Writer<msgs::ContactList>& out,
+                  const std::vector<Eigen::Vector2d>& around, std::uint32_t& overflow_reported);
   void AddAisContacts(const ais::ContactTable& table, const msgs::SimClock& clock, std::optional<std::uint64_t> now_ns,
                       std::vector<msgs::Contact>& out) const;
 
@@ -60,6 +74,7 @@ class Broadcaster {
   std::unique_ptr<transport::Reader<msgs::SimClock>> run_in_;
   std::unique_ptr<transport::Reader<msgs::FleetState>> fleet_in_;
   std::unique_ptr<transport::Writer<msgs::ContactList>> contacts_out_;
+  std::vector<BoatLists> boat_lists_;
   std::map<std::string, msgs::VehicleState> fleet_;
   std::size_t max_pages_ = kMaxPages;
   std::size_t reported_pages_ = 1;  // pages per step, as last logged

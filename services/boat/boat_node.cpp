@@ -6,6 +6,7 @@
 #include <random>
 
 #include "common/core/angles.hpp"
+#include "common/core/number_text.hpp"
 #include "common/mission/mission_digest.hpp"
 #include "common/mission/validate_mission.hpp"
 #include "common/msgs/vessel_messages.hpp"
@@ -46,7 +47,9 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
       started_at_(clock.Now()),
       fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
       wind_in_(transport::MakeReader(bus, transport::kWindTopic)),
-      contacts_in_(transport::MakeReader(bus, transport::kContactListTopic)),
+      // With a contact range, its own lists (in its partition), else every contact's.
+      contacts_in_(transport::MakeReader(bus, config_.contacts.range_m > 0 ? transport::BoatContactsTopicOf(config_.id)
+                                                                           : transport::kContactListTopic)),
       missions_in_(transport::MakeReader(bus, transport::kMissionTopic)),
       commands_in_(transport::MakeReader(bus, transport::kFleetCommandTopic)),
       run_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
@@ -58,6 +61,9 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
       events_out_(transport::MakeWriter(bus, transport::EventTopicOf(config_.id))),
       helm_(vehicle::MakeHelm(config_.setup ? *config_.setup : vehicle::DefaultBoatSetup(config_.kind))) {
   if (config_.instance == 0) config_.instance = DrawInstance();
+  if (config_.contacts.range_m > 0) {
+    service::Log(who_, "hears the contacts within " + ShortNumber(config_.contacts.range_m) + " m, from lists of its own");
+  }
   // Taken at every pass: their writers' liveliness, and a claim's rival, need no wake-up of
   // their own (docs/dds.md §7).
   heartbeat_in_->SetWakes(false);
@@ -109,7 +115,19 @@ void BoatNode::Receive() {
     for (auto& s : status_in_->Take()) OnStatus(s);
   }
   for (auto& w : wind_in_->Take()) wind_ = w;
-  for (auto& list : contacts_in_->Take()) contact_lists_.Add(std::move(list));
+  for (auto& list : contacts_in_->Take()) {
+    // Another boat's list in this one's partition is a fault (or a forgery): it would make this
+    // boat wait for or act on the wrong contacts.
+    if (list.recipient_id != (config_.contacts.range_m > 0 ? config_.id : std::string())) {
+      if (foreign_lists_++ < 5) {
+        service::Log(who_, "dropped a contact list for " +
+                               (list.recipient_id.empty() ? std::string("every boat") : "'" + list.recipient_id + "'") +
+                               " (step " + std::to_string(list.step) + ")");
+      }
+      continue;
+    }
+    contact_lists_.Add(std::move(list));
+  }
   if (!heartbeat_in_->Take().empty()) heartbeat_heard_ = now;
   (void)physics_heartbeat_in_->Take();  // its writer's liveliness is what counts
   for (auto& m : missions_in_->Take()) {

@@ -124,6 +124,7 @@ class BoatNode {
   std::optional<msgs::ActuatorCommand> last_answer_;  // a step asked again is answered alike
   std::optional<msgs::Wind> wind_;
   msgs::ContactListsByStep contact_lists_;
+  std::uint64_t foreign_lists_ = 0;  // lists for another boat, dropped
   bool finished_ = false;
   bool lock_step_ = true;
   std::optional<Eigen::Vector2d> home_;

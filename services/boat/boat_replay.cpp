@@ -27,8 +27,9 @@ struct Collect final : record::McapVisitor {
   void OnMessage(const record::McapMessage& m) override {
     const std::string& topic = topics[m.channel_id];
     // Not the statuses: the recorded boat's would be a rival claiming the id.
-    static const char* const kInputs[] = {"vf_fleet_state", "vf_wind", "vf_contacts", "vf_mission", "vf_fleet_command",
-                                          "vf_run_state", "vf_heartbeat", "vf_physics_heartbeat"};
+    static const char* const kInputs[] = {"vf_fleet_state",   "vf_wind",      "vf_contacts",
+                                          "vf_boat_contacts", "vf_mission",   "vf_fleet_command",
+                                          "vf_run_state",     "vf_heartbeat", "vf_physics_heartbeat"};
     if (topic == transport::kActuatorCommandTopic.name) {
       run.commands.push_back({topic, m.log_time_ns, m.data});
       return;
@@ -76,13 +77,16 @@ std::string Difference(const msgs::ActuatorCommand& recorded, const msgs::Actuat
   return {};
 }
 
-// A writer on the feeding side for each input topic, taking the recorded bytes.
+// A writer on the feeding side for each input topic, taking the recorded bytes; of the boats'
+// own contact lists, those of boat `id` only, in its partition.
 class Feeder {
  public:
-  explicit Feeder(transport::Bus& bus) {
+  Feeder(transport::Bus& bus, const std::string& id) : id_(id) {
     Add(bus, transport::kFleetStateTopic);
     Add(bus, transport::kWindTopic);
     Add(bus, transport::kContactListTopic);
+    Add<msgs::ContactList>(bus, transport::BoatContactsTopicOf(id_),
+                           [this](const msgs::ContactList& l) { return l.recipient_id == id_; });
     Add(bus, transport::kMissionTopic);
     Add(bus, transport::kFleetCommandTopic);
     Add(bus, transport::kRunStateTopic);
@@ -93,14 +97,16 @@ class Feeder {
 
  private:
   template <typename T>
-  void Add(transport::Bus& bus, const transport::Topic<T>& topic) {
+  void Add(transport::Bus& bus, const transport::Topic<T>& topic, std::function<bool(const T&)> wanted = {}) {
     std::shared_ptr<transport::Writer<T>> writer = transport::MakeWriter(bus, topic);
-    feed_[std::string(topic.name)] = [writer](const std::vector<std::uint8_t>& cdr) -> Result<bool> {
+    feed_[std::string(topic.name)] = [writer, wanted](const std::vector<std::uint8_t>& cdr) -> Result<bool> {
       auto value = transport::DecodeCdr<T>(cdr);
       if (!value) return value.errors();
+      if (wanted && !wanted(*value)) return true;
       return writer->Write(*value);
     };
   }
+  std::string id_;  // the partition of the boat's own lists: outlives their writer's creation
   std::map<std::string, std::function<Result<bool>(const std::vector<std::uint8_t>&)>> feed_;
 };
 
@@ -144,6 +150,21 @@ Result<vehicle::VesselKind> RecordedKind(const RecordedRun& run, const std::stri
                              (known.empty() ? std::string(" (no fleet state at all)") : " (its boats: " + known + ")")};
 }
 
+Result<double> RecordedContactRange(const RecordedRun& run, const std::string& id) {
+  for (const auto& r : run.inputs) {
+    if (r.topic != transport::kBoatContactsTopic.name) continue;
+    auto list = transport::DecodeCdr<msgs::ContactList>(r.cdr);
+    if (!list) return Error{run.file, "a boat's own contact list does not decode: " + Undecodable(run, list.errors())};
+    if (list->recipient_id != id) continue;
+    if (!(list->range_m > 0 && list->range_m <= 1e6)) {
+      return Error{run.file, "boat '" + id + "'s contact list of step " + std::to_string(list->step) +
+                                 " gives no usable range (" + std::to_string(list->range_m) + " m)"};
+    }
+    return list->range_m;
+  }
+  return 0.0;
+}
+
 int ReplayBoat(const RecordedRun& rec, const BoatConfig& boat, std::ostream& out) {
   BoatConfig config = boat;
   const std::string who = "vfleet-boat --replay: ";
@@ -165,10 +186,20 @@ int ReplayBoat(const RecordedRun& rec, const BoatConfig& boat, std::ostream& out
     return 2;
   }
 
+  // A run with a contact range sent the boat lists of its own: it reads those, cut as they say.
+  if (config.contacts.range_m <= 0) {
+    auto range = RecordedContactRange(rec, config.id);
+    if (!range) {
+      out << who << ToString(range.errors()) << "\n";
+      return 2;
+    }
+    config.contacts.range_m = *range;
+  }
+
   transport::memory::MemoryDomain domain;
   auto feeder_bus = domain.Join("replay");
   auto boat_bus = domain.Join("boat-" + config.id);
-  Feeder feeder(*feeder_bus);
+  Feeder feeder(*feeder_bus, config.id);
   auto answers = transport::MakeReader(*feeder_bus, transport::CommandTopicOf(config.id));
   ManualClock clock;
   config.instance = 1;

@@ -40,4 +40,8 @@ int ReplayBoat(const RecordedRun& run, const BoatConfig& config, std::ostream& o
 // holds no state of that boat.
 Result<vehicle::VesselKind> RecordedKind(const RecordedRun& run, const std::string& id);
 
+// The contact range the run cut boat `id`'s own lists to (scenario ais.range_m), 0 if it sent the
+// boat none; an error if such a list does not decode or names no usable range.
+Result<double> RecordedContactRange(const RecordedRun& run, const std::string& id);
+
 }  // namespace vfleet::boat

@@ -4,6 +4,8 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "common/msgs/contact_range.hpp"
+
 namespace vfleet::boat {
 
 ContactPicture PictureContacts(const std::string& self_id, const msgs::FleetState& fleet,
@@ -29,10 +31,16 @@ ContactPicture PictureContacts(const std::string& self_id, const msgs::FleetStat
   for (const auto& other : fleet.states) {
     if (other.vehicle_id != self_id) seen.emplace(other.vehicle_id, kFleetBoat);
   }
+  const msgs::VehicleState* own = nullptr;
+  for (const auto& s : fleet.states) {
+    if (s.vehicle_id == self_id) own = &s;
+  }
+  const bool ranged = policy.range_m > 0 && own != nullptr;
   std::vector<const msgs::Contact*> best;
   for (const msgs::ContactList* list : lists) {
     for (const auto& c : list->contacts) {
       if (c.contact_id == self_id || c.stale) continue;
+      if (ranged && !msgs::ReportWithin(c, own->x_m, own->y_m, policy.range_m)) continue;
       const auto [at, fresh] = seen.emplace(c.contact_id, best.size());
       if (fresh) {
         best.push_back(&c);

@@ -10,7 +10,11 @@
 //    counts as age x uncertainty_mps closer than it is (the repulsion grows with the doubt);
 //  - a report stamped after the state (a source's clock ahead) is taken as of the state;
 //  - a report older than max_age_s is left out and counted: carried on that far it says
-//    nothing about where the vessel is (the broadcaster flags its own stale targets earlier).
+//    nothing about where the vessel is (the broadcaster flags its own stale targets earlier);
+//  - with a contact range (range_m > 0, the scenario's ais.range_m), a report whose position is
+//    farther than that from the boat's own in the fleet state is left out, before the freshest
+//    of a vessel's reports is chosen: the boat then sees the same whatever its list held beyond
+//    (common/msgs/contact_range.hpp).
 
 #include <cstddef>
 #include <optional>
@@ -26,6 +30,7 @@ namespace vfleet::boat {
 struct ContactPolicy {
   double uncertainty_mps = 1.0;  // a carried-on report's uncertainty grows this fast with its age
   double max_age_s = 120.0;      // older reports are left out
+  double range_m = 0.0;          // > 0: reports farther from the boat are left out
 };
 
 struct ContactPicture {

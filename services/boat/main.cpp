@@ -50,6 +50,16 @@ int main(int argc, char** argv) {
   app.add_flag("--no-intent", no_intent,
                "Do not tell the other boats the velocity this one steers for (they then predict it along its "
                "velocity; give it to --replay too when the run had it)");
+  app.add_option("--contact-range", config.contacts.range_m,
+                 "Hear only the contact reports within M metres, from this boat's own contact lists (the "
+                 "broadcaster sends them when the scenario sets ais.range_m; vfleet-launch passes it). "
+                 "0, the default: every contact. --replay takes the recording's")
+      ->type_name("M")
+      ->check([](const std::string& v) {
+        double m = 0;
+        return CLI::detail::lexical_cast(v, m) && m >= 0 && m <= 1e6 ? std::string()
+                                                                       : "expected metres in [0, 1e6], got '" + v + "'";
+      });
   std::string replay;
   app.add_option("--replay", replay,
                  "Re-run this boat's controller offline against the inputs an MCAP recording holds (run.mcap) and "

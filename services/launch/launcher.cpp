@@ -16,6 +16,7 @@
 #include <thread>
 #include <utility>
 
+#include "common/core/number_text.hpp"
 #include "common/msgs/names.hpp"
 #include "common/security/keystore.hpp"
 #include "common/security/roles.hpp"
@@ -312,6 +313,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     std::vector<std::string> boat{bin("boat-" + b.id, "vfleet-boat"), "--id", b.id, "--kind",
                                   std::string(vehicle::KindName(b.kind)), HomeArgument(b.start)};
     if (!b.share_intent) boat.push_back("--no-intent");
+    if (broadcaster && s.ais.range_m > 0) boat.insert(boat.end(), {"--contact-range", ExactNumber(s.ais.range_m)});
     ProcessSpec p{"boat-" + b.id, with_common("boat-" + b.id, std::move(boat)), logs + "/boat-" + b.id + ".log"};
     if (b.start_delay_s > 0) later.emplace_back(b.start_delay_s, p); else now.push_back(p);
   }

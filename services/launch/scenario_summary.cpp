@@ -133,6 +133,10 @@ std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o, con
     out << ", stale after " << Seconds(s.ais.stale_after_s) << "\n";
     for (const auto& f : s.ais.files) out << "    " << f << "\n";
   }
+  if (s.ais.range_m > 0) {
+    out << "  range      each boat hears the contacts within " << ShortNumber(s.ais.range_m)
+        << " m of it, from lists of its own (ais.range_m)\n";
+  }
   out << "  checks     " << s.checks.size() << (s.checks.empty() ? " (the run passes if it completes)\n" : "\n");
   for (const auto& c : s.checks) {
     const std::string terms = CheckTerms(c);

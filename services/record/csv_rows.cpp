@@ -73,14 +73,14 @@ void Csv<msgs::Wind>::Rows(const msgs::Wind& w, std::ostream& out) {
 }
 
 const char* Csv<msgs::ContactList>::Header() {
-  return "t_s,step,source_id,page,pages,contact,kind,name,x_m,y_m,course_deg,speed_mps,radius_m,seen_s,stale";
+  return "t_s,step,source_id,page,pages,contact,kind,name,x_m,y_m,course_deg,speed_mps,radius_m,seen_s,stale,recipient";
 }
 void Csv<msgs::ContactList>::Rows(const msgs::ContactList& l, std::ostream& out) {
   for (const auto& c : l.contacts) {
     out << Sec(l.stamp_ns) << ',' << l.step << ',' << l.source_id << ',' << l.page << ',' << l.pages << ','
         << Text(c.contact_id) << ',' << msgs::SourceName(c.source) << ',' << Text(c.name) << ',' << Num(c.x_m) << ','
         << Num(c.y_m) << ',' << Deg(c.course_rad) << ',' << Num(c.speed_mps) << ',' << Num(c.radius_m) << ','
-        << Sec(c.seen_ns) << ',' << (c.stale ? 1 : 0) << '\n';
+        << Sec(c.seen_ns) << ',' << (c.stale ? 1 : 0) << ',' << Text(l.recipient_id) << '\n';
   }
 }
 

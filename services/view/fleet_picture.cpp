@@ -264,6 +264,7 @@ Result<FieldInputs> FleetPicture::FieldInputsOf(const std::string& boat) const {
   }
   FieldInputs in{boat, *state, *fleet_, {}, m->second.spec, st->second.status, wind_};
   for (const msgs::ContactList* list : LatestLists()) in.lists.push_back(*list);
+  if (scenario_) in.contact_range_m = scenario_->ais.range_m;
   return in;
 }
 
@@ -287,7 +288,9 @@ Result<json> SampleField(const FieldInputs& in, double extent_m, int grid) {
   mission::MissionController controller = std::move(*created);
   std::vector<const msgs::ContactList*> lists;
   for (const auto& l : in.lists) lists.push_back(&l);
-  const boat::ContactPicture picture = boat::PictureContacts(boat, in.fleet, lists, state->stamp_ns, boat::ContactPolicy{});
+  boat::ContactPolicy policy;
+  policy.range_m = in.contact_range_m;
+  const boat::ContactPicture picture = boat::PictureContacts(boat, in.fleet, lists, state->stamp_ns, policy);
   mission::Situation situation;
   situation.t_s = Seconds(state->stamp_ns);
   situation.position = {state->x_m, state->y_m};

@@ -7,9 +7,11 @@ runs first, as the baseline.
 
 Prints: late steps, AIS contacts in the lists, sentences sent, CPU time and peak memory per
 process, and the CPU a boat and the broadcaster spend per simulated second, with and without the
-feed.
+feed. Then the same feed once more with a contact range (scenario ais.range_m, RANGE_M metres):
+each boat gets only the reports within it, in a list of its own, and the figures of that run
+next to those of the run where every boat heard every vessel.
 
-Usage: ais_sea.py BIN_DIR WORK_DIR [SIM_SECONDS] [BOATS] [VESSELS]
+Usage: ais_sea.py BIN_DIR WORK_DIR [SIM_SECONDS] [BOATS] [VESSELS] [RANGE_M]
 """
 import os
 import re
@@ -22,18 +24,20 @@ BIN, WORK = sys.argv[1], sys.argv[2]
 SIM_S = float(sys.argv[3]) if len(sys.argv) > 3 else 60
 BOATS = int(sys.argv[4]) if len(sys.argv) > 4 else 50
 VESSELS = int(sys.argv[5]) if len(sys.argv) > 5 else 1000
+RANGE_M = float(sys.argv[6]) if len(sys.argv) > 6 else 500
 PORT = 29400
 
 
-def run(name, feed, domain):
+def run(name, feed, domain, range_m=0):
     os.makedirs(WORK, exist_ok=True)
     path = os.path.join(WORK, name + ".yaml")
     lines = ring_fleet(name, BOATS, "realtime", SIM_S)
     if feed:
-        lines.append(f"ais: {{udp_port: {PORT}, stale_after_s: 60}}")
+        lines.append(f"ais: {{udp_port: {PORT}, stale_after_s: 60{f', range_m: {range_m}' if range_m else ''}}}")
     open(path, "w").write("\n".join(lines) + "\n")
     out = os.path.join(WORK, name)
-    print(f"{name}: {BOATS} boats{f', {VESSELS} AIS vessels over UDP' if feed else ''}, {SIM_S:.0f} s in real time...",
+    print(f"{name}: {BOATS} boats{f', {VESSELS} AIS vessels over UDP' if feed else ''}"
+          f"{f', each boat hearing those within {range_m:g} m' if range_m else ''}, {SIM_S:.0f} s in real time...",
           file=sys.stderr, flush=True)
     sim = None
     if feed:
@@ -54,6 +58,26 @@ def run(name, feed, domain):
             rates = [int(r) for r in re.findall(r"\((\d+) a second\)", log)]
             sent = (int(total[-1]) if total else None, sum(rates) / len(rates) if rates else None)
     return out, sent
+
+
+def own_list_sizes(out):
+    """The contacts in the boats' own lists (vfleet-record export of vf_boat_contacts): the mean
+    and the largest number a boat held in one step; None without such lists."""
+    r = subprocess.run([os.path.join(BIN, "vfleet-record"), "export", os.path.join(out, "run.mcap"), "--topic",
+                        "vf_boat_contacts", "--csv"], capture_output=True, text=True, timeout=600)
+    if r.returncode != 0:
+        return None
+    lines = r.stdout.splitlines()
+    if not lines:
+        return None
+    header = lines[0].split(",")
+    step, recipient = header.index("step"), header.index("recipient")
+    per = {}
+    for line in lines[1:]:
+        cols = line.split(",")
+        key = (cols[recipient], cols[step])
+        per[key] = per.get(key, 0) + 1
+    return (sum(per.values()) / len(per), max(per.values())) if per else (0.0, 0)
 
 
 def figures(out):
@@ -89,6 +113,22 @@ def main():
     print(f"  the feed: {total} sentences sent, {rate:.0f} a second" if rate else f"  the feed: {total} sentences sent")
     ok = fs["late"] == 0 and fb["late"] == 0 and fs["ais"] >= VESSELS
     print("RESULT:", f"{VESSELS} AIS vessels in the lists, no step late" if ok else "NOT MET")
+
+    near_out, _unused = run("ais-sea-near", True, 199, RANGE_M)
+    fn = figures(near_out)
+    sizes = own_list_sizes(near_out)
+    print(f"\nThe same feed with a contact range of {RANGE_M:g} m: each boat gets the reports within it")
+    print(f"{'':<40} {'every contact':>13} {f'within {RANGE_M:g} m':>14} {'ratio':>6}")
+    print_comparison((("late steps", "late"), ("CPU s per boat (mean)", "boat_cpu"), ("CPU s per boat (max)", "boat_cpu_max"),
+                      ("RSS MB per boat", "boat_mb"), ("CPU s physics", "physics_cpu"),
+                      ("CPU s broadcaster", "ais_cpu"), ("CPU s recorder", "record_cpu")),
+                     fs, fn, 38, 13)
+    if sizes:
+        print(f"  contacts in a boat's own list: {sizes[0]:.1f} a step on average, {sizes[1]} at most"
+              f" (every contact's list: {fs['ais']} AIS vessels)")
+    print(f"  a boat's CPU: {per(fs, 'boat_cpu'):.1f} % of a core hearing every vessel, {per(fn, 'boat_cpu'):.1f} % within"
+          f" {RANGE_M:g} m (without the feed: {per(fb, 'boat_cpu'):.1f} %)")
+    print("RESULT:", "no step late with the range" if fn["late"] == 0 else "NOT MET: late steps with the range")
 
 
 main()

@@ -100,6 +100,13 @@ r = run([scenario, "--check", "--out", out_dir, "--start-timeout", "5"])
 check("--start-timeout 5: 5 s", "discovered within 5 s (--start-timeout)" in r.stdout, r.stdout)
 r = run([scenario, "--check", "--out", out_dir, "--domain", "7"])
 check("--domain 7: domain 7", "domain     7\n" in r.stdout, r.stdout)
+check("no contact range: no range line", "  range " not in said, said)
+ranged = os.path.join(tmp, "ranged.yaml")
+with open(ranged, "w") as f:
+    f.write("\n".join(lines) + "\nais: {range_m: 250.5}\n")
+r = run([ranged, "--check", "--out", out_dir])
+check("a contact range: shown", r.returncode == 0 and
+      "range      each boat hears the contacts within 250.5 m of it, from lists of its own" in r.stdout, r.stdout)
 
 # The options' checks, as a run makes them: each refusal is exit 2 with the reason, no summary, no folder.
 def refused(what, args, reason, **env):

@@ -1,7 +1,7 @@
 # Integration tests: real processes over DDS (this build's backend) on loopback
 # (tests/integration/fleet_test.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-set(fleet_cases avoid push_and_reject late_boat deterministic bad_profile loopback_only ais_feeds ais_simulated
+set(fleet_cases avoid push_and_reject late_boat deterministic contact_range bad_profile loopback_only ais_feeds ais_simulated
                start_timeout view_refused in_process discovery_server)
 # Only Fast DDS has a discovery server (a Cyclone build's discovery_server checks that it refuses one).
 if(VFLEET_DDS STREQUAL "fastdds")

@@ -3,8 +3,8 @@
 over DDS (the build's backend) on loopback, each test on a DDS domain of its own.
 
 Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST [OTHER_BIN_DIR]
-Tests: avoid, push_and_reject, late_boat, deterministic, bad_profile, loopback_only, ais_feeds,
-       ais_simulated, start_timeout, view_refused, in_process, discovery_server, lan_netns_discovery_server (Fast DDS
+Tests: avoid, push_and_reject, late_boat, deterministic, contact_range, bad_profile, loopback_only,
+       ais_feeds, ais_simulated, start_timeout, view_refused, in_process, discovery_server, lan_netns_discovery_server (Fast DDS
        builds), mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other DDS
        backend)
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
@@ -30,7 +30,7 @@ DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic
           "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148,
           "lan_netns": 149, "ais_simulated": 159,
           "start_timeout": 164, "discovery_server": 169, "lan_netns_discovery_server": 171,
-          "view_refused": 179}[TEST]
+          "view_refused": 179, "contact_range": 180}[TEST]
 failures = []
 
 
@@ -250,6 +250,62 @@ def test_deterministic():
             if x != y:
                 print(f"first difference at row {i}:\n  {x}\n  {y}")
                 break
+
+
+def test_contact_range():
+    """A contact range (ais.range_m): each boat gets a list of the reports within it, in its own
+    partition, and steers exactly as it does hearing every contact: the same states.csv, byte for
+    byte, as the same fleet without the range, while the recording shows what each list held."""
+    ranged = os.path.join(SCENARIOS, "contact-range.yaml")
+    # The same scenario without the range, next to the original so that its missions resolve alike.
+    text = open(ranged).read()
+    check("ais: {range_m: 300}" in text, "the scenario sets a contact range of 300 m")
+    heard_all = os.path.join(WORK, "contact-range-all.yaml")
+    os.makedirs(WORK, exist_ok=True)
+    with open(heard_all, "w") as f:
+        f.write(text.replace("ais: {range_m: 300}\n", "").replace("../../../deploy/", os.path.join(SRC, "deploy") + "/"))
+    runs = {}
+    for name, scenario in (("near", ranged), ("all", heard_all)):
+        out = os.path.join(WORK, "contact-range-" + name)
+        shutil.rmtree(out, ignore_errors=True)
+        run = subprocess.run([os.path.join(BIN, "vfleet-launch"), scenario, "--out", out, "--domain", str(DOMAIN),
+                              "--quiet"], capture_output=True, text=True, timeout=300)
+        print(run.stdout[-2000:], run.stderr[-2000:], sep="\n")
+        check(run.returncode == 0, f"the {name} run completes and passes its checks")
+        runs[name] = out
+    near, every = (open(os.path.join(runs[k], "states.csv")).read() for k in ("near", "all"))
+    check(len(near.splitlines()) > 4000, f"a run long enough to compare ({len(near.splitlines())} rows)")
+    check(near == every, "with the range the fleet's states.csv is byte-identical to the fleet hearing every contact")
+
+    def export(out, topic):
+        r = subprocess.run([os.path.join(BIN, "vfleet-record"), "export", os.path.join(out, "run.mcap"), "--topic", topic,
+                            "--csv"], capture_output=True, text=True, timeout=120)
+        import csv
+        import io
+        return list(csv.DictReader(io.StringIO(r.stdout))) if r.returncode == 0 else None
+
+    own = export(runs["near"], "vf_boat_contacts")
+    every_rows = export(runs["near"], "vf_contacts")
+    check(own is not None and every_rows is not None, "the recording holds the boats' own lists and every contact's")
+    own, every_rows = own or [], every_rows or []
+    by_boat = {}
+    for r in own:
+        by_boat.setdefault(r["recipient"], []).append(r)
+    check(sorted(by_boat) == ["m1", "m2", "s1"], f"each boat got lists of its own ({sorted(by_boat)})")
+    check(not any(r["contact"].startswith("far") for r in own),
+          "no boat's list ever held one of the anchored ring 1.5 km out")
+    check(any(r["contact"].startswith("far") for r in every_rows), "while the list of every contact holds them")
+    check(all(r["recipient"] == "" for r in every_rows), "the list of every contact names no recipient")
+    steps = lambda rows, contact: {int(r["step"]) for r in rows if r["contact"] == contact}
+    skiff = steps(by_boat.get("m1", []), "skiff")
+    check(bool(skiff) and 0 not in skiff and max(skiff) > 1000,
+          f"the skiff enters m1's list once within its range, not before (steps {min(skiff, default=None)}.."
+          f"{max(skiff, default=None)})")
+    per_step = len(own) / max(1, 3 * len({r["step"] for r in own}))
+    full = len(every_rows) / max(1, len({r["step"] for r in every_rows}))
+    check(per_step < full / 4, f"a boat's list holds {per_step:.1f} contacts a step, every contact's {full:.1f}")
+    log = open(os.path.join(runs["near"], "logs", "boat-m1.log")).read()
+    check("contacts within 300 m" in log, "the boat says that it hears the contacts within 300 m")
 
 
 def test_in_process():

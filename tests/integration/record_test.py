@@ -90,8 +90,8 @@ def test_lockstep():
     steps = len({r["step"] for r in rows})
     boats = len({r["vehicle"] for r in rows})
     # Every topic but vf_vehicle_state, whose states vf_fleet_state carries (the launcher leaves it out).
-    check(code == 0 and len(counts) == 12 and "vf_vehicle_state" not in counts,
-          f"info lists the 12 topics the launcher records (exit {code}, {len(counts)} listed)")
+    check(code == 0 and len(counts) == 13 and "vf_vehicle_state" not in counts,
+          f"info lists the 13 topics the launcher records (exit {code}, {len(counts)} listed)")
     check(counts.get("vf_fleet_state") == steps, f"one fleet state per step: {counts.get('vf_fleet_state')} for {steps} steps")
     check(counts.get("vf_actuator_command") == steps * boats,
           f"one command per boat and step: {counts.get('vf_actuator_command')} for {steps} x {boats}")

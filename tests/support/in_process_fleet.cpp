@@ -52,6 +52,7 @@ std::unique_ptr<InProcessFleet::Service<boat::BoatNode>> InProcessFleet::MakeBoa
   bc.kind = config.kind;
   bc.home = config.start;  // as the launcher passes it: a restarted boat's home is its start
   bc.share_intent = config.share_intent && options_.share_intent;
+  if (contacts_) bc.contacts.range_m = scenario_.ais.range_m;  // as the launcher passes it
   s->node = std::make_unique<boat::BoatNode>(bc, *s->bus, clock_);
   return s;
 }

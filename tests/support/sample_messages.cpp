@@ -136,6 +136,8 @@ msgs::ContactList SampleContactList() {
   l.page = 1;
   l.pages = 3;
   l.overflow = 17;
+  l.recipient_id = "m1";
+  l.range_m = 250.5;
   return l;
 }
 
@@ -275,8 +277,8 @@ bool Same(const msgs::SimClock& a, const msgs::SimClock& b) {
 }
 
 bool Same(const msgs::ContactList& a, const msgs::ContactList& b) {
-  return std::tie(a.source_id, a.stamp_ns, a.step, a.page, a.pages, a.overflow) ==
-             std::tie(b.source_id, b.stamp_ns, b.step, b.page, b.pages, b.overflow) &&
+  return std::tie(a.source_id, a.stamp_ns, a.step, a.page, a.pages, a.overflow, a.recipient_id, a.range_m) ==
+             std::tie(b.source_id, b.stamp_ns, b.step, b.page, b.pages, b.overflow, b.recipient_id, b.range_m) &&
          SameElements(a.contacts, b.contacts);
 }
 

@@ -9,8 +9,9 @@ namespace {
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
 VFLEET_ASSERT_MEMBERS(msgs::Contact, 10);
-VFLEET_ASSERT_MEMBERS(msgs::ContactList, 7);
+VFLEET_ASSERT_MEMBERS(msgs::ContactList, 9);
 VFLEET_ASSERT_WIRE_STRING(ContactList, source_id, msgs::kMaxIdLength);
+VFLEET_ASSERT_WIRE_STRING(ContactList, recipient_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, contact_id, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, name, msgs::kMaxNameLength);
 static_assert(static_cast<std::uint32_t>(msgs::ContactSource::kFleet) == vfleet_wire_CONTACT_FLEET);
@@ -54,6 +55,8 @@ void PutList(const msgs::ContactList& in, vfleet_wire_ContactList& out, WireAren
   out.page = in.page;
   out.pages = in.pages;
   out.overflow = in.overflow;
+  PutString(in.recipient_id, out.recipient_id, path.Field("recipient_id"), errors);
+  out.range_m = in.range_m;
 }
 
 void GetList(const vfleet_wire_ContactList& in, msgs::ContactList& out, const FieldPath& path, Errors& errors) {
@@ -64,6 +67,8 @@ void GetList(const vfleet_wire_ContactList& in, msgs::ContactList& out, const Fi
   out.page = in.page;
   out.pages = in.pages;
   out.overflow = in.overflow;
+  out.recipient_id = GetString(in.recipient_id);
+  out.range_m = in.range_m;
 }
 
 }  // namespace

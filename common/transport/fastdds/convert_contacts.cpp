@@ -9,8 +9,9 @@ namespace {
 // The contract this file converts: the shape of the messages, and the IDL bounds and enumerators
 // that must equal messages.hpp's.
 VFLEET_ASSERT_MEMBERS(msgs::Contact, 10);
-VFLEET_ASSERT_MEMBERS(msgs::ContactList, 7);
+VFLEET_ASSERT_MEMBERS(msgs::ContactList, 9);
 VFLEET_ASSERT_WIRE_STRING(ContactList, source_id, msgs::kMaxIdLength);
+VFLEET_ASSERT_WIRE_STRING(ContactList, recipient_id, msgs::kMaxIdLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, contact_id, msgs::kMaxNameLength);
 VFLEET_ASSERT_WIRE_STRING(Contact, name, msgs::kMaxNameLength);
 static_assert(static_cast<std::uint32_t>(msgs::ContactSource::kFleet) == wire::CONTACT_FLEET);
@@ -52,6 +53,8 @@ void PutList(const msgs::ContactList& in, wire::ContactList& out, const FieldPat
   out.page(in.page);
   out.pages(in.pages);
   out.overflow(in.overflow);
+  PutString(in.recipient_id, out.recipient_id(), path.Field("recipient_id"), errors);
+  out.range_m(in.range_m);
 }
 
 void GetList(const wire::ContactList& in, msgs::ContactList& out, const FieldPath& path, Errors& errors) {
@@ -63,6 +66,8 @@ void GetList(const wire::ContactList& in, msgs::ContactList& out, const FieldPat
   out.page = in.page();
   out.pages = in.pages();
   out.overflow = in.overflow();
+  out.recipient_id = GetString(in.recipient_id());
+  out.range_m = in.range_m();
 }
 
 }  // namespace

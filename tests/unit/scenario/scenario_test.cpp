@@ -120,6 +120,8 @@ TEST_CASE("numbers beyond what a scenario may ask for are refused with the key a
            {"current: {x_mps: 30, y_mps: 40}\n", "current: speed 50 m/s is above 10 m/s"},
            {"ais: {udp_port: 3.5}\n", "ais.udp_port: must be a whole number in [0, 65535], got 3.5"},
            {"ais: {stale_after_s: -1}\n", "ais.stale_after_s: must be in ]0, 86400] s"},
+           {"ais: {range_m: 0}\n", "ais.range_m: must be in ]0, 1000000] m, got 0"},
+           {"ais: {range_m: .nan}\n", "ais.range_m: must be in ]0, 1000000] m"},
            {"ais: {files: ['']}\n", "ais.files[0]: expected a file name"},
            {"obstacles: [{id: z, radius_m: 1e300}]\n", "obstacles[0].radius_m: must be in ]0, 10000] m"},
            {"obstacles: [{id: z, start: [2e6, 0]}]\n", "obstacles[0].start: (2000000, 0) is more than 1000000 m"},
@@ -148,7 +150,7 @@ TEST_CASE("numbers beyond what a scenario may ask for are refused with the key a
   // The bounds themselves are accepted.
   const std::string path = Write("clock: {mode: scaled, speed: 1000, duration_s: 31622400, step_timeout_s: 3600}\n"
                                  "wind: {seed: 4294967295, speed_mps: 40, gust_mps: 40}\ncurrent: {x_mps: 6, y_mps: 8}\n"
-                                 "ais: {udp_port: 65535, stale_after_s: 86400}\n"
+                                 "ais: {udp_port: 65535, stale_after_s: 86400, range_m: 1000000}\n"
                                  "obstacles: [{id: z, radius_m: 10000, start: [1e6, -1e6], velocity: {x_mps: 60, y_mps: 80}}]\n"
                                  "boats: [{id: m1, start: {x: -1e6, y: 1e6}, start_delay_s: 31622400}]\n");
   const Result<Scenario> s = LoadScenario(path);
@@ -156,6 +158,7 @@ TEST_CASE("numbers beyond what a scenario may ask for are refused with the key a
   INFO((s ? std::string() : ToString(s.errors())));
   REQUIRE(s.ok());
   CHECK(s->wind.seed == 4294967295u);
+  CHECK(s->ais.range_m == 1e6);
 }
 
 TEST_CASE("a file that is no YAML document is refused with where, and read no further than a bound", "[scenario][errors]") {

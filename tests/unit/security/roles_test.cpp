@@ -39,6 +39,20 @@ TEST_CASE("only physics publishes states, wind, clock and run state, only ais co
   CHECK(Publishers(transport::kContactListTopic.name) == std::set<std::string>{"ais"});
 }
 
+TEST_CASE("a boat's own contact lists: the broadcaster writes them in the boat's partition, only that boat reads them",
+          "[security]") {
+  const std::string lists(transport::kBoatContactsTopic.name);
+  CHECK(transport::BoatContactsTopicOf("m1").partition == "m1");
+  CHECK(transport::PartitionKeyField(lists) == "recipient_id");
+  CHECK(GrantOf("ais")->Allows(lists, "m1", true));
+  CHECK(GrantOf("ais")->Allows(lists, "s1", true));
+  CHECK_FALSE(GrantOf("ais")->Allows(lists, "", true));
+  CHECK(GrantOf("boat-m1")->Allows(lists, "m1", false));
+  CHECK_FALSE(GrantOf("boat-m1")->Allows(lists, "s1", false));
+  CHECK_FALSE(GrantOf("boat-m1")->Allows(lists, "m1", true));
+  CHECK_FALSE(GrantOf("physics")->Allows(lists, "m1", true));
+}
+
 TEST_CASE("a boat commands only its own hull: its commands in its own partition, read there by physics alone",
           "[security]") {
   const std::string commands(transport::kActuatorCommandTopic.name);

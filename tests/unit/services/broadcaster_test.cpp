@@ -17,6 +17,7 @@
 #include "services/ais_broadcast/broadcaster.hpp"
 #include "services/ais_broadcast/contact_priority.hpp"
 #include "tests/support/in_process_fleet.hpp"
+#include "tests/support/probe.hpp"
 
 namespace vfleet::test {
 namespace {
@@ -196,6 +197,111 @@ TEST_CASE("traffic heard on the UDP port goes out with its age, then stale, then
   CHECK(old->stale);
   CHECK_FALSE(heard_after(std::chrono::seconds(900)));  // silent for longer than forget_after
   CHECK(broadcaster.real_contacts() == 0);
+}
+
+}  // namespace
+}  // namespace vfleet::test
+
+namespace vfleet::test {
+namespace {
+
+// A contact range (scenario ais.range_m): each boat gets a list of its own, of the reports near
+// it, and steers exactly as it does when it hears every contact, as long as the range is wider
+// than its fields reach (repel_contacts range_m 60 here).
+TEST_CASE("with a contact range each boat hears only the reports near it, and steers exactly as when it heard all",
+          "[services][ais]") {
+  scenario::Scenario s = scenario::LoadScenario(ServiceScenario("patrol.yaml")).value();
+  // A ring of 40 obstacles 500 to 900 m out, far from both boats all run long, and one that comes
+  // in from 300 m east along the motorboat's track, into its range and past it.
+  for (int i = 0; i < 40; ++i) {
+    scenario::ObstacleConfig o;
+    o.id = "ring" + std::to_string(i);
+    const double a = 0.157 * i, r = 500.0 + 10 * i;
+    o.start = {r * std::cos(a), r * std::sin(a)};
+    s.obstacles.push_back(o);
+  }
+  scenario::ObstacleConfig incoming;
+  incoming.id = "incoming";
+  incoming.radius_m = 2;
+  incoming.start = {300, 3};
+  incoming.velocity = {-4, 0};
+  s.obstacles.push_back(incoming);
+  const std::size_t all = s.obstacles.size() + s.boats.size();
+
+  struct Run {
+    std::vector<msgs::FleetState> states;
+    std::map<std::string, std::map<std::uint64_t, msgs::ContactList>> own;  // by boat, by step
+    std::map<std::uint64_t, msgs::ContactList> every;
+  };
+  const auto run = [&](double range_m) {
+    scenario::Scenario ranged = s;
+    ranged.ais.range_m = range_m;
+    InProcessFleet fleet(ranged, {});
+    transport::Bus& bus = fleet.Join("probe");
+    Probe probe(bus);
+    auto every = transport::MakeReader(bus, transport::kContactListTopic);
+    auto m1 = transport::MakeReader(bus, transport::BoatContactsTopicOf("m1"));
+    auto s1 = transport::MakeReader(bus, transport::BoatContactsTopicOf("s1"));
+    REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 700; }));
+    Run r;
+    probe.Take();
+    r.states = probe.fleet_states();
+    for (auto& l : every->Take()) r.every[l.step] = l;
+    for (auto& l : m1->Take()) r.own["m1"][l.step] = l;
+    for (auto& l : s1->Take()) r.own["s1"][l.step] = l;
+    return r;
+  };
+  const Run heard_all = run(0);
+  const Run near_only = run(150);
+
+  // Without a range there are no lists of the boats' own; with one, a list a step for each boat.
+  CHECK(heard_all.own.empty());
+  REQUIRE(near_only.own.size() == 2);
+  for (const auto& [id, lists] : near_only.own) {
+    INFO(id);
+    REQUIRE(lists.size() >= 700);
+    for (const auto& [step, l] : lists) {
+      INFO("step " << step);
+      REQUIRE(l.recipient_id == id);
+      REQUIRE(l.range_m == 150);
+      REQUIRE(l.pages == 1);
+      for (const auto& c : l.contacts) REQUIRE(c.contact_id.rfind("ring", 0) != 0);  // never one of the far ring
+    }
+  }
+  const auto holds = [](const msgs::ContactList& l, const std::string& id) {
+    return std::any_of(l.contacts.begin(), l.contacts.end(), [&](const msgs::Contact& c) { return c.contact_id == id; });
+  };
+  const auto& m1 = near_only.own.at("m1");
+  CHECK(holds(m1.at(10), "buoy"));
+  CHECK_FALSE(holds(m1.at(10), "incoming"));  // 340 m away at the start
+  CHECK(holds(m1.at(600), "incoming"));       // 60 s later, 60 m east of the origin
+  // The list of every contact still holds every one, for physics and the recorder.
+  REQUIRE(near_only.every.count(600) == 1);
+  CHECK(near_only.every.at(600).contacts.size() == all);
+  CHECK(near_only.every.at(600).recipient_id.empty());
+
+  // The same states, bit for bit; and not by chance: a range narrower than the field's reach
+  // changes them (the incoming obstacle and the buoy repel the motorboat from 60 m).
+  const Run too_narrow = run(40);
+  bool differs = false;
+  for (std::size_t k = 0; k < std::min(heard_all.states.size(), too_narrow.states.size()); ++k) {
+    for (std::size_t i = 0; i < heard_all.states[k].states.size(); ++i) {
+      differs = differs || heard_all.states[k].states[i].x_m != too_narrow.states[k].states[i].x_m;
+    }
+  }
+  CHECK(differs);
+  REQUIRE(heard_all.states.size() == near_only.states.size());
+  REQUIRE(heard_all.states.size() >= 700);
+  for (std::size_t k = 0; k < heard_all.states.size(); ++k) {
+    for (std::size_t i = 0; i < heard_all.states[k].states.size(); ++i) {
+      const auto& a = heard_all.states[k].states[i];
+      const auto& b = near_only.states[k].states[i];
+      INFO("step " << heard_all.states[k].step << " boat " << a.vehicle_id);
+      REQUIRE(a.x_m == b.x_m);
+      REQUIRE(a.y_m == b.y_m);
+      REQUIRE(a.heading_rad == b.heading_rad);
+    }
+  }
 }
 
 }  // namespace

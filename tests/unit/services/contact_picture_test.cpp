@@ -128,3 +128,37 @@ TEST_CASE("a contact the broadcaster marks stale is not in the picture", "[servi
 
 }  // namespace
 }  // namespace vfleet::boat
+
+namespace vfleet::boat {
+namespace {
+
+TEST_CASE("with a contact range, reports farther than it from the boat are left out, before the freshest is chosen",
+          "[services][contacts]") {
+  msgs::FleetState fleet = Fleet();
+  fleet.states[0].x_m = 100;  // m1 at (100, 0)
+  ContactPolicy policy;
+  policy.range_m = 50;
+  // "near" is reported twice: inside the range, and later outside it. The later report must not
+  // win and then go: whether the broadcaster sent it depends on how late it heard the fleet.
+  const msgs::ContactList feed = ListOf(
+      "ais", {Report("edge", 150, 0, 0, 0, 10 * kSecond), Report("beyond", 150.001, 0, 0, 0, 10 * kSecond),
+              Report("near", 120, 10, 0, 0, 9 * kSecond), Report("far", 100, -400, 0, 0, 10 * kSecond),
+              Report("near", 100, 60, 0, 0, 10 * kSecond)});
+  const ContactPicture p = PictureContacts("m1", fleet, {&feed}, 10 * kSecond, policy);
+  CHECK(Find(p, "m2") != nullptr);  // the fleet's own boats come from the fleet state, in range or not
+  CHECK(Find(p, "edge") != nullptr);  // exactly at the range: in
+  CHECK(Find(p, "beyond") == nullptr);
+  CHECK(Find(p, "far") == nullptr);
+  const mission::ContactView* near = Find(p, "near");
+  REQUIRE(near != nullptr);
+  CHECK(near->position.x() == 120);  // the report in range
+  CHECK(p.views.size() == p.live.size());
+  // Without a range every report counts, and the freshest of "near" wins.
+  const ContactPicture all = PictureContacts("m1", fleet, {&feed}, 10 * kSecond, {});
+  CHECK(Find(all, "far") != nullptr);
+  REQUIRE(Find(all, "near") != nullptr);
+  CHECK(Find(all, "near")->position.y() == 60);
+}
+
+}  // namespace
+}  // namespace vfleet::boat

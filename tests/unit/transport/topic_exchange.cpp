@@ -19,6 +19,7 @@ void ForEachTopic(Topics which, F&& f) {
   visit(kSimClockTopic, SampleSimClock());
   visit(kWindTopic, SampleWind());
   visit(kContactListTopic, SampleContactList());
+  visit(BoatContactsTopicOf("m1"), SampleContactList());
   visit(kMissionTopic, SampleMission());
   visit(kBoatStatusTopic, SampleBoatStatus());
   visit(kFleetCommandTopic, SampleFleetCommand());
