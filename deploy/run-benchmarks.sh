@@ -83,9 +83,9 @@ echo "== 8. avoidance: 1000 randomized encounters, the paper's reactive field vs
 build/tests/bench/vfleet-bench-encounters --encounters "${VFLEET_BENCH_ENCOUNTERS:-1000}" --out out/bench/encounters
 
 echo
-echo "== 9. cost as the work grows (lock-step, 1 to 100 boats among 0 to 1000 contacts; per step, start-up excluded) =="
+echo "== 9. cost as the work grows (lock-step, 1 to 100 boats among 0 to 1000 contacts, and 1000 with a 60 m contact range; per step, start-up excluded) =="
 python3 tests/bench/growth.py out/bench/growth "${VFLEET_BENCH_GROWTH_S:-30}" "${VFLEET_BENCH_GROWTH_BOATS:-1,10,30,50,100}" \
-  "${VFLEET_BENCH_GROWTH_CONTACTS:-0,100,1000}" "${bins[@]}"
+  "${VFLEET_BENCH_GROWTH_CONTACTS:-0,100,1000,1000@60}" "${bins[@]}"
 
 echo
 echo "== 10. a thousand AIS targets in real time (50 boats, 1000 vessels from a real-rate NMEA feed over UDP; then within a 500 m contact range), every build =="

@@ -163,6 +163,9 @@ Result<IdentityReport> CheckIdentity(const Keystore& keystore, std::string_view 
   const IdentityFiles files = keystore.Identity(role);
   const std::string who = std::string(role);
   const auto revoked = keystore.Revoked();
+  if (!fs::is_directory(keystore.dir())) {
+    return Error{keystore.dir(), "no keystore here (vfleet-keys init makes one)"};
+  }
   if (std::find(revoked.begin(), revoked.end(), who) != revoked.end()) {
     return Error{files.dir, "'" + who + "' was revoked (" + keystore.revoked_list() + ")"};
   }

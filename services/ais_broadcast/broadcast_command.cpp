@@ -44,9 +44,7 @@ int RunBroadcast(const BroadcastOptions& options) {
   // The last lists must reach every reader (the recorder may still be taking them in) before
   // this participant goes away, as a boat's last commands.
   const bool stopped = service::StopRequested();
-  if (!service::AllAcknowledged(broadcaster.writers(), std::chrono::milliseconds(stopped ? 300 : 1000))) {
-    service::Log(broadcaster.who(), "not every reader acknowledged the last contact lists (a reader's process may be gone)");
-  }
+  service::AwaitLastAcknowledgments(broadcaster.who(), broadcaster.writers(), stopped, "the last contact lists");
   service::Log(broadcaster.who(), stopped ? "stopped by signal" : "run finished");
   return 0;
 }

@@ -40,7 +40,7 @@ class Broadcaster {
   // One pass: takes clock ticks and states, publishes the lists due. False once finished.
   bool Spin(std::chrono::nanoseconds max_wait);
   const std::string& who() const noexcept { return who_; }
-  // What it wrote (the contact lists), for service::AllAcknowledged before the process ends.
+  // What it wrote (the contact lists), for service::AwaitLastAcknowledgments before the process ends.
   std::vector<transport::WriterBase*> writers() const;
   // Fewer pages per step than kMaxPages (a test of the overflow, a link that carries less).
   void LimitPages(std::size_t pages) noexcept { max_pages_ = std::max<std::size_t>(1, std::min(pages, kMaxPages)); }

@@ -76,7 +76,7 @@ class BoatNode {
   // Why this process gave up its id ("" while it runs): another one claims it.
   const std::string& refusal() const noexcept { return refusal_; }
   const FailsafeMonitor& failsafes() const noexcept { return monitor_; }
-  // What this boat wrote (commands, status, events), for service::AllAcknowledged before it ends.
+  // What this boat wrote (commands, status, events), for service::AwaitLastAcknowledgments before it ends.
   std::vector<transport::WriterBase*> writers() const {
     return {command_out_.get(), status_out_.get(), events_out_.get()};
   }

@@ -131,11 +131,9 @@ int main(int argc, char** argv) {
       return 2;
     }
     // The last commands must reach every reader (the recorder may still be taking them in) before
-    // this participant goes away: a second at most, a fraction of it when told to stop.
+    // this participant goes away.
     const bool stopped = vfleet::service::StopRequested();
-    if (!vfleet::service::AllAcknowledged(node.writers(), std::chrono::milliseconds(stopped ? 300 : 1000))) {
-      vfleet::service::Log(node.who(), "not every reader acknowledged the boat's last samples (a reader's process may be gone)");
-    }
+    vfleet::service::AwaitLastAcknowledgments(node.who(), node.writers(), stopped, "the boat's last samples");
     vfleet::service::Log(node.who(), stopped ? "stopped by signal" : "run finished");
     return 0;
   } catch (const vfleet::transport::EndpointRefused& e) {

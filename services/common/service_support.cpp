@@ -90,13 +90,15 @@ void InstallStopHandlers() {
 
 bool StopRequested() noexcept { return g_stop.load(); }
 
-bool AllAcknowledged(const std::vector<transport::WriterBase*>& writers, std::chrono::nanoseconds within) {
-  const auto until = std::chrono::steady_clock::now() + within;
+bool AwaitLastAcknowledgments(const std::string& who, const std::vector<transport::WriterBase*>& writers, bool stopped,
+                              const std::string& what) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(stopped ? 300 : 1000);
   bool all = true;
   for (transport::WriterBase* writer : writers) {
     const auto left = std::max(std::chrono::steady_clock::duration::zero(), until - std::chrono::steady_clock::now());
     all = writer->WaitForAcknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(left)) && all;
   }
+  if (!all) Log(who, "not every reader acknowledged " + what + " (a reader's process may be gone)");
   return all;
 }
 

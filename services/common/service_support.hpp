@@ -59,11 +59,14 @@ typename transport::PartitionReaders<T>::OnForeign LogForeign(const std::string&
   };
 }
 
-// Before a process ends: whether every reader has acknowledged what `writers` sent, waited for
-// `within` in all. A reader still taking samples in (a recorder on a busy host) would lose the
-// unacknowledged ones once this participant goes away. A reader whose process died stays
-// matched until its participant's lease runs out and never answers: hence the bound.
-bool AllAcknowledged(const std::vector<transport::WriterBase*>& writers, std::chrono::nanoseconds within);
+// Before a process ends: waits until every reader has acknowledged what `writers` sent, a second
+// in all, 300 ms for a process told to stop (`stopped`: it is gone within a second), and logs as
+// `who` when one did not ("not every reader acknowledged " + `what`). A reader still taking
+// samples in (a recorder on a busy host) would lose the unacknowledged ones once this
+// participant goes away. A reader whose process died stays matched until its participant's
+// lease runs out and never answers: hence the bound. Whether all were acknowledged.
+bool AwaitLastAcknowledgments(const std::string& who, const std::vector<transport::WriterBase*>& writers, bool stopped,
+                              const std::string& what);
 
 // Seconds as logs write them: "12.3".
 std::string Seconds(double t);

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <filesystem>
 #include <thread>
 #include <utility>
 
@@ -173,6 +174,11 @@ bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o, CheckedOptions&
   }
   if (!o.dds.security.empty()) {
     o.dds.security = security::Keystore(o.dds.security).dir();  // children run elsewhere: absolute
+    if (!std::filesystem::is_directory(o.dds.security)) {
+      out << "vfleet-launch: no keystore at " << o.dds.security << " (vfleet-keys init " << o.dds.security
+          << " --scenario " << s.path << " makes one)\n";
+      return false;
+    }
     std::vector<std::string> ids;
     for (const auto& b : s.boats) ids.push_back(b.id);
     Errors problems;

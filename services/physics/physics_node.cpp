@@ -536,12 +536,9 @@ void PhysicsNode::Finish(bool hurry) {
   clock.finished = true;
   (void)clock_out_->Write(clock);
   (void)run_out_->Write(clock);
-  // The end of the run must reach everyone before this process (and its writers) go away: a
-  // second in all, a fraction of it for a process told to stop (gone within a second).
-  if (!service::AllAcknowledged({run_out_.get(), state_out_.get(), fleet_out_.get()},
-                                std::chrono::milliseconds(hurry ? 300 : 1000))) {
-    service::Log(who_, "not every reader acknowledged the end of the run (a reader's process may be gone)");
-  }
+  // The end of the run must reach everyone before this process (and its writers) go away.
+  service::AwaitLastAcknowledgments(who_, {run_out_.get(), state_out_.get(), fleet_out_.get()}, hurry,
+                                    "the end of the run");
   service::Log(who_, "finished at t=" + Seconds(static_cast<double>(clock.stamp_ns) * 1e-9) + " s, " +
                          std::to_string(stats_.collisions) + " collisions, " + std::to_string(stats_.late_steps) +
                          " late steps");

@@ -11,6 +11,8 @@ contact count): 1 is linear.
 
 Usage: growth.py WORK_DIR SIM_SECONDS BOATS_LIST CONTACTS_LIST BIN_DIR [BIN_DIR...]
   e.g. growth.py out/bench/growth 30 1,10,30,50,100 0,100,1000 build/bin build-cyclone/bin
+An entry N@R of CONTACTS_LIST is N contacts with a contact range of R m (scenario ais.range_m):
+each boat then gets the contacts within R of it in a list of its own.
 Runs are recorded (run.mcap, as vfleet-launch does by default) only with VFLEET_GROWTH_RECORD=1.
 """
 import json
@@ -106,10 +108,12 @@ def build_name(bin_dir):
 
 
 def run_one(bin_dir, work, boats, contacts, sim_s, domain):
-    name = f"growth-{boats}b-{contacts}c"
+    count, _, range_m = contacts.partition("@")
+    name = f"growth-{boats}b-{count}c" + (f"-{range_m}m" if range_m else "")
     path = os.path.join(work, name + ".yaml")
     lines = ring_fleet(name, boats, "lockstep", sim_s)
-    lines += ring_obstacles(boats, contacts) if contacts else []
+    lines += ring_obstacles(boats, int(count)) if int(count) else []
+    lines += [f"ais: {{range_m: {range_m}}}"] if range_m else []
     open(path, "w").write("\n".join(lines) + "\n")
     out = os.path.join(work, build_name(bin_dir) + "-" + name)
     # Discovery of a big fleet on one host takes longer than the default 30 s (about 70 s for 100
@@ -185,15 +189,17 @@ def exponent(rows):
 def main():
     work, sim_s = sys.argv[1], float(sys.argv[2])
     fleets = [int(n) for n in sys.argv[3].split(",")]
-    contact_counts = [int(n) for n in sys.argv[4].split(",")]
+    contact_counts = sys.argv[4].split(",")  # N, or N@R: N contacts within a contact range of R m
     bins = sys.argv[5:]
     os.makedirs(work, exist_ok=True)
     rows, domain = [], 120
     for bin_dir in bins:
         for contacts in contact_counts:
             for boats in fleets:
-                print(f"{bin_dir}: {boats} boats among {contacts} contacts, {sim_s:.0f} s of lock-step...",
-                      file=sys.stderr, flush=True)
+                count, _, range_m = contacts.partition("@")
+                what = f"{count} contacts" + (f", a contact range of {range_m} m" if range_m else "")
+                print(f"{bin_dir}: {boats} boats among {what}, {sim_s:.0f} s of lock-step...", file=sys.stderr,
+                      flush=True)
                 rows.append(run_one(bin_dir, work, boats, contacts, sim_s, domain))
                 domain = 120 + (domain - 119) % 20
     print("\nLock-step at 10 Hz: cost per step over the stepping (start-up excluded); CPU in ms per step")

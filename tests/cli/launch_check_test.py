@@ -118,8 +118,11 @@ def refused(what, args, reason, **env):
 
 refused("--bin of a process the run has not", ["--bin", "boat-zz=/bin/true"], "has no process of that name")
 missing_keys = os.path.join(tmp, "no-keys")
-refused("--security of a folder that is no keystore", ["--security", missing_keys], missing_keys)
-refused("$VFLEET_SECURITY of a folder that is no keystore", [], missing_keys, VFLEET_SECURITY=missing_keys)
+r = refused("--security of a folder that is no keystore", ["--security", missing_keys],
+            f"no keystore at {missing_keys}")
+check("a missing keystore is said once, not once for each identity", r.stderr.count(missing_keys) <= 2, r.stderr)
+refused("$VFLEET_SECURITY of a folder that is no keystore", [], f"no keystore at {missing_keys}",
+        VFLEET_SECURITY=missing_keys)
 refused("$VFLEET_DISCOVERY_SERVER that is no address", [], "--discovery-server", VFLEET_DISCOVERY_SERVER="nowhere")
 # A LAN profile without --lan is refused, as every process of the run would refuse it.
 src = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))

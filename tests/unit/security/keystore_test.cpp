@@ -128,6 +128,10 @@ TEST_CASE("a revoked role is refused, and an identity missing altogether says ho
   REQUIRE(keys::IssueIdentity(k, "boat-m1", {now, now + kDay}).ok());
   CHECK(CheckIdentity(k, "boat-m1", Soon(now)).ok());
   CHECK(k.Revoked().empty());
+  // No keystore at all: said as such, not as a missing identity.
+  const auto nowhere = CheckIdentity(Keystore(s.dir + "/none"), "shore", Soon(now));
+  REQUIRE_FALSE(nowhere.ok());
+  CHECK_THAT(Joined(nowhere.errors()), Catch::Contains("no keystore here (vfleet-keys init makes one)"));
 }
 
 }  // namespace
