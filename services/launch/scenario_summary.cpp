@@ -1,5 +1,6 @@
 #include "services/launch/scenario_summary.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <vector>
 
@@ -31,6 +32,23 @@ std::string MissionText(const scenario::BoatConfig& b) {
                      (m.phases.size() == 1 ? " phase (" : " phases (") + phases + ")";
   if (!b.mission_path.empty()) text += " from " + b.mission_path;
   return text;
+}
+
+// The contacts, not boats of the fleet, that a boat's mission names in its conditions and
+// bindings, in the order named.
+std::vector<std::string> WatchedContacts(const scenario::Scenario& s, const scenario::BoatConfig& b) {
+  std::vector<std::string> named;
+  if (!b.mission) return named;
+  const auto add = [&](const std::string& id) {
+    const bool boat =
+        std::any_of(s.boats.begin(), s.boats.end(), [&](const scenario::BoatConfig& o) { return o.id == id; });
+    if (!id.empty() && !boat && std::find(named.begin(), named.end(), id) == named.end()) named.push_back(id);
+  };
+  for (const auto& phase : b.mission->phases) {
+    for (const auto& t : phase.transitions) add(t.contact_id);
+    for (const auto& binding : phase.bindings) add(binding.contact_id);
+  }
+  return named;
 }
 
 std::string ObstacleText(const scenario::ObstacleConfig& o) {
@@ -136,6 +154,16 @@ std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o, con
   if (s.ais.range_m > 0) {
     out << "  range      each boat hears the contacts within " << ShortNumber(s.ais.range_m)
         << " m of it, from lists of its own (ais.range_m)\n";
+    // A condition or binding about a contact sees it only in range: said, since nothing else
+    // would tell why a phase never switches. The fleet's own boats come from the fleet state.
+    for (const auto& b : s.boats) {
+      const std::vector<std::string> watched = WatchedContacts(s, b);
+      if (watched.empty()) continue;
+      std::string names;
+      for (const auto& id : watched) names += (names.empty() ? "" : ", ") + id;
+      out << "    " << b.id << "'s mission watches " << names << ": it sees " << (watched.size() == 1 ? "it" : "them")
+          << " only within " << ShortNumber(s.ais.range_m) << " m of itself\n";
+    }
   }
   out << "  checks     " << s.checks.size() << (s.checks.empty() ? " (the run passes if it completes)\n" : "\n");
   for (const auto& c : s.checks) {

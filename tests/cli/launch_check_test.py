@@ -107,6 +107,25 @@ with open(ranged, "w") as f:
 r = run([ranged, "--check", "--out", out_dir])
 check("a contact range: shown", r.returncode == 0 and
       "range      each boat hears the contacts within 250.5 m of it, from lists of its own" in r.stdout, r.stdout)
+check("no mission here watches a contact: none named", "mission watches" not in r.stdout, r.stdout)
+# A mission that watches a contact (a condition) and another boat (a cpa): the contact is named,
+# since the boat sees it only within the range; the boat is not (it comes from the fleet state).
+watching = os.path.join(tmp, "watching.yaml")
+with open(watching, "w") as f:
+    f.write("\n".join([
+        "name: watching", "clock: {mode: lockstep, period_s: 0.1, duration_s: 10}", "boats:",
+        "  - {id: w0, kind: motorboat, start: {x: 0, y: 0}, mission: {name: watch, phases: [",
+        "      {name: wait, field: go_x, transitions: [",
+        "        {when: {contact_in_polygon: {contact: buoy, polygon: [[0, 0], [10, 0], [10, 10]]}}, goto: go},",
+        "        {when: {cpa: {contact: w1, within_m: 10, before_s: 5}}, goto: go}]},",
+        "      {name: go, field: go_x}]}}",
+        "  - {id: w1, kind: motorboat, start: {x: 50, y: 0},",
+        "     mission: {name: idle, phases: [{name: on, field: go_x}]}}",
+        "obstacles:", "  - {id: buoy, radius_m: 3, start: [0, 40]}", "ais: {range_m: 800}"]) + "\n")
+r = run([watching, "--check", "--out", out_dir])
+check("a mission that watches a contact, with a range: named, the fleet's boats not",
+      r.returncode == 0 and "w0's mission watches buoy: it sees it only within 800 m of itself" in r.stdout and
+      "w1's mission" not in r.stdout, (r.returncode, r.stdout, r.stderr))
 
 # The options' checks, as a run makes them: each refusal is exit 2 with the reason, no summary, no folder.
 def refused(what, args, reason, **env):

@@ -28,7 +28,7 @@ endforeach()
 
 # DDS Security: keystores from vfleet-keys, attacks on a secure fleet, refused certificates
 # (tests/integration/security_test.py).
-foreach(case fleet replay certificates)
+foreach(case fleet replay certificates contact_range)
   set(name "integration: security ${case}")
   add_test(NAME "${name}"
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/security_test.py ${CMAKE_BINARY_DIR}/bin

@@ -21,6 +21,9 @@ keystores made by vfleet-keys.
   mixed         a secure fleet with a boat from the other DDS backend's build: refused before any
                 process starts (exit 2), saying why, since the two vendors' secure handshake fails
                 one way round.
+  contact_range tests/integration/scenarios/contact-range.yaml (a contact range: the broadcaster
+                writes each boat's own list in the boat's partition) with --security: the run
+                passes, every boat's lists are recorded, and its states.csv equals the plain run's.
   certificates  an expired and a not yet valid boat identity, a revoked one, a LAN profile
                 without --security: each refused at start (exit 2) with a message that names
                 the file and the date or the reason; `vfleet-keys check` says the same. No
@@ -46,7 +49,7 @@ OTHER_BIN = sys.argv[5] if len(sys.argv) > 5 else None  # mixed: the other DDS b
 DEMO = os.path.join(SRC, "deploy/scenarios/fleet-demo.yaml")
 # What the intruders push: a mission of another scenario, whose name the fleet's traffic lacks.
 MISSION = os.path.join(SRC, "deploy/missions/paper-circle-m1.yaml")
-DOMAIN = {"fleet": 172, "certificates": 173, "mixed": 174, "replay": 175}[CASE]
+DOMAIN = {"fleet": 172, "certificates": 173, "mixed": 174, "replay": 175, "contact_range": 181}[CASE]
 failures = []
 
 
@@ -201,6 +204,34 @@ def test_certificates():
     print(text)
     code, text = run(["vfleet-shore", "status", *domain, "--listen", "0.1", "--lan", "--dds-profile", lan_profile()])
     check(code == 2 and "without DDS Security" in text, f"a LAN profile without --security is refused (exit {code})")
+
+
+def test_contact_range():
+    """A secure fleet with a contact range: the permissions let role ais write in every boat's
+    partition and each boat read its own lists there."""
+    os.makedirs(WORK, exist_ok=True)
+    scenario = os.path.join(SRC, "tests/integration/scenarios/contact-range.yaml")
+    keys = keystore("keys-range", "--scenario", scenario)
+    runs = {}
+    for name, extra in (("secure", ["--security", keys]), ("plain", [])):
+        out = os.path.join(WORK, "range-" + name)
+        shutil.rmtree(out, ignore_errors=True)
+        code, text = run(["vfleet-launch", scenario, "--out", out, "--domain", str(DOMAIN), "--duration", "60",
+                          "--quiet", *extra], timeout=300)
+        print(text[-1500:])
+        check(code == 0, f"the {name} run with a contact range passes its checks (exit {code})")
+        runs[name] = out
+    ais_log = open(os.path.join(runs["secure"], "logs", "ais.log")).read()
+    check("DDS Security as role 'ais'" in ais_log and "within 300 m of it in a list of its own" in ais_log,
+          "the broadcaster runs secured and cuts each boat a list of its own")
+    code, text = run(["vfleet-record", "info", os.path.join(runs["secure"], "run.mcap")])
+    counts = {m.group(1): int(m.group(2)) for m in re.finditer(r"^\s+\(\d+\) (\S+)\s+(\d+) msgs", text, re.M)}
+    every, own = counts.get("vf_contacts", 0), counts.get("vf_boat_contacts", 0)
+    check(code == 0 and every > 600 and own == 3 * every,
+          f"each of the 3 boats' own lists of every step is recorded: {own} for {every} lists of every contact")
+    secure, plain = (open(os.path.join(runs[k], "states.csv")).read() for k in ("secure", "plain"))
+    check(len(secure.splitlines()) > 1800 and secure == plain,
+          f"the secure run's states.csv equals the plain run's ({len(secure.splitlines())} rows)")
 
 
 def udp_packets(pcap, t_from, t_to):
