@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/msgs/names.hpp"
+#include "common/scenario/scenario.hpp"
 #include "common/vehicle/controller_tuning.hpp"
 #include "services/boat/boat_node.hpp"
 #include "services/boat/boat_replay.hpp"
@@ -55,11 +56,7 @@ int main(int argc, char** argv) {
                  "broadcaster sends them when the scenario sets ais.range_m; vfleet-launch passes it). "
                  "0, the default: every contact. --replay takes the recording's")
       ->type_name("M")
-      ->check([](const std::string& v) {
-        double m = 0;
-        return CLI::detail::lexical_cast(v, m) && m >= 0 && m <= 1e6 ? std::string()
-                                                                       : "expected metres in [0, 1e6], got '" + v + "'";
-      });
+      ->check(vfleet::service::NonNegative(vfleet::scenario::kFarthestM));
   std::string replay;
   app.add_option("--replay", replay,
                  "Re-run this boat's controller offline against the inputs an MCAP recording holds (run.mcap) and "

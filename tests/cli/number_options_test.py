@@ -34,6 +34,7 @@ CASES = [
     (["vfleet-ais", "simulate"], "--radius-m", ["nan", "0", "2e6"]),
     (["vfleet-ais", "simulate"], "--centre", ["nan,0", "2e6,0", "0,-1e7"]),
     (["vfleet-ais", "decode", "-"], "--fragment-timeout", ["nan", "0"]),
+    (["vfleet-boat", "--id", "m1"], "--contact-range", ["nan", "inf", "-1", "2e6"]),
 ]
 
 for prefix, option, values in CASES:
