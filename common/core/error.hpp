@@ -19,6 +19,14 @@ struct Error {
 
 using Errors = std::vector<Error>;
 
+// Says that `errors` are about file `path`: "PATH: WHERE" ("PATH" alone for the file as a whole),
+// leaving those that name it already.
+inline void InFile(Errors& errors, const std::string& path) {
+  for (auto& e : errors) {
+    if (e.where.rfind(path, 0) != 0) e.where = e.where.empty() ? path : path + ": " + e.where;
+  }
+}
+
 // Joins errors one per line, as the command-line tools print them.
 inline std::string ToString(const Errors& errors) {
   std::string out;

@@ -317,7 +317,7 @@ Result<FieldSpec> ParseFieldYamlFile(const std::string& path) {
   Result<FieldSpec> parsed = ParseFieldYaml(*text);
   if (parsed.ok()) return parsed;
   errors = parsed.errors();
-  for (auto& e : errors) e.where = path + ": " + e.where;
+  InFile(errors, path);
   return errors;
 }
 

@@ -270,7 +270,7 @@ Result<MissionSpec> ParseMissionFile(const std::string& path, Checks checks) {
   Result<MissionSpec> m = ParseMission(*node, "", checks);
   if (m.ok()) return m;
   Errors out = m.errors();
-  for (auto& e : out) e.where = path + ": " + e.where;
+  InFile(out, path);
   return out;
 }
 

@@ -411,12 +411,24 @@ Result<Scenario> LoadScenario(const std::string& path) {
   }
   r.Finish();
   // Ids are keys on the wire and contact names for the boats: each must be unique.
-  std::vector<std::string> ids;
-  for (const auto& b : s.boats) ids.push_back(b.id);
-  for (const auto& o : s.obstacles) ids.push_back(o.id);
-  for (std::size_t i = 0; i < ids.size(); ++i) {
+  struct Named {
+    std::string id, path;
+    YAML::Node node;
+  };
+  std::vector<Named> named;
+  for (const char* list : {"boats", "obstacles"}) {
+    const YAML::Node entries = r.Node(list);
+    if (!entries.IsSequence()) continue;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const YAML::Node id = entries[i].IsMap() ? entries[i]["id"] : YAML::Node();
+      if (id.IsScalar() && !id.Scalar().empty()) named.push_back({id.Scalar(), Index(list, i) + ".id", id});
+    }
+  }
+  for (std::size_t i = 0; i < named.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
-      if (ids[i] == ids[j] && !ids[i].empty()) errors.push_back({"boats/obstacles", "duplicate id '" + ids[i] + "'"});
+      if (named[i].id != named[j].id) continue;
+      errors.push_back({named[i].path, "duplicate id '" + named[i].id + "', already " + named[j].path + config::LineOf(named[i].node)});
+      break;
     }
   }
   for (const auto& c : s.checks) {
@@ -431,9 +443,7 @@ Result<Scenario> LoadScenario(const std::string& path) {
     }
   }
   if (!errors.empty()) {
-    for (auto& e : errors) {
-      if (e.where.rfind(path, 0) != 0) e.where = path + ": " + e.where;
-    }
+    InFile(errors, path);
     return errors;
   }
   return s;

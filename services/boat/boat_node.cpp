@@ -47,9 +47,12 @@ BoatNode::BoatNode(BoatConfig config, transport::Bus& bus, Clock& clock)
       started_at_(clock.Now()),
       fleet_in_(transport::MakeReader(bus, transport::kFleetStateTopic)),
       wind_in_(transport::MakeReader(bus, transport::kWindTopic)),
-      // With a contact range, its own lists (in its partition), else every contact's.
-      contacts_in_(transport::MakeReader(bus, config_.contacts.range_m > 0 ? transport::BoatContactsTopicOf(config_.id)
-                                                                           : transport::kContactListTopic)),
+      // With a contact range, its own lists (in its partition), else every contact's (in the
+      // default one). Another boat's list among them is a fault or a forgery: it would make this
+      // boat wait for or act on the wrong contacts.
+      contacts_in_(bus, config_.contacts.range_m > 0 ? transport::kBoatContactsTopic : transport::kContactListTopic,
+                   {config_.contacts.range_m > 0 ? config_.id : std::string()},
+                   service::LogForeign<msgs::ContactList>(who_, "a contact list")),
       missions_in_(transport::MakeReader(bus, transport::kMissionTopic)),
       commands_in_(transport::MakeReader(bus, transport::kFleetCommandTopic)),
       run_in_(transport::MakeReader(bus, transport::kRunStateTopic)),
@@ -94,7 +97,7 @@ bool BoatNode::Spin(std::chrono::nanoseconds max_wait) {
   // and are taken with the state, one wake-up per step instead of one per sample.
   if (inputs_wake_ != pending_.has_value()) {
     inputs_wake_ = pending_.has_value();
-    contacts_in_->SetWakes(inputs_wake_);
+    contacts_in_.SetWakes(inputs_wake_);
     wind_in_->SetWakes(inputs_wake_);
   }
   // With a state pending, wake up soon to re-check the wait deadline.
@@ -115,19 +118,7 @@ void BoatNode::Receive() {
     for (auto& s : status_in_->Take()) OnStatus(s);
   }
   for (auto& w : wind_in_->Take()) wind_ = w;
-  for (auto& list : contacts_in_->Take()) {
-    // Another boat's list in this one's partition is a fault (or a forgery): it would make this
-    // boat wait for or act on the wrong contacts.
-    if (list.recipient_id != (config_.contacts.range_m > 0 ? config_.id : std::string())) {
-      if (foreign_lists_++ < 5) {
-        service::Log(who_, "dropped a contact list for " +
-                               (list.recipient_id.empty() ? std::string("every boat") : "'" + list.recipient_id + "'") +
-                               " (step " + std::to_string(list.step) + ")");
-      }
-      continue;
-    }
-    contact_lists_.Add(std::move(list));
-  }
+  for (auto& list : contacts_in_.Take()) contact_lists_.Add(std::move(list));
   if (!heartbeat_in_->Take().empty()) heartbeat_heard_ = now;
   (void)physics_heartbeat_in_->Take();  // its writer's liveliness is what counts
   for (auto& m : missions_in_->Take()) {

@@ -28,6 +28,7 @@
 #include "common/msgs/contact_lists_by_step.hpp"
 #include "common/msgs/messages.hpp"
 #include "common/transport/bus.hpp"
+#include "common/transport/partition_readers.hpp"
 #include "common/vehicle/vessel.hpp"
 #include "services/boat/contact_picture.hpp"
 #include "services/boat/failsafe_monitor.hpp"
@@ -105,7 +106,7 @@ class BoatNode {
   Clock::TimePoint started_at_;
   std::unique_ptr<transport::Reader<msgs::FleetState>> fleet_in_;
   std::unique_ptr<transport::Reader<msgs::Wind>> wind_in_;
-  std::unique_ptr<transport::Reader<msgs::ContactList>> contacts_in_;
+  transport::PartitionReaders<msgs::ContactList> contacts_in_;
   bool inputs_wake_ = true;  // contacts_in_ and wind_in_ wake Wait() (only while a state is pending)
   std::unique_ptr<transport::Reader<msgs::Mission>> missions_in_;
   std::unique_ptr<transport::Reader<msgs::FleetCommand>> commands_in_;
@@ -124,7 +125,6 @@ class BoatNode {
   std::optional<msgs::ActuatorCommand> last_answer_;  // a step asked again is answered alike
   std::optional<msgs::Wind> wind_;
   msgs::ContactListsByStep contact_lists_;
-  std::uint64_t foreign_lists_ = 0;  // lists for another boat, dropped
   bool finished_ = false;
   bool lock_step_ = true;
   std::optional<Eigen::Vector2d> home_;

@@ -51,11 +51,15 @@ bool StopRequested() noexcept;
 void Log(const std::string& who, const std::string& message);
 
 // For transport::PartitionReaders: logs the first five samples dropped for naming another writer
-// than their partition's ("dropped a status for 'm1' written in m2's partition").
+// than their partition's ("dropped a status for 'm1' written in m2's partition", "dropped a
+// contact list for 'm1' written in the default partition").
 template <typename T>
 typename transport::PartitionReaders<T>::OnForeign LogForeign(const std::string& who, const std::string& what) {
   return [who, what](const T& sample, const std::string& partition, std::uint64_t dropped) {
-    if (dropped <= 5) Log(who, "dropped " + what + " for '" + transport::PartitionKeyOf(sample) + "' written in " + partition + "'s partition");
+    if (dropped > 5) return;
+    const std::string& key = transport::PartitionKeyOf(sample);
+    Log(who, "dropped " + what + " for " + (key.empty() ? std::string("no one") : "'" + key + "'") + " written in " +
+                 (partition.empty() ? std::string("the default partition") : partition + "'s partition"));
   };
 }
 

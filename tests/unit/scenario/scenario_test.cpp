@@ -93,7 +93,8 @@ colour: blue
   const std::string all = ToString(s.errors());
   INFO(all);
   for (const char* fragment : {"clock.mode", "clock.period_s", "boats[0].id", "boats[0].kind", "boats[0].start.y",
-                               "boats[1].mission.phases[0].field: unknown field 'wobble'", "duplicate id 'b'",
+                               "boats[1].mission.phases[0].field: unknown field 'wobble'",
+                               "boats[2].id: duplicate id 'b', already boats[1].id (line 7)",
                                "boats[3].id: 'launch': 1 to 11 letters, digits, '_' or '-', and none of shore",
                                "obstacles[0].radius_m", "obstacles[0].waypoints", "unknown boat 'nobody'",
                                "unknown check 'teleport'", "unknown key 'colour'"}) {
@@ -170,14 +171,22 @@ TEST_CASE("a file that is no YAML document is refused with where, and read no fu
                         Case{"- name: x\n, boats\n", "not valid YAML: line 2, column 1: unexpected ','"},
                         Case{"name: x\n---\nname: y\n", "holds 2 YAML documents, expected one"},
                         Case{"", "empty: holds no YAML document"}, Case{"# nothing\n", "empty: holds no YAML document"},
-                        Case{"name: [x\n", "not valid YAML: line 2"}}) {
+                        Case{"name: [x\n", "not valid YAML: line 2"},
+                        Case{"- a list\n", "expected a map of keys (line 1)"}}) {
     const std::string path = Write(c.text);
     const Result<Scenario> s = LoadScenario(path);
     std::remove(path.c_str());
     INFO(c.text);
     REQUIRE_FALSE(s.ok());
-    CHECK_THAT(ToString(s.errors()), Catch::StartsWith(path + ": ") && Catch::Contains(c.expected));
+    CHECK_THAT(ToString(s.errors()), Catch::StartsWith(path + ": ") && Catch::Contains(c.expected) &&
+                                         !Catch::Contains(": : "));
   }
+  // A mission file says the same of itself.
+  const std::string list = Write("- a list\n");
+  const auto mission = mission::ParseMissionFile(list);
+  std::remove(list.c_str());
+  REQUIRE_FALSE(mission.ok());
+  CHECK(ToString(mission.errors()) == list + ": expected a map of keys (line 1)");
   const Result<Scenario> zero = LoadScenario("/dev/zero");
   REQUIRE_FALSE(zero.ok());
   CHECK(ToString(zero.errors()) == "/dev/zero: is larger than 64 MiB: not a configuration file");

@@ -230,5 +230,45 @@ TEST_CASE("a boat answers a state only with the wind and the contact lists physi
   CHECK(answered());
 }
 
+// A contact list cut for another boat, in this boat's partition or in the default one, is a fault
+// or a forgery: it must not stand in for the boat's own list of the step.
+TEST_CASE("a boat does not take another boat's contact list for its own", "[services][boat]") {
+  for (const double range_m : {0.0, 300.0}) {
+    CAPTURE(range_m);
+    transport::memory::MemoryDomain domain;
+    ManualClock clock;
+    std::unique_ptr<transport::Bus> boat_bus = domain.Join("boat-m1");
+    std::unique_ptr<transport::Bus> physics_bus = domain.Join("physics");
+    boat::BoatConfig config;
+    config.id = "m1";
+    config.contacts.range_m = range_m;
+    boat::BoatNode boat(config, *boat_bus, clock);
+    auto fleet_out = transport::MakeWriter(*physics_bus, transport::kFleetStateTopic);
+    auto contacts_out = transport::MakeWriter(*physics_bus, range_m > 0 ? transport::BoatContactsTopicOf("m1")
+                                                                        : transport::kContactListTopic);
+    auto commands_in = transport::MakeReader(*physics_bus, transport::CommandTopicOf(config.id));
+    const auto answered = [&] {
+      for (int i = 0; i < 5; ++i) boat.Spin(std::chrono::nanoseconds(0));
+      return !commands_in->Take().empty();
+    };
+    msgs::FleetState state;
+    msgs::VehicleState m1;
+    m1.vehicle_id = "m1";
+    state.states = {m1};
+    state.contact_sources = {{"ais", 1}};
+    REQUIRE(fleet_out->Write(state));
+    msgs::ContactList list;
+    list.source_id = "ais";
+    list.step = 0;
+    list.range_m = range_m;
+    list.recipient_id = "m2";
+    REQUIRE(contacts_out->Write(list));
+    CHECK_FALSE(answered());
+    list.recipient_id = range_m > 0 ? "m1" : "";
+    REQUIRE(contacts_out->Write(list));
+    CHECK(answered());
+  }
+}
+
 }  // namespace
 }  // namespace vfleet::test

@@ -197,6 +197,40 @@ TEST_CASE("partition readers: each boat's partition on its own, a sample naming 
   CHECK(of_any.foreign() == 0);
 }
 
+TEST_CASE("partition readers: an empty id reads the default partition, whose samples must name no one",
+          "[transport][memory]") {
+  MemoryDomain domain;
+  auto ais = domain.Join("ais");
+  auto boat = domain.Join("boat");
+  std::vector<std::string> dropped;
+  const auto note = [&](const msgs::ContactList& l, const std::string& partition, std::uint64_t) {
+    dropped.push_back(l.recipient_id + " in '" + partition + "'");
+  };
+  PartitionReaders<msgs::ContactList> of_all(*boat, kContactListTopic, {""}, note);
+  PartitionReaders<msgs::ContactList> of_m1(*boat, kBoatContactsTopic, {"m1"}, note);
+  auto every = MakeWriter(*ais, kContactListTopic);
+  auto to_m1 = MakeWriter(*ais, BoatContactsTopicOf("m1"));
+  auto to_m2 = MakeWriter(*ais, BoatContactsTopicOf("m2"));
+  const auto list = [](std::string recipient, std::uint64_t step) {
+    msgs::ContactList l;
+    l.recipient_id = std::move(recipient);
+    l.step = step;
+    return l;
+  };
+  REQUIRE(every->Write(list("", 1)).ok());
+  REQUIRE(every->Write(list("m2", 2)).ok());  // a list cut for m2, sent to every boat
+  REQUIRE(to_m1->Write(list("m1", 3)).ok());
+  REQUIRE(to_m1->Write(list("", 4)).ok());  // the list of every contact in m1's partition
+  REQUIRE(to_m2->Write(list("m2", 5)).ok());  // another partition: never heard
+  std::vector<std::uint64_t> kept;
+  for (const auto& l : of_all.Take()) kept.push_back(l.step);
+  for (const auto& l : of_m1.Take()) kept.push_back(l.step);
+  CHECK(kept == std::vector<std::uint64_t>{1, 3});
+  CHECK(dropped == std::vector<std::string>{"m2 in ''", " in 'm1'"});
+  CHECK(of_all.foreign() == 1);
+  CHECK(of_m1.foreign() == 1);
+}
+
 TEST_CASE("memory bus: a topic name carries one message type", "[transport][memory]") {
   MemoryDomain domain;
   auto bus = domain.Join("one");
