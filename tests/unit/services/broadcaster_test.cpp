@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -92,6 +93,79 @@ TEST_CASE("contacts go out fleet first, then each boat's nearest before anyone's
   std::vector<std::size_t> sorted = order;
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t k = 0; k < sorted.size(); ++k) CHECK(sorted[k] == k);
+}
+
+// The order as contact_priority.hpp defines it, written the plain way: per boat a stable sort of
+// the contacts by distance, ranked to RankDepth, then a stable sort by (fleet first, best rank,
+// nearest).
+std::vector<std::size_t> PlainPriorityOrder(const std::vector<msgs::Contact>& contacts,
+                                            const std::vector<Eigen::Vector2d>& fleet) {
+  const std::size_t n = contacts.size();
+  const auto own = [&](std::size_t i) { return contacts[i].source == msgs::ContactSource::kFleet; };
+  std::vector<std::size_t> rank(n, SIZE_MAX), order;
+  std::vector<double> nearest(n, INFINITY), d2(n);
+  for (const Eigen::Vector2d& boat : fleet) {
+    order.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (own(i)) continue;
+      const double dx = contacts[i].x_m - boat.x(), dy = contacts[i].y_m - boat.y();
+      d2[i] = dx * dx + dy * dy;
+      nearest[i] = std::min(nearest[i], d2[i]);
+      order.push_back(i);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d2[a] < d2[b]; });
+    const std::size_t depth = std::min(order.size(), ais_broadcast::RankDepth(order.size(), fleet.size()));
+    for (std::size_t r = 0; r < depth; ++r) rank[order[r]] = std::min(rank[order[r]], r);
+  }
+  order.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (own(a) != own(b)) return own(a);
+    if (rank[a] != rank[b]) return rank[a] < rank[b];
+    return nearest[a] < nearest[b];
+  });
+  return order;
+}
+
+TEST_CASE("the priority order is the plain definition's, ties included, and keeps each boat's nearest in an overflow", "[services][ais]") {
+  std::mt19937 draw(17);
+  for (int trial = 0; trial < 40; ++trial) {
+    CAPTURE(trial);
+    // Whole metres on a small grid: many contacts at exactly the same distance from a boat.
+    std::uniform_int_distribution<int> coordinate(-20, 20);
+    std::vector<msgs::Contact> contacts;
+    const int count = 1 + trial * 25;
+    for (int i = 0; i < count; ++i) {
+      contacts.push_back(At("c" + std::to_string(i), coordinate(draw), coordinate(draw),
+                            i % 7 == 3 ? msgs::ContactSource::kFleet : msgs::ContactSource::kScripted));
+    }
+    // Every other trial the fleet is far from its contacts, so that every boat ranks them alike
+    // and most are in no boat's ranked depth.
+    const double away = trial % 2 == 0 ? 0.0 : 1000.0;
+    std::vector<Eigen::Vector2d> fleet;
+    for (int b = 0; b < 1 + trial % 9; ++b) fleet.emplace_back(away + coordinate(draw), coordinate(draw));
+    const std::vector<std::size_t> order = ais_broadcast::PriorityOrder(contacts, fleet);
+    CHECK(order == PlainPriorityOrder(contacts, fleet));
+    // What it is for: after the fleet's own entries, each boat's r-th nearest comes within the
+    // first (r + 1) x boats, so room for C contacts keeps every boat's C / boats nearest.
+    std::vector<std::size_t> at(order.size()), others;
+    for (std::size_t k = 0; k < order.size(); ++k) at[order[k]] = k;
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      if (contacts[i].source != msgs::ContactSource::kFleet) others.push_back(i);
+    }
+    const std::size_t own = contacts.size() - others.size();
+    for (const Eigen::Vector2d& boat : fleet) {
+      std::vector<std::size_t> nearest_first = others;
+      const auto d2 = [&](std::size_t i) { return (Eigen::Vector2d(contacts[i].x_m, contacts[i].y_m) - boat).squaredNorm(); };
+      std::stable_sort(nearest_first.begin(), nearest_first.end(), [&](std::size_t a, std::size_t b) { return d2(a) < d2(b); });
+      const std::size_t depth = std::min(others.size(), ais_broadcast::RankDepth(others.size(), fleet.size()));
+      for (std::size_t r = 0; r < depth; ++r) CHECK(at[nearest_first[r]] < own + (r + 1) * fleet.size());
+    }
+  }
+  // A position gone wrong counts as infinitely far: the order is still complete and defined.
+  std::vector<msgs::Contact> contacts = {At("a", 1, 0), At("lost", NAN, 0), At("b", 2, 0)};
+  const auto order = ais_broadcast::PriorityOrder(contacts, {{0, 0}, {INFINITY, 0}});
+  CHECK(order == std::vector<std::size_t>{0, 2, 1});
 }
 
 TEST_CASE("more contacts than the pages carry: each boat still hears its nearest, and the rest is counted",
