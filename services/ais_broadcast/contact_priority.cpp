@@ -18,8 +18,8 @@ double SquaredDistance(const msgs::Contact& c, const Eigen::Vector2d& p) {
 
 }  // namespace
 
-// Each boat selects and sorts only its kRankDepth nearest, not every contact: with 50 boats among
-// 1000 contacts that is a few dozen each. The keys (distance, index) are unique, so the selection
+// Each boat selects and sorts only its RankDepth nearest, not every contact: with 50 boats among
+// 1000 contacts that is 40 each. The keys (squared distance, index) are unique, so the selection
 // and the sort give exactly the ranks of a stable sort by distance.
 std::vector<std::size_t> PriorityOrder(const std::vector<msgs::Contact>& contacts,
                                        const std::vector<Eigen::Vector2d>& fleet) {
