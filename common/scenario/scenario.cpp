@@ -427,7 +427,8 @@ Result<Scenario> LoadScenario(const std::string& path) {
   for (std::size_t i = 0; i < named.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (named[i].id != named[j].id) continue;
-      errors.push_back({named[i].path, "duplicate id '" + named[i].id + "', already " + named[j].path + config::LineOf(named[i].node)});
+      errors.push_back({named[i].path,
+                        "duplicate id '" + named[i].id + "', already " + named[j].path + config::LineOf(named[i].node)});
       break;
     }
   }

@@ -127,7 +127,8 @@ std::vector<std::size_t> PlainPriorityOrder(const std::vector<msgs::Contact>& co
   return order;
 }
 
-TEST_CASE("the priority order is the plain definition's, ties included, and keeps each boat's nearest in an overflow", "[services][ais]") {
+TEST_CASE("the priority order is the plain definition's, ties included, and keeps each boat's nearest in an overflow",
+          "[services][ais]") {
   std::mt19937 draw(17);
   for (int trial = 0; trial < 40; ++trial) {
     CAPTURE(trial);
