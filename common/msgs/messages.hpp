@@ -131,8 +131,10 @@ struct ContactList {
   std::uint16_t page = 0;   // 0-based
   std::uint16_t pages = 1;  // of this source's step
   std::uint32_t overflow = 0;
-  // A boat's own list (vf_boat_contacts, in its partition): its id and the range it was cut to.
-  // "" and 0 on the list of every contact (vf_contacts).
+  // A boat's own list (vf_boat_contacts, in its partition): its id; "" on the list of every
+  // contact (vf_contacts). The contact range (scenario ais.range_m; 0: none): a boat hears only
+  // the reports within it, and its own list holds those. On both topics, so that a reader of
+  // every contact (the view) cuts a boat's picture as the boat does.
   std::string recipient_id;
   double range_m = 0;
 };

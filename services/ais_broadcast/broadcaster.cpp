@@ -131,6 +131,7 @@ void Broadcaster::Publish(const msgs::SimClock& clock) {
   list.source_id = source_id_;
   list.stamp_ns = clock.stamp_ns;
   list.step = clock.step;
+  list.range_m = scenario_.ais.range_m;  // what the boats hear of it: a reader can draw a boat's picture
   const double t = static_cast<double>(clock.stamp_ns) * 1e-9;
   for (const auto& o : scenario_.obstacles) {
     msgs::Contact c;

@@ -264,7 +264,10 @@ Result<FieldInputs> FleetPicture::FieldInputsOf(const std::string& boat) const {
   }
   FieldInputs in{boat, *state, *fleet_, {}, m->second.spec, st->second.status, wind_};
   for (const msgs::ContactList* list : LatestLists()) in.lists.push_back(*list);
-  if (scenario_) in.contact_range_m = scenario_->ais.range_m;
+  // The range the lists say the boats hear within; the scenario's for recordings made before
+  // the list of every contact carried it.
+  for (const auto& l : in.lists) in.contact_range_m = std::max(in.contact_range_m, l.range_m);
+  if (in.contact_range_m <= 0 && scenario_) in.contact_range_m = scenario_->ais.range_m;
   return in;
 }
 

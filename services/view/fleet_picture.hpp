@@ -34,7 +34,7 @@ struct FieldInputs {
   mission::MissionSpec mission;
   msgs::BoatStatus status;
   std::optional<msgs::Wind> wind;
-  double contact_range_m = 0;  // the scenario's ais.range_m: the boat hears no report beyond
+  double contact_range_m = 0;  // ais.range_m, as the lists or the scenario say: the boat hears no report beyond
 };
 
 // GET /api/field's answer: N x N samples over a square of side extent_m centred on the boat.

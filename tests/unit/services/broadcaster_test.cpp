@@ -330,7 +330,11 @@ TEST_CASE("with a contact range each boat hears only the reports near it, and st
   const Run near_only = run(150);
 
   // Without a range there are no lists of the boats' own; with one, a list a step for each boat.
+  // The list of every contact says the range too (for readers of it that draw a boat's picture).
   CHECK(heard_all.own.empty());
+  REQUIRE_FALSE(near_only.every.empty());
+  for (const auto& [step, l] : heard_all.every) REQUIRE(l.range_m == 0);
+  for (const auto& [step, l] : near_only.every) REQUIRE(l.range_m == 150);
   REQUIRE(near_only.own.size() == 2);
   for (const auto& [id, lists] : near_only.own) {
     INFO(id);

@@ -185,6 +185,16 @@ TEST_CASE("the view's field of a boat: its mission's phase where its status stan
   }
   CHECK(pushed_back);
 
+  // Lists that say the boats hear only within 5 m: the rock 10 m off is not in m1's picture,
+  // without any scenario to tell the view so.
+  msgs::ContactList ranged = List(1, 0, 1, {Contact("rock", 10, 0)});
+  ranged.range_m = 5;
+  p.OnContacts(ranged, kNow);
+  auto out_of_range = p.Field("m1", 40, 5);
+  REQUIRE(out_of_range);
+  for (const auto& s : (*out_of_range)["samples"]) CHECK(s[2].get<double>() > 0);  // go_x alone
+  p.OnContacts(List(2, 0, 1, {Contact("rock", 10, 0)}), kNow);  // no range again
+
   // A status of another revision than the mission heard: the view does not guess.
   p.OnStatus(Status("m1", 1, 0), kNow);
   CHECK_FALSE(p.Field("m1", 100, 5));
