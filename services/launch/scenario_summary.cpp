@@ -40,9 +40,7 @@ std::vector<std::string> WatchedContacts(const scenario::Scenario& s, const scen
   std::vector<std::string> named;
   if (!b.mission) return named;
   const auto add = [&](const std::string& id) {
-    const bool boat =
-        std::any_of(s.boats.begin(), s.boats.end(), [&](const scenario::BoatConfig& o) { return o.id == id; });
-    if (!id.empty() && !boat && std::find(named.begin(), named.end(), id) == named.end()) named.push_back(id);
+    if (!id.empty() && !s.FindBoat(id) && std::find(named.begin(), named.end(), id) == named.end()) named.push_back(id);
   };
   for (const auto& phase : b.mission->phases) {
     for (const auto& t : phase.transitions) add(t.contact_id);

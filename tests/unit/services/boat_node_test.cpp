@@ -21,6 +21,33 @@ msgs::Mission MissionFromText(const std::string& id, const std::string& text,
   return msgs::Mission{id, 0, *spec, {}};
 }
 
+// Boat m1 alone on an in-process bus, its inputs written by hand as physics would write them.
+struct HandFedBoat {
+  explicit HandFedBoat(boat::BoatConfig c) : config(std::move(c)), boat(config, *boat_bus, clock) {}
+  // Spins the boat a few times: whether it answered with a command meanwhile.
+  bool Answered() {
+    for (int i = 0; i < 5; ++i) boat.Spin(std::chrono::nanoseconds(0));
+    return !commands_in->Take().empty();
+  }
+  transport::memory::MemoryDomain domain;
+  ManualClock clock;
+  std::unique_ptr<transport::Bus> boat_bus = domain.Join("boat-m1");
+  std::unique_ptr<transport::Bus> physics_bus = domain.Join("physics");
+  boat::BoatConfig config;
+  boat::BoatNode boat;
+  std::unique_ptr<transport::Writer<msgs::FleetState>> fleet_out =
+      transport::MakeWriter(*physics_bus, transport::kFleetStateTopic);
+  std::unique_ptr<transport::Reader<msgs::ActuatorCommand>> commands_in =
+      transport::MakeReader(*physics_bus, transport::CommandTopicOf(config.id));
+};
+
+boat::BoatConfig BoatM1(double contact_range_m = 0) {
+  boat::BoatConfig config;
+  config.id = "m1";
+  config.contacts.range_m = contact_range_m;
+  return config;
+}
+
 TEST_CASE("a pushed mission is acknowledged on the boat's status and as an event", "[services][boat]") {
   InProcessFleet fleet(ServiceScenario("patrol.yaml"));
   Probe probe(fleet.Join("probe"));
@@ -167,21 +194,11 @@ TEST_CASE("a phase with stop_motor stops the motor and reports the boat stopped"
 // measurement and a contact list is answered with those, even if they arrive after it.
 TEST_CASE("a boat answers a state only with the wind and the contact lists physics had when it published it",
           "[services][boat]") {
-  transport::memory::MemoryDomain domain;
-  ManualClock clock;
-  std::unique_ptr<transport::Bus> boat_bus = domain.Join("boat-m1");
-  std::unique_ptr<transport::Bus> physics_bus = domain.Join("physics");
-  boat::BoatConfig config;
-  config.id = "m1";
-  boat::BoatNode boat(config, *boat_bus, clock);
-  auto fleet_out = transport::MakeWriter(*physics_bus, transport::kFleetStateTopic);
-  auto wind_out = transport::MakeWriter(*physics_bus, transport::kWindTopic);
-  auto contacts_out = transport::MakeWriter(*physics_bus, transport::kContactListTopic);
-  auto commands_in = transport::MakeReader(*physics_bus, transport::CommandTopicOf(config.id));
-  const auto answered = [&] {
-    for (int i = 0; i < 5; ++i) boat.Spin(std::chrono::nanoseconds(0));
-    return !commands_in->Take().empty();
-  };
+  HandFedBoat fed(BoatM1());
+  auto& fleet_out = fed.fleet_out;
+  auto wind_out = transport::MakeWriter(*fed.physics_bus, transport::kWindTopic);
+  auto contacts_out = transport::MakeWriter(*fed.physics_bus, transport::kContactListTopic);
+  const auto answered = [&] { return fed.Answered(); };
 
   msgs::FleetState state;
   const auto at_step = [&](std::uint64_t step) {
@@ -226,7 +243,7 @@ TEST_CASE("a boat answers a state only with the wind and the contact lists physi
   state.contact_sources = {{"never-heard", 2}};
   REQUIRE(fleet_out->Write(state));
   CHECK_FALSE(answered());
-  clock.Advance(config.wait_for_step);
+  fed.clock.Advance(fed.config.wait_for_step);
   CHECK(answered());
 }
 
@@ -235,22 +252,11 @@ TEST_CASE("a boat answers a state only with the wind and the contact lists physi
 TEST_CASE("a boat does not take another boat's contact list for its own", "[services][boat]") {
   for (const double range_m : {0.0, 300.0}) {
     CAPTURE(range_m);
-    transport::memory::MemoryDomain domain;
-    ManualClock clock;
-    std::unique_ptr<transport::Bus> boat_bus = domain.Join("boat-m1");
-    std::unique_ptr<transport::Bus> physics_bus = domain.Join("physics");
-    boat::BoatConfig config;
-    config.id = "m1";
-    config.contacts.range_m = range_m;
-    boat::BoatNode boat(config, *boat_bus, clock);
-    auto fleet_out = transport::MakeWriter(*physics_bus, transport::kFleetStateTopic);
-    auto contacts_out = transport::MakeWriter(*physics_bus, range_m > 0 ? transport::BoatContactsTopicOf("m1")
-                                                                        : transport::kContactListTopic);
-    auto commands_in = transport::MakeReader(*physics_bus, transport::CommandTopicOf(config.id));
-    const auto answered = [&] {
-      for (int i = 0; i < 5; ++i) boat.Spin(std::chrono::nanoseconds(0));
-      return !commands_in->Take().empty();
-    };
+    HandFedBoat fed(BoatM1(range_m));
+    auto& fleet_out = fed.fleet_out;
+    auto contacts_out = transport::MakeWriter(*fed.physics_bus, range_m > 0 ? transport::BoatContactsTopicOf("m1")
+                                                                           : transport::kContactListTopic);
+    const auto answered = [&] { return fed.Answered(); };
     msgs::FleetState state;
     msgs::VehicleState m1;
     m1.vehicle_id = "m1";
