@@ -48,6 +48,9 @@ class ContactListsByStep {
     return out;
   }
 
+  // No page of any source has come yet.
+  bool empty() const noexcept { return by_source_.empty(); }
+
   // The newest whole list of each source, whatever its step (how stale each source is).
   std::vector<const ContactList*> Newest() const { return At(UINT64_MAX); }
 

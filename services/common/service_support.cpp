@@ -1,6 +1,7 @@
 #include "services/common/service_support.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstdio>
@@ -8,7 +9,9 @@
 #include <iostream>
 #include <mutex>
 
+#include <sys/prctl.h>
 #include <sys/time.h>
+#include <unistd.h>
 
 #include "common/transport/discovery_server.hpp"
 
@@ -86,6 +89,19 @@ void InstallStopHandlers() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  if (const char* text = std::getenv(kLauncherPidVariable)) {
+    char* end = nullptr;
+    const long launcher = std::strtol(text, &end, 10);
+    if (end != text && *end == '\0' && launcher > 1) {
+      prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (getppid() != launcher) {
+        // Started through a wrapper that did not exec (the signal follows the direct parent, so it
+        // says nothing of the launcher), or the launcher died before the request was in place.
+        prctl(PR_SET_PDEATHSIG, 0);
+        if (kill(static_cast<pid_t>(launcher), 0) != 0 && errno == ESRCH) g_stop = true;
+      }
+    }
+  }
 }
 
 bool StopRequested() noexcept { return g_stop.load(); }

@@ -43,8 +43,11 @@ std::unique_ptr<transport::RawBus> MakeRawBus(const DdsOptions& options, const s
                                               const std::string& program);
 transport::BusOptions ToBusOptions(const DdsOptions& options, const std::string& participant_name);
 
-// Installs SIGINT/SIGTERM handlers; StopRequested() turns true on the first signal.
+// Installs SIGINT/SIGTERM handlers; StopRequested() turns true on the first signal. A process
+// that vfleet-launch started itself (its parent's pid in $VFLEET_LAUNCHER_PID) also gets a
+// SIGTERM when the launcher dies, however it dies, so that no orphan goes on with its fleet.
 void InstallStopHandlers();
+inline constexpr const char* kLauncherPidVariable = "VFLEET_LAUNCHER_PID";
 bool StopRequested() noexcept;
 
 // "[vfleet-boat sail1] message" on stderr, with wall-clock time.

@@ -143,6 +143,45 @@ bool MakeDirs(const std::string& path) {
   return true;
 }
 
+// The executable of one of the run's processes: --bin's, else the program in --bin-dir.
+std::string ProgramOf(const LaunchOptions& o, const std::string& process, const std::string& program) {
+  auto it = o.bins.find(process);
+  return it != o.bins.end() ? it->second : o.bin_dir + "/" + program;
+}
+
+// Every program the run starts, and every NMEA log the broadcaster reads, is there: one clear
+// message now rather than a process that dies at the start of the run.
+bool CheckInputsExist(const scenario::Scenario& s, const LaunchOptions& o, bool broadcaster, std::ostream& out) {
+  std::vector<std::pair<std::string, std::string>> programs{{"physics", "vfleet-physics"}, {"shore", "vfleet-shore"}};
+  if (broadcaster) programs.emplace_back("ais", "vfleet-ais");
+  if (o.record) programs.emplace_back("record", "vfleet-record");
+  if (!o.view.empty()) programs.emplace_back("view", "vfleet-view");
+  for (const auto& b : s.boats) programs.emplace_back("boat-" + b.id, "vfleet-boat");
+  bool ok = true;
+  std::set<std::string> said;
+  for (const auto& [process, program] : programs) {
+    const std::string path = ProgramOf(o, process, program);
+    std::error_code ec;
+    if (said.count(path) || (std::filesystem::is_regular_file(path, ec) && access(path.c_str(), X_OK) == 0)) continue;
+    said.insert(path);
+    out << "vfleet-launch: " << process << ": no executable program at " << path
+        << (o.bins.count(process) ? " (--bin)" : " (--bin-dir)") << "\n";
+    ok = false;
+  }
+  if (broadcaster) {
+    for (std::size_t i = 0; i < s.ais.files.size(); ++i) {
+      const std::string& file = s.ais.files[i];
+      std::error_code ec;
+      const bool regular = std::filesystem::is_regular_file(file, ec);
+      if (regular && access(file.c_str(), R_OK) == 0) continue;
+      out << "vfleet-launch: " << s.path << ": ais.files[" << i << "]: " << file
+          << (std::filesystem::exists(file, ec) ? (regular ? " cannot be read" : " is not a file") : " does not exist") << "\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 }  // namespace
 
 bool RunsBroadcaster(const scenario::Scenario& s) {
@@ -167,6 +206,7 @@ bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o, CheckedOptions&
       return false;
     }
   }
+  if (!CheckInputsExist(s, o, RunsBroadcaster(s), out)) return false;
   // A secure run: every process's identity checked before any starts, so that a bad keystore
   // is one clear message here rather than a process that dies in a restart loop.
   if (o.dds.security.empty()) {
@@ -259,10 +299,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   RunInfo info;
   info.domain_id = o.dds.domain_id;
 
-  auto bin = [&](const std::string& process, const std::string& program) {
-    auto it = o.bins.find(process);
-    return it != o.bins.end() ? it->second : o.bin_dir + "/" + program;
-  };
+  auto bin = [&](const std::string& process, const std::string& program) { return ProgramOf(o, process, program); };
   // A process taken from another build (--bin) may run on the other DDS backend: it gets the
   // domain but not this build's --dds-profile, and finds its own vendor's default (or its
   // environment variable: $VFLEET_DDS_PROFILE or $VFLEET_CYCLONEDDS_CONFIG).
@@ -338,8 +375,8 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   physics_argv.insert(physics_argv.end(), {"--expect-readers", std::to_string(state_readers)});
   now.push_back({"physics", physics_argv, logs + "/physics.log"});
 
-  out << "vfleet-launch: scenario '" << s.name << "' (" << s.boats.size() << " boats, " << s.obstacles.size()
-      << " obstacles), DDS domain " << o.dds.domain_id << ", " << bus->transport_description() << "\n"
+  out << "vfleet-launch: scenario '" << s.name << "' (" << s.boats.size() << (s.boats.size() == 1 ? " boat, " : " boats, ")
+      << s.obstacles.size() << (s.obstacles.size() == 1 ? " obstacle" : " obstacles") << "), DDS domain " << o.dds.domain_id << ", " << bus->transport_description() << "\n"
       << "  run folder " << o.out_dir << "\n";
   Supervisor supervisor;
   // A restarted recorder would start run.mcap anew: it is not restarted, and a recording cut short
@@ -376,6 +413,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   // Services exit 0 only once the clock says the run is over (or on SIGTERM); anything else is
   // a fault, restarted as its policy says while the run goes on. Also polled while the run
   // starts, so that a process that dies then is seen at once, not when a wait for it times out.
+  std::string refused;  // the first process that refused its input: the run stops
   auto poll_processes = [&] {
     const Supervisor::Changes changes = supervisor.Poll(record.last_t_s);
     for (std::size_t i : changes.died) {
@@ -391,6 +429,12 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       } else {
         report(msgs::EventKind::kProcessFault, f, "died (" + f.Cause() + "), not restarted: " +
                                                       std::to_string(p.max_restarts) + " restarts used" + where);
+      }
+      // Its input or set-up is wrong, so the run would not be the one asked for: it is stopped
+      // (the live view only watches: without it the run is the same).
+      if (f.exit_code == kRefusedInputExit && f.process != "view" && refused.empty()) {
+        refused = f.process;
+        info.problems.push_back(f.process + " refused its input or set-up (exit status 2), so the run was stopped" + where);
       }
     }
     for (std::size_t i : changes.restarted) report(msgs::EventKind::kProcessRestarted, supervisor.faults()[i], "restarted");
@@ -413,16 +457,17 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     return recorder.matched_boats() >= boats_now && (!broadcaster || recorder.matched_broadcasters() >= 1) &&
            (!o.record || !supervisor.Running("record") || std::ifstream(ready_file).good());
   };
-  while (!heard_everyone() && std::chrono::steady_clock::now() < discovery_deadline && !service::StopRequested()) {
+  while (!heard_everyone() && std::chrono::steady_clock::now() < discovery_deadline && !service::StopRequested() &&
+         refused.empty()) {
     recorder.Wait(std::chrono::milliseconds(50));
     recorder.Take(record, nullptr);
     poll_processes();
   }
-  if (!heard_everyone()) {
+  if (!heard_everyone() && refused.empty()) {
     out << "vfleet-launch: not every boat and broadcaster was discovered within " << service::Seconds(o.start_timeout_s)
         << " s (--start-timeout); starting anyway\n";
   }
-  if (!o.view.empty()) {
+  if (!o.view.empty() && refused.empty()) {
     // By now the view has long been serving (or has said why not, in its log).
     std::string url;
     const auto view_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
@@ -435,12 +480,12 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     if (url.empty()) out << "vfleet-launch: the live view did not start; see " << logs << "/view.log\n";
     else out << "  live view: " << url << (o.record ? "  (vfleet-view " + o.out_dir + " replays the run after)" : "") << "\n";
   }
-  if (!start(now.back())) return 1;
+  if (refused.empty() && !start(now.back())) return 1;
   out.flush();
 
   auto last_progress = std::chrono::steady_clock::now();
-  bool interrupted = false;
-  while (!record.finished) {
+  bool interrupted = !refused.empty();
+  while (!record.finished && !interrupted) {
     recorder.Wait(std::chrono::milliseconds(100));
     recorder.Take(record, &out);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -455,6 +500,10 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       it = later.erase(it);
     }
     poll_processes();
+    if (!refused.empty()) {
+      interrupted = true;
+      break;
+    }
     // Without physics nothing moves: the run cannot end once it is gone for good.
     if (supervisor.GaveUp("physics") || (!supervisor.Running("physics") && !supervisor.Restarting("physics"))) {
       recorder.Wait(std::chrono::milliseconds(200));
@@ -550,7 +599,7 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       << (!o.record ? "" : record_died ? ", run.mcap (cut short: vfleet-record died, see logs/record.log)" : ", run.mcap")
       << "\n";
   out << (passed ? "PASSED" : "FAILED") << "\n";
-  return passed ? 0 : 1;
+  return passed ? 0 : !refused.empty() ? kRefusedInputExit : 1;  // a refused input is invalid input
 }
 
 }  // namespace vfleet::launch

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
                "progress, restarts a process that dies (its restart policy: --restart, the scenario's supervision), "
                "and writes the run folder (logs, states.csv, contacts.csv, events.jsonl, summary.json with the "
                "faults, tracks.png). Exit 0 when every check passes, 1 when one fails or the run cannot be "
-               "completed, 2 on invalid input."};
+               "completed, 2 on invalid input (also when a process of the run refuses its own: the run is stopped)."};
   std::string path;
   vfleet::launch::LaunchOptions options;
   std::vector<std::string> bins;

@@ -13,6 +13,8 @@
 #include <cstring>
 #include <thread>
 
+#include "services/common/service_support.hpp"
+
 extern char** environ;
 
 namespace vfleet::launch {
@@ -55,8 +57,18 @@ bool ProcessGroup::Start(const ProcessSpec& spec, std::string& error) {
   std::vector<char*> argv;
   for (const auto& a : spec.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  // The launcher's environment, and its pid: a vfleet service that finds it asks the kernel to
+  // stop it (SIGTERM) when this process dies, even by SIGKILL, so that no orphan of a dead launcher
+  // keeps a fleet going on its domain (service::InstallStopHandlers).
+  const std::string launcher = std::string(service::kLauncherPidVariable) + "=" + std::to_string(getpid());
+  std::vector<char*> env;
+  for (char** e = environ; *e != nullptr; ++e) {
+    if (std::strncmp(*e, launcher.c_str(), std::strlen(service::kLauncherPidVariable) + 1) != 0) env.push_back(*e);
+  }
+  env.push_back(const_cast<char*>(launcher.c_str()));
+  env.push_back(nullptr);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     error = "cannot start " + spec.argv[0] + ": " + std::strerror(rc);

@@ -53,11 +53,14 @@ void Recorder::Take(Record& r, std::ostream* log) {
   for (auto& e : events) {
     // Only this run's: a stray process on the same domain must not put events in its record.
     if (!known_.empty() && !known_.count(e.subject)) continue;
-    if (log && (e.kind == msgs::EventKind::kCollision || e.kind == msgs::EventKind::kMissionRejected)) {
+    const char* headline = e.kind == msgs::EventKind::kCollision         ? " COLLISION "
+                           : e.kind == msgs::EventKind::kMissionRejected ? " MISSION REJECTED by "
+                           : e.kind == msgs::EventKind::kWatchdog        ? " WATCHDOG "
+                                                                         : nullptr;
+    if (log && headline) {
       char t[32];
       std::snprintf(t, sizeof t, "t=%.1f s", static_cast<double>(e.stamp_ns) * 1e-9);
-      *log << "  " << t << (e.kind == msgs::EventKind::kCollision ? " COLLISION " : " MISSION REJECTED by ") << e.subject
-           << " " << e.other << ": " << e.detail << "\n";
+      *log << "  " << t << headline << e.subject << " " << e.other << ": " << e.detail << "\n";
     }
     r.events.push_back(std::move(e));
   }

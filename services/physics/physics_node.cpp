@@ -217,11 +217,13 @@ void PhysicsNode::PublishStates() {
   }
   if (Result<bool> r = fleet_out_->Write(fleet); !r) service::Log(who_, ToString(r.errors()));
   // A boat that answered the step before owes an answer from now on: the watchdog counts its
-  // silence from here (a silent one's keeps counting from its last answer).
+  // silence from here (a silent one's keeps counting from its last answer, and one up at the
+  // start that never answers from the first state it was sent).
   const Clock::TimePoint now = clock_.Now();
   for (auto& b : boats_) {
     const bool none_yet = b.command.step == std::numeric_limits<std::uint64_t>::max();
-    if (none_yet || b.command.step + 1 >= step_) b.heard = now;
+    if (none_yet ? !b.up || !b.sent_state : b.command.step + 1 >= step_) b.heard = now;
+    b.sent_state = true;
   }
   for (const auto& s : fleet.states) {
     if (Result<bool> r = state_out_->Write(s); !r) service::Log(who_, ToString(r.errors()));
@@ -319,14 +321,29 @@ void PhysicsNode::TakeCommands() {
 void PhysicsNode::Watchdog() {
   const Clock::TimePoint now = clock_.Now();
   for (auto& b : boats_) {
-    if (!b.up || b.unattended || now - b.heard < Span(scenario_.clock.watchdog_s)) continue;
+    if (!Awaited(b) || now - b.heard < Span(scenario_.clock.watchdog_s)) continue;
     // An ESC or an autopilot whose controller goes silent: motor off, sheet out.
     b.unattended = true;
     const std::uint64_t answered = b.command.step;
     b.command = msgs::CommandOf(b.config.id, b.command.stamp_ns, answered, vehicle::UnattendedActuation());
     ReportWatchdog(b.config.id, "unattended",
                    "controller silent for " + Seconds(scenario_.clock.watchdog_s) + " s: motor stopped, sheet eased");
+    if (lock_step() && stage_ == Stage::kAwaitingCommands && answered != step_) {
+      ++stats_.late_steps;  // this step goes on without its answer, as if its wait had run out
+      service::Log(who_, "step " + std::to_string(step_) + ": going on without " + b.config.id +
+                             " (its watchdog took over), and no longer waiting for it until it answers again");
+    }
   }
+}
+
+std::optional<Clock::TimePoint> PhysicsNode::NextWatchdogDue() const {
+  std::optional<Clock::TimePoint> due;
+  for (const auto& b : boats_) {
+    if (!Awaited(b)) continue;
+    const Clock::TimePoint at = b.heard + Span(scenario_.clock.watchdog_s);
+    if (!due || at < *due) due = at;
+  }
+  return due;
 }
 
 void PhysicsNode::ReportWatchdog(const std::string& boat, const std::string& what, const std::string& detail) {
@@ -418,8 +435,15 @@ bool PhysicsNode::TakeUp() {
 bool PhysicsNode::PollContacts() {
   TakeContacts();
   // Lock-step waits for every broadcaster's list of this step; other modes take what is there.
-  if (lock_step() && options_.expect_contacts && !contacts_.LiveSourcesReached(step_) && !TimedOut("contacts")) {
-    return false;
+  // A broadcaster never heard of at all is waited for once, not at every step (its process may
+  // have refused to start); the first list heard makes the wait normal again.
+  const bool awaited = !(contacts_.empty() && contacts_waited_out_);
+  if (lock_step() && options_.expect_contacts && awaited && !contacts_.LiveSourcesReached(step_)) {
+    if (!TimedOut("contacts")) return false;
+    if (contacts_.empty()) {
+      contacts_waited_out_ = true;
+      service::Log(who_, "no contact list heard at all: stepping without one until a broadcaster is heard");
+    }
   }
   PublishStates();
   if (!first_states_until_) first_states_until_ = clock_.Now() + kFirstStatesAckWait;
@@ -453,10 +477,10 @@ bool PhysicsNode::PollCommands() {
   // fast lock-step run outpaces. So the first step ends only once every reader has its states.
   if (!FirstStatesAcknowledged()) return false;
   if (lock_step()) {
-    // Every boat that is up answers this step; a boat that joins late answers a step for the
-    // first time and is waited for from then on.
+    // Every boat that is up answers this step, but one the watchdog has taken over; a boat that
+    // joins late, or comes back, is waited for again from its first answer on.
     bool answered = true;
-    for (const auto& b : boats_) answered = answered && (!b.up || b.command.step == step_);
+    for (const auto& b : boats_) answered = answered && (!Awaited(b) || b.command.step == step_);
     if (!answered && !TimedOut("boat commands")) return false;
   } else if (clock_.Now() < DueTime()) {
     return false;
@@ -502,13 +526,15 @@ bool PhysicsNode::Spin(std::chrono::nanoseconds max_wait) {
   if (finished()) return false;
   Clock::TimePoint until = deadline_;
   if (stage_ == Stage::kAwaitingCommands && !lock_step()) until = std::min(until, DueTime());
+  // Woken when a silent boat's watchdog is due: in lock-step that ends the wait for it.
+  if (const auto due = NextWatchdogDue(); due && stage_ == Stage::kAwaitingCommands) until = std::min(until, *due);
   const auto left = std::clamp(std::chrono::duration_cast<std::chrono::nanoseconds>(until - clock_.Now()),
                                std::chrono::nanoseconds(0), max_wait);
   if (stage_ == Stage::kAwaitingCommands && lock_step()) {
     // Woken by the last answer of the step, not by each (a late or restarted boat's extra
     // commands only wake it early).
     std::size_t owed = 0;
-    for (const auto& b : boats_) owed += b.up && b.command.step != step_ ? 1 : 0;
+    for (const auto& b : boats_) owed += Awaited(b) && b.command.step != step_ ? 1 : 0;
     bus_.WaitForSamples(owed, left);
   } else {
     bus_.Wait(left);

@@ -12,7 +12,9 @@
 // same steps by the wall clock and never wait for answers.
 //
 // Faults: a boat's controller silent for the scenario's watchdog_s (wall time) leaves its hull
-// unattended (motor stopped, sheet eased) until it answers again, and says so in an event. A
+// unattended (motor stopped, sheet eased) until it answers again, and says so in an event; in
+// lock-step it is not waited for meanwhile, so a boat dead for good costs the run one watchdog
+// period, not a step timeout at every step. A
 // physics started while a run is under way (the boats' commands, transient local, tell it: each
 // echoes the state it answers) takes the run up at the newest step every boat has answered,
 // from those states, instead of starting it again.
@@ -93,10 +95,11 @@ class PhysicsNode {
     scenario::BoatConfig config;
     std::unique_ptr<vehicle::Hull> hull;
     msgs::ActuatorCommand command;  // the last one received
-    bool up = false;                // has answered at least once: waited for in lock-step
+    bool up = false;                // up at the start or has answered: watched, and waited for in lock-step
     Eigen::Vector2d last_position = Eigen::Vector2d::Zero();
     Clock::TimePoint heard{};       // its last command, or the state it owes an answer to
     bool unattended = false;        // the watchdog took over
+    bool sent_state = false;        // a fleet state has named it
     bool warned_intent = false;     // a non-finite intent was logged
   };
 
@@ -105,6 +108,10 @@ class PhysicsNode {
   // answered. False if there is none.
   bool TakeUp();
   void Watchdog();
+  // When the watchdog would next take a hull over (none: no boat it watches).
+  std::optional<Clock::TimePoint> NextWatchdogDue() const;
+  // A boat whose answer the lock-step waits for: up, and not taken over by the watchdog.
+  static bool Awaited(const Boat& b) { return b.up && !b.unattended; }
   void ReportWatchdog(const std::string& boat, const std::string& what, const std::string& detail);
   bool PollContacts();
   bool PollCommands();
@@ -150,6 +157,7 @@ class PhysicsNode {
   std::vector<Boat> boats_;
   vehicle::WindModel wind_;
   msgs::ContactListsByStep contacts_;
+  bool contacts_waited_out_ = false;  // a step timed out with no contact list heard at all
   std::map<std::string, std::uint32_t> acked_revision_;
   std::map<std::string, std::uint64_t> status_stamp_;  // a boat that has answered a step says so
   std::map<std::string, std::map<std::uint64_t, msgs::ActuatorCommand>> early_commands_;  // before the start

@@ -27,6 +27,8 @@ import time
 from ring_fleet import ring_fleet, ring_obstacles
 
 HZ = os.sysconf("SC_CLK_TCK")
+# A lock-step wait that ran out, or a boat its watchdog took over (physics.log): not a clean run.
+LATE = re.compile(r"timed out after|going on without")
 
 
 def lo_bytes():
@@ -131,7 +133,7 @@ def run_one(bin_dir, work, boats, contacts, sim_s, domain):
     while proc.poll() is None:
         try:
             text = open(physics_log).read()
-            if "(not up)" in text or "timed out after" in text:
+            if "(not up)" in text or LATE.search(text):
                 proc.terminate()
                 break
         except OSError:
@@ -148,9 +150,9 @@ def run_one(bin_dir, work, boats, contacts, sim_s, domain):
         missing = not_up.group(1).count("(not up)")
         return {"build": build_name(bin_dir), "boats": boats, "contacts": contacts,
                 "error": f"{missing} of {boats} boats were not up when physics started (discovery): see {out}"}
-    if not m or "timed out after" in log:
+    if not m or LATE.search(log):
         return {"build": build_name(bin_dir), "boats": boats, "contacts": contacts,
-                "error": ("steps timed out waiting for boats or contacts" if "timed out after" in log
+                "error": ("steps timed out waiting for boats or contacts" if LATE.search(log)
                           else "physics did not finish") + ": see " + out}
     steps, wall = int(m.group(2)), float(m.group(3))
     lt = time.localtime(sampler.samples[0][0])

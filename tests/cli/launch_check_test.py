@@ -136,6 +136,16 @@ def refused(what, args, reason, **env):
 
 
 refused("--bin of a process the run has not", ["--bin", "boat-zz=/bin/true"], "has no process of that name")
+refused("--bin of no program", ["--bin", f"physics={os.path.join(tmp, 'no-such-program')}"],
+        f"physics: no executable program at {os.path.join(tmp, 'no-such-program')} (--bin)")
+refused("--bin-dir without the programs", ["--bin-dir", tmp], f"no executable program at {tmp}/vfleet-physics (--bin-dir)")
+no_log = os.path.join(tmp, "no-log.yaml")
+with open(no_log, "w") as f:
+    f.write("\n".join(lines) + "\nais: {files: [no-such-log.nmea, " + tmp + "]}\n")
+r = run([no_log, "--check", "--out", out_dir])
+check("an NMEA log that is not there, or a folder: exit 2, each named",
+      r.returncode == 2 and f"ais.files[0]: {tmp}/no-such-log.nmea does not exist" in r.stderr and
+      f"ais.files[1]: {tmp} is not a file" in r.stderr and "processes" not in r.stdout, (r.returncode, r.stderr[-400:]))
 missing_keys = os.path.join(tmp, "no-keys")
 r = refused("--security of a folder that is no keystore", ["--security", missing_keys],
             f"no keystore at {missing_keys}")

@@ -2,7 +2,7 @@
 # (tests/integration/fleet_test.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(fleet_cases avoid push_and_reject late_boat deterministic contact_range bad_profile loopback_only ais_feeds ais_simulated
-               start_timeout view_refused in_process discovery_server)
+               start_timeout view_refused ais_refused in_process discovery_server)
 # Only Fast DDS has a discovery server (a Cyclone build's discovery_server checks that it refuses one).
 if(VFLEET_DDS STREQUAL "fastdds")
   list(APPEND fleet_cases lan_netns_discovery_server)
@@ -17,7 +17,8 @@ foreach(case ${fleet_cases})
 endforeach()
 
 # Faults: processes killed for real (tests/integration/fault_test.py).
-foreach(case "kill physics" "kill ais" "kill shore" "kill boat" lost_shore stale_contacts many_contacts sigterm)
+foreach(case "kill physics" "kill ais" "kill shore" "kill boat" lost_shore stale_contacts many_contacts sigterm boat_gone
+        launcher_killed)
   string(REPLACE " " ";" args "${case}")
   set(name "integration: faults ${case}")
   add_test(NAME "${name}"

@@ -17,6 +17,13 @@ each case on a DDS domain of its own.
                 order of the pages, nearest first, is the broadcaster's unit tests').
   sigterm       SIGTERM ends each service within a second, whatever its peers are doing (a
                 boat dead, physics waiting for it).
+  launcher_killed vfleet-launch itself killed with SIGKILL mid-run: every process it started
+                ends (SIGTERM, from the kernel's parent-death signal), so that no orphan fleet
+                goes on on its domain.
+  boat_gone     a boat killed for good in a lock-step run (restart: never): physics' watchdog
+                takes its hull over (motor stopped) and the run goes on at full speed to its
+                end without waiting for it again: one step goes on without its answer, not
+                every step after it.
 
 Usage: fault_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE [ARG]
 Exit 0 pass, 1 fail.
@@ -38,7 +45,7 @@ ARG = sys.argv[5] if len(sys.argv) > 5 else None
 DEMO = os.path.join(SRC, "deploy/scenarios/fleet-demo.yaml")
 SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
 DOMAIN = {"kill": {"physics": 160, "ais": 161, "shore": 162, "boat": 163}.get(ARG, 164), "lost_shore": 165,
-          "stale_contacts": 166, "many_contacts": 167, "sigterm": 168}[CASE]
+          "stale_contacts": 166, "many_contacts": 167, "sigterm": 168, "boat_gone": 184, "launcher_killed": 186}[CASE]
 SEEDS = (11, 23)
 failures = []
 
@@ -125,7 +132,7 @@ def boat_waits_ran_out(out):
 def late_steps(out):
     """Lock-step waits that ran out (physics stepped without an answer or a list): a run with
     none is the one lock-step makes exact; with one, a process was slower than step_timeout_s."""
-    return len(re.findall(r"timed out after", open(os.path.join(out, "logs", "physics.log")).read()))
+    return len(re.findall(r"timed out after|going on without", open(os.path.join(out, "logs", "physics.log")).read()))
 
 
 def reference_run():
@@ -350,6 +357,69 @@ def test_sigterm():
         check(gone and took <= 1.0, f"SIGTERM ends {process} in {took:.2f} s (bound 1 s)")
     launcher.send_signal(signal.SIGINT)
     finish(launcher, lines, 60)
+
+
+def test_launcher_killed():
+    out = os.path.join(WORK, "launcher-killed")
+    launcher = start(DEMO, out, ["--duration", "3000", "--progress-every", "0.2"])
+    lines = []
+    check(wait_for_line(launcher, r"t=\s*[1-9]", lines) is not None, "the run is under way")
+    started = children(launcher.pid)
+    names = sorted(os.path.basename(argv[0]) for argv in started.values())
+    check(len(started) >= 7, f"the launcher's processes run: {names}")
+    launcher.kill()
+    launcher.wait(timeout=30)
+    # Each must end on its own now: polled, since they are no children of this script to wait for.
+    deadline = time.monotonic() + 20
+    alive = dict(started)
+    while alive and time.monotonic() < deadline:
+        alive = {pid: argv for pid, argv in alive.items() if os.path.exists(f"/proc/{pid}") and
+                 open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] != "Z"}
+        time.sleep(0.05)  # polling other processes' end: nothing to wait on from here
+    check(not alive, "every process of the killed launcher ended by itself: " +
+          (", ".join(os.path.basename(a[0]) for a in alive.values()) or "none left"))
+    for pid in alive:
+        os.kill(pid, signal.SIGKILL)  # leave nothing behind for the next test
+    stopped = [f for f in os.listdir(os.path.join(out, "logs")) if f.endswith(".log") and
+               "stopped by signal" in open(os.path.join(out, "logs", f)).read()]
+    check(len(stopped) >= 3, f"they stopped as on SIGTERM, each saying so in its log: {sorted(stopped)}")
+
+
+def test_boat_gone():
+    out = os.path.join(WORK, "boat-gone")
+    # Long enough that most of the run comes after the fault: every step of it would wait out
+    # step_timeout_s (3 s) if physics kept waiting for the dead boat.
+    launcher = start(DEMO, out, ["--duration", "900", "--restart-of", "boat-m1=never", "--progress-every", "0.2"])
+    lines = []
+    check(wait_for_line(launcher, r"m1:loiter", lines) is not None, "m1 reaches its loiter")
+    pid = pid_of(launcher, "boat-m1")
+    check(pid is not None, "m1's process runs")
+    if pid:
+        os.kill(pid, signal.SIGKILL)
+    try:
+        code, text = finish(launcher, lines, 400)
+    except subprocess.TimeoutExpired:
+        launcher.kill()
+        code, text = finish(launcher, lines, 60)
+        check(False, "the run ends (it did not within 400 s: physics waits for the dead boat at every step)")
+    print(text[-2500:])
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    check(code == 0 and summary["passed"], "the run passes: a fault is not a failed check")
+    faults = [f for f in summary["faults"] if f["process"] == "boat-m1"]
+    check(len(faults) == 1 and faults[0].get("signal") == 9 and faults[0]["restarted_at_t_s"] is None,
+          f"summary.json lists m1's death, not restarted: {summary['faults']}")
+    gone = [e for e in events(out) if e["kind"] == "watchdog" and e["subject"] == "m1" and e["other"] == "unattended"]
+    check(len(gone) == 1 and gone[0]["t_s"] >= faults[0]["t_s"] - 0.2 if faults else False,
+          f"physics' watchdog took m1's hull over once, after the kill: {gone}")
+    check(re.search(r"WATCHDOG m1 unattended", text) is not None, "the progress output says so")
+    late = late_steps(out)
+    check(late <= 1, f"at most one step went on without m1's answer, none waited for it after that: {late}")
+    check(every_step_once(out), "every boat has one state row per step to the end of the run, m1 included")
+    m1 = [r for r in states(out) if r["vehicle"] == "m1"]
+    after = [float(r["speed_mps"]) for r in m1 if float(r["t_s"]) >= 890]
+    check(m1 and float(m1[-1]["t_s"]) == 900 and after and max(after) < 0.2,
+          f"m1's hull drifts with its motor stopped (speed over ground at the end {after[-1] if after else None} m/s; "
+          "the current is 0.05 m/s)")
 
 
 globals()["test_" + CASE]()

@@ -4,7 +4,7 @@ over DDS (the build's backend) on loopback, each test on a DDS domain of its own
 
 Usage: fleet_test.py BIN_DIR SOURCE_DIR WORK_DIR TEST [OTHER_BIN_DIR]
 Tests: avoid, push_and_reject, late_boat, deterministic, contact_range, bad_profile, loopback_only,
-       ais_feeds, ais_simulated, start_timeout, view_refused, in_process, discovery_server, lan_netns_discovery_server (Fast DDS
+       ais_feeds, ais_simulated, start_timeout, view_refused, ais_refused, in_process, discovery_server, lan_netns_discovery_server (Fast DDS
        builds), mixed_vendors, lan_netns (need OTHER_BIN_DIR: the services of a build on the other DDS
        backend)
 Exit 0 pass, 1 fail, 77 skipped (ctest SKIP_RETURN_CODE).
@@ -30,7 +30,7 @@ DOMAIN = {"avoid": 140, "push_and_reject": 141, "late_boat": 142, "deterministic
           "bad_profile": 145, "loopback_only": 146, "ais_feeds": 147, "mixed_vendors": 148,
           "lan_netns": 149, "ais_simulated": 159,
           "start_timeout": 164, "discovery_server": 169, "lan_netns_discovery_server": 171,
-          "view_refused": 179, "contact_range": 180}[TEST]
+          "view_refused": 179, "contact_range": 180, "ais_refused": 185}[TEST]
 failures = []
 
 
@@ -220,6 +220,35 @@ def test_view_refused():
     check(run.returncode == 0 and "PASSED" in run.stdout, "the run itself goes on and passes")
     view_wait = 10  # what the launcher gives a view to start
     check(took < view_wait, f"the launcher did not wait for the dead view ({took:.1f} s in all, under {view_wait} s)")
+
+
+def test_ais_refused():
+    # The broadcaster cannot listen (its UDP port is taken) and exits 2: the run would have no
+    # contacts, so the launcher stops it at once and says why, instead of running it without them.
+    out = os.path.join(WORK, "ais-refused")
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(out)
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as taken:
+        taken.bind(("127.0.0.1", 0))
+        scenario = os.path.join(out, "udp-taken.yaml")
+        with open(scenario, "w") as f:
+            f.write("name: udp-taken\nclock: {mode: lockstep, period_s: 0.1, duration_s: 600}\n"
+                    f"ais: {{udp_port: {taken.getsockname()[1]}}}\n"
+                    "boats:\n  - {id: m1, start: {x: 0, y: 0}, mission: {name: east, phases: [{name: go, field: go_x}]}}\n")
+        run = subprocess.run([os.path.join(BIN, "vfleet-launch"), scenario, "--out", os.path.join(out, "run"),
+                              "--domain", str(DOMAIN), "--no-record"], capture_output=True, text=True, timeout=300)
+    print(run.stdout[-2000:], run.stderr[-1000:], sep="\n")
+    check(re.search(r"ais died \(exit status 2 .*\), not restarted: it would refuse again", run.stdout) is not None,
+          "the launcher reports the broadcaster's refusal")
+    check("[FAIL] ais refused its input or set-up (exit status 2), so the run was stopped" in run.stdout,
+          "and that the run was stopped for it")
+    check(run.returncode == 2 and "FAILED" in run.stdout, f"exit 2, as for invalid input (exit {run.returncode})")
+    physics_log = os.path.join(out, "run", "logs", "physics.log")
+    check(not os.path.exists(physics_log) or "steps in" not in open(physics_log).read(),
+          "physics never stepped the run")
+    summary = json.load(open(os.path.join(out, "run", "summary.json")))
+    check(not summary["passed"] and any(f["process"] == "ais" and f.get("exit_code") == 2 for f in summary["faults"]),
+          f"summary.json: failed, the broadcaster's exit in its faults ({summary['faults']})")
 
 
 def test_deterministic():

@@ -211,6 +211,39 @@ TEST_CASE("the hull's watchdog stops a silent controller's motor, and hands it b
   }));
 }
 
+TEST_CASE("in lock-step a boat the watchdog took over is not waited for, until it answers again",
+          "[services][faults]") {
+  scenario::Scenario s = scenario::LoadScenario(ServiceScenario("failsafe.yaml")).value();
+  s.clock.mode = msgs::ClockMode::kLockStep;  // step_timeout_s 2, watchdog_s 3
+  InProcessFleet fleet(std::move(s), InProcessFleet::Options{});
+  Probe probe(fleet.Join("probe"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 100; }));
+  CHECK(fleet.physics().stats().late_steps == 0);
+  fleet.Kill("boat-m2");
+  REQUIRE(fleet.RunUntil([&] {
+    probe.Take();
+    return probe.FirstEvent(msgs::EventKind::kWatchdog, "m2", "unattended") != nullptr;
+  }));
+  // Two steps went on without m2's answer: the first when its wait ran out (2 s), the second
+  // when the watchdog took m2 over (3 s of silence). The next 200 go by without a wait for it
+  // (each would wait out step_timeout_s, 2 s of the manual clock, if it were still awaited).
+  CHECK(fleet.physics().stats().late_steps == 2);
+  const std::uint64_t from = fleet.physics().step();
+  const Clock::TimePoint t0 = fleet.clock().Now();
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= from + 200; }, std::chrono::seconds(2)));
+  CHECK(SecondsSince(fleet, t0) < 2.0);
+  CHECK(fleet.physics().stats().late_steps == 2);
+  // Back: waited for again, so no step goes on without it.
+  fleet.Restart("boat-m2");
+  REQUIRE(fleet.RunUntil([&] {
+    probe.Take();
+    return probe.FirstEvent(msgs::EventKind::kWatchdog, "m2", "back") != nullptr;
+  }));
+  const std::uint64_t back = fleet.physics().step();
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= back + 50; }));
+  CHECK(fleet.physics().stats().late_steps == 2);
+}
+
 TEST_CASE("a second process claiming a boat's id is refused, and the first goes on", "[services][faults]") {
   InProcessFleet fleet(ServiceScenario("failsafe.yaml"));  // real time: the run outlasts the claim window
   Probe probe(fleet.Join("probe"));

@@ -47,16 +47,38 @@ TEST_CASE("lock-step: physics integrates a step only with every answer of that s
   CHECK(fleet.physics().stats().late_steps == 0);
 }
 
-TEST_CASE("a boat that dies slows the run down by the step timeout but does not stop it", "[services][physics]") {
+TEST_CASE("a boat that dies slows the run down by its watchdog period, not a step timeout at every step",
+          "[services][physics]") {
   InProcessFleet fleet(ServiceScenario("pair.yaml"));
   REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 20; }));
   fleet.Kill("boat-m2");
   const Clock::TimePoint killed = fleet.clock().Now();
-  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 25; }));
-  // Each step waited step_timeout_s (2 s) of clock time for m2, then went on.
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 60; }));
+  // The step m2 died in waited step_timeout_s (2 s) of clock time, the next one until the
+  // watchdog took m2's hull over (3 s of silence); the 38 after them did not wait for it.
   const double waited = std::chrono::duration<double>(fleet.clock().Now() - killed).count();
-  CHECK(waited >= 2.0 * 4);
-  CHECK(fleet.physics().stats().late_steps >= 4);
+  CHECK(waited >= 3.0);
+  CHECK(waited < 3.5);
+  CHECK(fleet.physics().stats().late_steps == 2);
+}
+
+TEST_CASE("a broadcaster never heard of is waited for once, not at every step", "[services][physics]") {
+  InProcessFleet fleet(ServiceScenario("patrol.yaml"));  // lock-step, one obstacle: physics expects contacts
+  REQUIRE(fleet.has_broadcaster());
+  fleet.Kill("ais");  // before its first list
+  // Physics starts without it (after its start timeout), and step 0 waits out step_timeout_s for
+  // the first list; no step after it waits.
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 1; }));
+  CHECK(fleet.physics().stats().late_steps == 1);
+  const Clock::TimePoint t1 = fleet.clock().Now();
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 50; }));
+  CHECK(std::chrono::duration<double>(fleet.clock().Now() - t1).count() < 1.0);
+  CHECK(fleet.physics().stats().late_steps == 1);
+  // Heard again: waited for again, at every step.
+  fleet.Restart("ais");
+  const std::uint64_t restarted = fleet.physics().step();
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= restarted + 30; }));
+  CHECK(fleet.physics().stats().late_steps == 1);
 }
 
 TEST_CASE("two in-process runs of a scenario give the same states, step for step", "[services][physics]") {
