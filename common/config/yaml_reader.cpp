@@ -1,5 +1,7 @@
 #include "common/config/yaml_reader.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
@@ -11,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "common/core/decimal.hpp"
 
 namespace vfleet::config {
 
@@ -103,25 +107,35 @@ std::optional<std::string> ReadTextFile(const std::string& path, Errors& errors)
     errors.push_back({path, "is a folder, not a file"});
     return std::nullopt;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  // Opened without waiting: a named pipe that no one writes to reads as empty instead of holding
+  // the program for ever in open(); then read as usual (a pipe with a writer waits for its data).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
     errors.push_back({path, std::string("cannot open file: ") + std::strerror(errno)});
     return std::nullopt;
   }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   // Read in blocks up to the bound, so that /dev/zero or a runaway pipe is refused, not swallowed.
   std::string text;
   char block[65536];
-  while (in.read(block, sizeof block) || in.gcount() > 0) {
-    text.append(block, static_cast<std::size_t>(in.gcount()));
+  for (;;) {
+    const ssize_t n = ::read(fd, block, sizeof block);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      errors.push_back({path, std::string("cannot read file: ") + std::strerror(errno)});
+      return std::nullopt;
+    }
+    if (n == 0) break;
+    text.append(block, static_cast<std::size_t>(n));
     if (text.size() > kMaxTextFileBytes) {
       errors.push_back({path, "is larger than " + std::to_string(kMaxTextFileBytes >> 20) +
                                   " MiB: not a configuration file"});
       return std::nullopt;
     }
-  }
-  if (in.bad()) {
-    errors.push_back({path, "cannot read file"});
-    return std::nullopt;
   }
   return text;
 }
@@ -132,13 +146,27 @@ std::optional<YAML::Node> LoadFile(const std::string& path, Errors& errors) {
   return LoadText(*text, path, errors);
 }
 
-bool ReadFiniteNumber(const YAML::Node& node, double& out) {
-  if (!node.IsScalar() || node.Tag() == "!") return false;
+bool ReadYamlNumber(const YAML::Node& node, double& out, std::string* why) {
+  // "?": a plain scalar with no tag; "!": a quoted one; a number may also carry YAML's own tags.
+  const std::string& tag = node.IsScalar() ? node.Tag() : std::string();
+  if (!node.IsScalar() || (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int")) {
+    return false;
+  }
   const std::string& text = node.Scalar();
-  if (text.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(out);
+  for (const char* inf : {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF"}) {
+    if (text == inf) return out = HUGE_VAL, true;
+  }
+  for (const char* inf : {"-.inf", "-.Inf", "-.INF"}) {
+    if (text == inf) return out = -HUGE_VAL, true;
+  }
+  if (text == ".nan" || text == ".NaN" || text == ".NAN") return out = std::nan(""), true;
+  const std::optional<double> v = ParseDecimal(text, why);
+  if (v) out = *v;
+  return v.has_value();
+}
+
+bool ReadFiniteNumber(const YAML::Node& node, double& out, std::string* why) {
+  return ReadYamlNumber(node, out, why) && std::isfinite(out);
 }
 
 std::optional<Eigen::Vector2d> ReadPoint(const YAML::Node& node, const std::string& path, Errors& errors) {
@@ -195,8 +223,10 @@ std::optional<double> MapReader::Number(const std::string& key, Need need) {
     return std::nullopt;
   }
   double v = 0;
-  if (!ReadFiniteNumber(n, v)) {
-    Fail(key, "expected a finite number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a structure")) + "'" + LineOf(n));
+  std::string why;
+  if (!ReadFiniteNumber(n, v, &why)) {
+    Fail(key, "expected a finite number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a structure")) + "'" +
+                  (why.empty() ? "" : " (" + why + ")") + LineOf(n));
     return std::nullopt;
   }
   return v;

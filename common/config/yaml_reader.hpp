@@ -61,8 +61,14 @@ class MapReader {
   std::vector<std::string> read_;
 };
 
-// Reads a plain (unquoted) scalar as a finite number.
-bool ReadFiniteNumber(const YAML::Node& node, double& out);
+// Reads a plain scalar (neither quoted nor tagged as anything but a number) written as a decimal
+// number, as YAML's core schema writes one: [-+]digits[.digits][e[-+]digits], or .inf or .nan
+// (any YAML spelling). Not numbers: "30", !!str 30, hex (0x10, 0x1p3), C's inf and nan, and a
+// decimal beyond a double's range, too large (1e400) or too small (1e-400), which strtod would
+// quietly make inf or 0; `why`, if given, says which.
+bool ReadYamlNumber(const YAML::Node& node, double& out, std::string* why = nullptr);
+// The same, finite only.
+bool ReadFiniteNumber(const YAML::Node& node, double& out, std::string* why = nullptr);
 std::optional<Eigen::Vector2d> ReadPoint(const YAML::Node& node, const std::string& path, Errors& errors);
 
 }  // namespace vfleet::config

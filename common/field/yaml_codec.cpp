@@ -32,27 +32,9 @@ std::string Describe(const YAML::Node& node) {
   return "?";
 }
 
-// Reads a plain scalar as a double; strtod must consume it all. Quoted scalars are strings.
-bool ReadNumber(const YAML::Node& node, double& out) {
-  if (!node.IsScalar() || node.Tag() == "!") return false;
-  const std::string& text = node.Scalar();
-  if (text == ".inf" || text == ".Inf" || text == "+.inf") {
-    out = HUGE_VAL;
-    return true;
-  }
-  if (text == "-.inf" || text == "-.Inf") {
-    out = -HUGE_VAL;
-    return true;
-  }
-  if (text == ".nan" || text == ".NaN") {
-    out = std::nan("");
-    return true;
-  }
-  if (text.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
-}
+// A parameter's number: config::ReadYamlNumber's, non-finite ones included (validation names
+// them: "must be finite").
+bool ReadNumber(const YAML::Node& node, double& out, std::string& why) { return config::ReadYamlNumber(node, out, &why); }
 
 class Parser {
  public:
@@ -199,8 +181,10 @@ class Parser {
           refs_.push_back({variable, self, static_cast<std::uint8_t>(index)});
           continue;
         }
-        if (!ReadNumber(kv.second, value)) {
-          Fail(ParamPath(path, name, key), "expected a number, got " + Describe(kv.second), kv.second);
+        std::string why;
+        if (!ReadNumber(kv.second, value, why)) {
+          Fail(ParamPath(path, name, key),
+               "expected a number, got " + Describe(kv.second) + (why.empty() ? "" : " (" + why + ")"), kv.second);
           continue;
         }
         kind.*(param->member) = value;

@@ -1,5 +1,6 @@
 #include "common/mission/mission_yaml.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "common/config/yaml_reader.hpp"
@@ -188,6 +189,16 @@ PhaseSpec ReadPhase(const YAML::Node& node, const std::string& path, Lines& line
           bound.node = static_cast<std::uint16_t>(ref.node);
           bound.param = ref.param;
           phase.bindings.push_back(bound);
+        }
+      }
+      // A binding the tree never uses is a typo of a `$name` or a leftover: refused like a
+      // `$name` that is not bound, rather than dropped unseen.
+      for (const auto& b : named) {
+        const bool used = std::any_of(parsed->refs.begin(), parsed->refs.end(),
+                                      [&](const auto& ref) { return ref.variable == b.name; });
+        if (!used) {
+          errors.push_back({r.PathOf("bind") + "." + b.name,
+                            "bound but not used: the phase's field has no $" + b.name});
         }
       }
     }

@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace vfleet::plot {
 namespace {
@@ -31,6 +34,35 @@ std::string TickText(double v, double step) {
   const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
   std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(v) < step * 1e-9 ? 0.0 : v);
   return buf;
+}
+
+// `text` with every byte that is not part of a valid UTF-8 sequence replaced by U+FFFD: cairo's
+// text functions take UTF-8 only, and a surface given anything else draws nothing more.
+std::string ValidUtf8(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    bool ok = n > 0 && i + n <= text.size();
+    std::uint32_t cp = n == 1 ? c : n == 2 ? (c & 0x1F) : n == 3 ? (c & 0x0F) : (c & 0x07);
+    for (std::size_t k = 1; ok && k < n; ++k) {
+      const auto cont = static_cast<unsigned char>(text[i + k]);
+      ok = (cont & 0xC0) == 0x80;
+      cp = (cp << 6) | (cont & 0x3F);
+    }
+    // No overlong forms, no surrogates, nothing beyond U+10FFFF.
+    ok = ok && (n != 2 || cp >= 0x80) && (n != 3 || (cp >= 0x800 && (cp < 0xD800 || cp > 0xDFFF))) &&
+         (n != 4 || (cp >= 0x10000 && cp <= 0x10FFFF));
+    if (ok) {
+      out.append(text, i, n);
+      i += n;
+    } else {
+      out += "\xEF\xBF\xBD";
+      ++i;
+    }
+  }
+  return out;
 }
 
 std::string Compact(double v) {
@@ -83,10 +115,11 @@ struct Canvas::Impl {
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
                            bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, size);
+    const std::string shown = ValidUtf8(text);
     cairo_text_extents_t te;
-    cairo_text_extents(cr, text.c_str(), &te);
+    cairo_text_extents(cr, shown.c_str(), &te);
     cairo_move_to(cr, x - te.x_bearing - te.width * align_x, y - te.y_bearing - te.height * align_y);
-    cairo_show_text(cr, text.c_str());
+    cairo_show_text(cr, shown.c_str());
   }
 
   void DrawAxes() const {
@@ -123,20 +156,30 @@ struct Canvas::Impl {
   void DrawTitle() const {
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
     const double room = width - 20;
-    std::string text = title;
-    double size = 15;
-    cairo_text_extents_t te;
-    for (;;) {
+    const std::string whole = ValidUtf8(title);
+    const auto fits = [&](const std::string& text, double size) {
       cairo_set_font_size(cr, size);
+      cairo_text_extents_t te;
       cairo_text_extents(cr, text.c_str(), &te);
-      if (te.width <= room) break;
-      if (size > 10) {
-        size -= 0.5;
-      } else if (text.size() > 4) {
-        text = text.substr(0, text.size() - 4) + "...";
-      } else {
-        break;
+      return te.width <= room;
+    };
+    double size = 15;
+    while (size > 10 && !fits(whole, size)) size -= 0.5;
+    std::string text = whole;
+    if (!fits(text, size)) {
+      // The longest start, cut between characters, that fits with an ellipsis: a binary search
+      // over the characters' first bytes (a long title is measured a few dozen times, not once
+      // per character).
+      std::vector<std::size_t> starts;
+      for (std::size_t i = 0; i < whole.size(); ++i) {
+        if ((static_cast<unsigned char>(whole[i]) & 0xC0) != 0x80) starts.push_back(i);
       }
+      std::size_t lo = 0, hi = starts.size();  // a cut at starts[lo] fits (or lo is 0), at starts[hi] not
+      while (hi - lo > 1) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        (fits(whole.substr(0, starts[mid]) + "...", size) ? lo : hi) = mid;
+      }
+      text = whole.substr(0, starts.empty() ? 0 : starts[lo]) + "...";
     }
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
     Text(width / 2, 16, text, size, 0.5, 0.0, true);

@@ -46,6 +46,12 @@ class Reader {
     if (std::filesystem::is_directory(path_, ec)) {
       return Error{path_, "is a folder, not a recording (a run folder holds its recording as run.mcap)"};
     }
+    // A recording is read with seeks, so only a regular file (a named pipe would hold open() for
+    // ever, waiting for a writer).
+    const auto type = std::filesystem::status(path_, ec).type();
+    if (!ec && type != std::filesystem::file_type::regular) {
+      return Error{path_, "is not a regular file: a recording is a file that can be read at any offset"};
+    }
     std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path_.c_str(), "rb"));
     if (!file) return Error{path_, std::string("cannot open: ") + std::strerror(errno)};
     if (std::fseek(file.get(), 0, SEEK_END) != 0) return Error{path_, "cannot seek"};
@@ -55,6 +61,15 @@ class Reader {
     std::uint8_t magic[8];
     if (size_ < 8 || std::fread(magic, 1, 8, file.get()) != 8 || std::memcmp(magic, kMcapMagic, 8) != 0) {
       return Error{path_, "not an MCAP file (no MCAP magic at byte 0)"};
+    }
+    // A file that ends in the magic was closed by its writer: a record running past its end is
+    // corruption there, not a writer stopped mid-record.
+    bool closed = false;
+    if (size_ >= 16) {
+      std::uint8_t tail[8];
+      closed = std::fseek(file.get(), static_cast<long>(size_ - 8), SEEK_SET) == 0 &&
+               std::fread(tail, 1, 8, file.get()) == 8 && std::memcmp(tail, kMcapMagic, 8) == 0;
+      if (std::fseek(file.get(), 8, SEEK_SET) != 0) return Error{path_, "cannot seek"};
     }
     data_crc_ = Crc32(0, magic, 8);
     std::uint64_t offset = 8;
@@ -68,7 +83,14 @@ class Reader {
       const auto op = static_cast<Op>(head[0]);
       std::uint64_t length = 0;
       for (int i = 0; i < 8; ++i) length |= static_cast<std::uint64_t>(head[1 + i]) << (8 * i);
-      if (length > size_ - offset - 9) return Truncated(offset, RecordName(op) + " record of " + std::to_string(length) + " bytes");
+      if (length > size_ - offset - 9) {
+        const std::string what = RecordName(op) + " record of " + std::to_string(length) + " bytes";
+        if (closed) {
+          return Error{path_ + " " + At(offset), "a " + what + " runs past the end of the file (" + std::to_string(size_) +
+                                                     " bytes), which its writer closed: the file is corrupt"};
+        }
+        return Truncated(offset, what);
+      }
       content.resize(static_cast<std::size_t>(length));
       if (length > 0 && std::fread(content.data(), 1, content.size(), file.get()) != content.size()) {
         return Error{path_ + " " + At(offset), "read failed"};
@@ -108,7 +130,7 @@ class Reader {
       }
       offset += 9 + length;
     }
-    return Truncated(offset, "the footer");
+    return Truncated(offset, "");  // the cut fell between two records: no footer came
   }
 
  private:
@@ -129,10 +151,19 @@ class Reader {
     }
   }
 
+  // `what` is the record the file ends inside, or empty when it ends after a complete record.
+  static bool SameChannel(const McapChannel& a, const McapChannel& b) {
+    return a.schema_id == b.schema_id && a.topic == b.topic && a.message_encoding == b.message_encoding &&
+           a.metadata == b.metadata;
+  }
+
   McapReadReport Truncated(std::uint64_t offset, const std::string& what) {
-    report_.truncated = "the file ends at byte " + std::to_string(size_) + ", inside " + what + " that starts at byte " +
-                        std::to_string(offset) + " (its writer was stopped before closing it?): the " +
-                        std::to_string(report_.chunks) + " complete chunks before it were read";
+    const std::string where = what.empty() ? ", after its last complete record and before any footer"
+                                           : ", inside " + what + " that starts at byte " + std::to_string(offset);
+    const std::string chunks = report_.chunks == 1 ? "the 1 complete chunk before it was read"
+                                                   : "the " + std::to_string(report_.chunks) + " complete chunks before it were read";
+    report_.truncated = "the file ends at byte " + std::to_string(size_) + where +
+                        " (its writer was stopped before closing it?): " + chunks;
     return report_;
   }
 
@@ -171,6 +202,12 @@ class Reader {
         if (!in.ok()) return Error{where, "malformed schema record"};
         s.data.assign(reinterpret_cast<const char*>(p), n);
         if (s.id == 0) return Error{where, "schema id 0 is reserved"};
+        if (const auto known = schemas_.find(s.id); known != schemas_.end() &&
+            (known->second.name != s.name || known->second.encoding != s.encoding || known->second.data != s.data)) {
+          return Error{where, "schema " + std::to_string(s.id) + " defined again as '" + s.name + "', already '" +
+                                  known->second.name + "' with other content"};
+        }
+        schemas_[s.id] = s;
         visitor_.OnSchema(s);
         break;
       }
@@ -190,7 +227,13 @@ class Reader {
           if (map.ok()) c.metadata[k] = v;
         }
         if (!map.ok()) return Error{where, "malformed metadata of channel " + std::to_string(c.id)};
-        channels_[c.id] = true;
+        // A channel is written again in the summary, and may be in every chunk: the same each time.
+        if (const auto known = channels_.find(c.id); known != channels_.end() && !SameChannel(known->second, c)) {
+          return Error{where, "channel " + std::to_string(c.id) + " defined again as '" + c.topic + "' (schema " +
+                                  std::to_string(c.schema_id) + "), already '" + known->second.topic + "' (schema " +
+                                  std::to_string(known->second.schema_id) + ")"};
+        }
+        channels_[c.id] = c;
         visitor_.OnChannel(c);
         break;
       }
@@ -281,7 +324,8 @@ class Reader {
   std::uint64_t size_ = 0;
   std::uint32_t data_crc_ = 0;
   std::uint64_t summary_start_ = 0;
-  std::map<std::uint16_t, bool> channels_;
+  std::map<std::uint16_t, McapChannel> channels_;
+  std::map<std::uint16_t, McapSchema> schemas_;
 };
 
 }  // namespace

@@ -163,6 +163,26 @@ void ReadObstacle(const YAML::Node& node, const std::string& path, Scenario& s, 
   s.obstacles.push_back(std::move(o));
 }
 
+// Whether a polygon encloses some area (twice its signed area, by the shoelace formula, is not
+// zero to within the rounding of its coordinates).
+bool HasArea(const std::vector<Eigen::Vector2d>& polygon) {
+  double twice_area = 0, scale = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+    twice_area += a.x() * b.y() - b.x() * a.y();
+    scale = std::max(scale, a.cwiseAbs().maxCoeff());
+  }
+  return std::abs(twice_area) > 1e-12 * std::max(scale * scale, 1.0);
+}
+
+// A check's time window: from_s no later than to_s (a window the other way round holds no state).
+void RequireWindow(MapReader& r, const CheckConfig& c) {
+  if (c.from_s > c.to_s) {
+    r.Fail("to_s", "must not be before from_s (" + ShortNumber(c.from_s) + " s), got " + ShortNumber(c.to_s));
+  }
+}
+
 void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Errors& errors) {
   if (!node.IsMap() || node.size() != 1) {
     errors.push_back({path, "expected one check: no_collision, min_separation, phase_reached, inside_area, "
@@ -181,6 +201,7 @@ void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Err
   } else if (kind == "min_separation") {
     c.kind = CheckKind::kMinSeparation;
     c.min_m = r.Number("min_m", Need::kRequired).value_or(0);
+    if (r.Has("min_m")) RequireIn(r, "min_m", c.min_m, 0, 1e6, " m", true);  // a distance: 0 or less always passes
     c.boat = r.String("boat", "");
     c.other = r.String("other", "");
     c.name = "separation >= " + ShortNumber(c.min_m) + " m" + (c.boat.empty() ? "" : " for " + c.boat) +
@@ -190,6 +211,7 @@ void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Err
     c.boat = r.String("boat", Need::kRequired).value_or("");
     c.phase = r.String("phase", Need::kRequired).value_or("");
     c.before_s = r.Number("before_s", kNoTimeLimitS);
+    RequireIn(r, "before_s", c.before_s, 0, kNoTimeLimitS, " s");
     c.name = c.boat + " reaches phase '" + c.phase + "'";
   } else if (kind == "inside_area" || kind == "outside_area") {
     c.kind = kind == "inside_area" ? CheckKind::kInsideArea : CheckKind::kOutsideArea;
@@ -201,6 +223,10 @@ void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Err
     c.at_end = r.Bool("at_end", false);
     c.phase = r.String("until_phase", "");
     if (r.ok() && c.polygon.size() < 3) r.Fail("polygon", "needs 3 or more vertices");
+    if (r.ok() && c.polygon.size() >= 3 && !HasArea(c.polygon)) {
+      r.Fail("polygon", "encloses no area: its vertices are on one line");
+    }
+    RequireWindow(r, c);
     c.name = c.boat + (c.kind == CheckKind::kInsideArea ? " inside" : " outside") + " the area" +
              (c.at_end ? " at the end" : "");
   } else if (kind == "radial_error") {
@@ -213,6 +239,9 @@ void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Err
     c.max_m = r.Number("max_m", Need::kRequired).value_or(0);
     c.from_s = r.Number("from_s", 0.0);
     c.to_s = r.Number("to_s", kNoTimeLimitS);
+    if (r.Has("radius_m")) RequireIn(r, "radius_m", c.radius_m, 0, 1e6, " m", true);
+    if (r.Has("max_m")) RequireIn(r, "max_m", c.max_m, 0, 1e6, " m");
+    RequireWindow(r, c);
     c.name = c.boat + " within " + ShortNumber(c.max_m) + " m of the circle";
   } else {
     errors.push_back({sub, "unknown check '" + kind + "'"});
@@ -432,8 +461,21 @@ Result<Scenario> LoadScenario(const std::string& path) {
       break;
     }
   }
-  for (const auto& c : s.checks) {
-    if (!c.boat.empty() && !s.FindBoat(c.boat)) errors.push_back({"checks", "'" + c.name + "' names unknown boat '" + c.boat + "'"});
+  for (std::size_t i = 0; i < s.checks.size(); ++i) {
+    const CheckConfig& c = s.checks[i];
+    const BoatConfig* boat = c.boat.empty() ? nullptr : s.FindBoat(c.boat);
+    if (!c.boat.empty() && !boat) errors.push_back({"checks", "'" + c.name + "' names unknown boat '" + c.boat + "'"});
+    // A phase the boat's mission does not have would only show as a failed check after the run
+    // (a boat given no mission here gets one from the shore later: not known yet).
+    if (!boat || !boat->mission || c.phase.empty()) continue;
+    const auto& phases = boat->mission->phases;
+    if (std::none_of(phases.begin(), phases.end(), [&](const mission::PhaseSpec& p) { return p.name == c.phase; })) {
+      std::string known;
+      for (const auto& p : phases) known += (known.empty() ? "" : ", ") + p.name;
+      errors.push_back({Index("checks", i), "'" + c.name + "' names phase '" + c.phase + "', which " + c.boat +
+                                                "'s mission '" + boat->mission->name + "' does not have (its phases: " +
+                                                known + ")"});
+    }
   }
   for (const auto& [process, policy] : s.supervision.processes) {
     const bool known = process == "physics" || process == "ais" || process == "shore" ||

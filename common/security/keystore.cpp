@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace vfleet::security {
@@ -40,8 +41,24 @@ std::string OpenSslError() {
 
 BioPtr OpenFile(const std::string& path) { return BioPtr(BIO_new_file(path.c_str(), "r")); }
 
+// Why `path` cannot be read as a file ("missing", a loop of symbolic links, a folder), or none.
+// The error_code forms throughout: a keystore is input, and a bad one is an error, not a crash.
+std::optional<std::string> NotAFile(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) return std::string("missing");
+  if (ec) return "cannot be examined: " + ec.message();
+  if (!fs::is_regular_file(st)) return std::string("is not a file");
+  return std::nullopt;
+}
+
+bool IsFolder(const std::string& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec);
+}
+
 Result<X509Ptr> ReadCertificate(const std::string& path) {
-  if (!fs::exists(path)) return Error{path, "missing"};
+  if (auto why = NotAFile(path)) return Error{path, *why};
   BioPtr in = OpenFile(path);
   if (!in) return Error{path, "cannot be read"};
   X509Ptr cert(PEM_read_bio_X509(in.get(), nullptr, nullptr, nullptr));
@@ -88,7 +105,7 @@ Errors CheckCertificate(const std::string& path, X509* cert, X509* ca, std::time
 
 // The content of an S/MIME document signed by the CA, or why not.
 Result<std::string> VerifiedContent(const std::string& path, X509* ca) {
-  if (!fs::exists(path)) return Error{path, "missing"};
+  if (auto why = NotAFile(path)) return Error{path, *why};
   BioPtr in = OpenFile(path);
   if (!in) return Error{path, "cannot be read"};
   BIO* content_raw = nullptr;
@@ -130,8 +147,9 @@ IdentityFiles Keystore::Identity(std::string_view role) const {
 std::vector<std::string> Keystore::Roles() const {
   std::vector<std::string> roles;
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir_ + "/identities", ec)) {
-    if (entry.is_directory()) roles.push_back(entry.path().filename().string());
+  for (fs::directory_iterator it(dir_ + "/identities", ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code type_ec;
+    if (it->is_directory(type_ec)) roles.push_back(it->path().filename().string());
   }
   std::sort(roles.begin(), roles.end());
   return roles;
@@ -163,13 +181,13 @@ Result<IdentityReport> CheckIdentity(const Keystore& keystore, std::string_view 
   const IdentityFiles files = keystore.Identity(role);
   const std::string who = std::string(role);
   const auto revoked = keystore.Revoked();
-  if (!fs::is_directory(keystore.dir())) {
+  if (!IsFolder(keystore.dir())) {
     return Error{keystore.dir(), "no keystore here (vfleet-keys init makes one)"};
   }
   if (std::find(revoked.begin(), revoked.end(), who) != revoked.end()) {
     return Error{files.dir, "'" + who + "' was revoked (" + keystore.revoked_list() + ")"};
   }
-  if (!fs::is_directory(files.dir)) {
+  if (!IsFolder(files.dir)) {
     return Error{files.dir, "no identity for '" + who + "' in this keystore (vfleet-keys init or add-boat makes one)"};
   }
   Errors errors = CheckGovernance(keystore, now);
@@ -194,8 +212,8 @@ Result<IdentityReport> CheckIdentity(const Keystore& keystore, std::string_view 
   }
   ASN1_TIME_free(now_asn1);
 
-  if (!fs::exists(files.private_key)) {
-    errors.push_back({files.private_key, "missing"});
+  if (auto why = NotAFile(files.private_key)) {
+    errors.push_back({files.private_key, *why});
   } else {
     BioPtr in = OpenFile(files.private_key);
     KeyPtr key(in ? PEM_read_bio_PrivateKey(in.get(), nullptr, nullptr, nullptr) : nullptr);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <sstream>
 
 #include "common/core/angles.hpp"
 #include "common/core/number_text.hpp"
@@ -375,6 +376,16 @@ void BoatNode::Answer() {
   // Step 3: the field at the boat, live nodes reading the contacts and the wind.
   const field::EvalContext ctx = LiveContext(picture, s, wind_);
   const field::Vec2 v = idle ? field::Vec2::Zero() : field->Evaluate(position, ctx);
+  // The helm takes a vector that is not finite for no direction (docs/conventions.md): said once
+  // a phase, since the boat then holds its heading with no way on and the log must say why.
+  if (!v.allFinite() && overflow_logged_phase_ != status_.phase) {
+    overflow_logged_phase_ = status_.phase;
+    std::ostringstream what;
+    what << "t=" << Seconds(t_s) << " s: the field of phase '" << status_.phase << "' is not finite at (" << position.x()
+         << ", " << position.y() << ") (" << v.x() << " " << v.y()
+         << "): its parameters overflow the range of doubles there; no direction to steer by";
+    service::Log(who_, what.str());
+  }
 
   // Step 4: low-level control.
   const vehicle::HullState hull = msgs::HullStateOf(s);

@@ -150,6 +150,7 @@ class BoatNode {
   // Reporting.
   msgs::BoatStatus status_;
   bool status_dirty_ = true;
+  std::optional<std::string> overflow_logged_phase_;  // the phase whose field was last logged not finite
   std::uint64_t last_status_ns_ = 0;
   bool warned_late_ = false;
   std::size_t reported_too_old_ = 0;  // contact reports left out for their age, as last logged

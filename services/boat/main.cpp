@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/core/decimal.hpp"
 #include "common/msgs/names.hpp"
 #include "common/scenario/scenario.hpp"
 #include "common/vehicle/controller_tuning.hpp"
@@ -91,13 +92,13 @@ int main(int argc, char** argv) {
     vfleet::vehicle::BoatSetup setup = vfleet::vehicle::DefaultBoatSetup(config.kind);
     for (const auto& t : tuning) {
       const auto eq = t.find('=');
-      char* end = nullptr;
-      const double value = eq == std::string::npos ? 0.0 : std::strtod(t.c_str() + eq + 1, &end);
-      if (eq == std::string::npos || end == t.c_str() + eq + 1 || *end != '\0') {
+      const std::optional<double> value =
+          eq == std::string::npos ? std::nullopt : vfleet::ParseDecimal(std::string_view(t).substr(eq + 1));
+      if (!value) {
         std::cerr << "vfleet-boat: --controller " << t << ": expected NAME=NUMBER\n";
         return 2;
       }
-      if (auto set = vfleet::vehicle::SetControllerParameter(setup, t.substr(0, eq), value); !set) {
+      if (auto set = vfleet::vehicle::SetControllerParameter(setup, t.substr(0, eq), *value); !set) {
         std::cerr << "vfleet-boat: --controller " << vfleet::ToString(set.errors()) << '\n';
         return 2;
       }

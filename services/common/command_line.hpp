@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 
+#include "common/core/decimal.hpp"
 #include "common/core/number_text.hpp"
 
 namespace vfleet::service {
@@ -35,10 +36,9 @@ namespace detail {
 
 // True if all of `text` is a finite number, then in `value`.
 inline bool FiniteNumber(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(value);
+  const std::optional<double> v = ParseDecimal(text);
+  if (v) value = *v;
+  return v.has_value();
 }
 
 // A validator of a finite number that `accept` takes; `expected` says what it takes.

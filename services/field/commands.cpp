@@ -8,6 +8,7 @@
 #include <ostream>
 #include <string>
 
+#include "common/core/decimal.hpp"
 #include "common/field/field.hpp"
 #include "common/field/yaml_codec.hpp"
 
@@ -20,15 +21,18 @@ bool IsBlank(const std::string& line) {
 
 // Parses exactly two finite numbers separated by whitespace.
 bool ParsePoint(const std::string& line, double& x, double& y) {
-  const char* s = line.c_str();
-  char* end = nullptr;
-  x = std::strtod(s, &end);
-  if (end == s) return false;
-  const char* mid = end;
-  y = std::strtod(mid, &end);
-  if (end == mid || (*mid != ' ' && *mid != '\t')) return false;
-  while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
-  return *end == '\0' && std::isfinite(x) && std::isfinite(y);
+  std::string_view rest(line);
+  while (!rest.empty() && (rest.back() == ' ' || rest.back() == '\t' || rest.back() == '\r')) rest.remove_suffix(1);
+  while (!rest.empty() && (rest.front() == ' ' || rest.front() == '\t')) rest.remove_prefix(1);
+  const std::size_t gap = rest.find_first_of(" \t");
+  if (gap == std::string_view::npos) return false;
+  std::string_view second = rest.substr(gap);
+  while (!second.empty() && (second.front() == ' ' || second.front() == '\t')) second.remove_prefix(1);
+  const std::optional<double> a = ParseDecimal(rest.substr(0, gap)), b = ParseDecimal(second);
+  if (!a || !b) return false;
+  x = *a;
+  y = *b;
+  return true;
 }
 
 }  // namespace
@@ -58,6 +62,7 @@ int Eval(const std::string& tree_path, std::istream& in, std::ostream& err) {
   if (!LoadField(tree_path, err, f)) return 2;
   std::string line;
   long line_no = 0;
+  long not_finite = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (IsBlank(line)) continue;
@@ -69,12 +74,21 @@ int Eval(const std::string& tree_path, std::istream& in, std::ostream& err) {
     }
     const field::Vec2 v = f->Evaluate({x, y});
     std::printf("%.17g %.17g\n", v.x(), v.y());
+    if (!v.allFinite()) {
+      // Every atom is finite everywhere, but products and sums of large parameters can leave
+      // the range of doubles: said, so that no one takes "inf" for a value (the line is kept, so
+      // that the output still pairs with the input).
+      std::fflush(stdout);
+      err << "stdin line " << line_no << ": the field at (" << line.substr(0, 80) << ") is not finite ("
+          << v.x() << " " << v.y() << "): its parameters overflow the range of doubles there\n";
+      ++not_finite;
+    }
   }
   if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
     err << "cannot write to standard output\n";
     return 1;
   }
-  return 0;
+  return not_finite == 0 ? 0 : 1;
 }
 
 int Check(const std::string& tree_path, std::ostream& out, std::ostream& err) {

@@ -1,5 +1,6 @@
 #include "services/field/sim_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "common/core/angles.hpp"
+#include "common/core/decimal.hpp"
 #include "common/field/yaml_codec.hpp"
 #include "common/vehicle/closed_loop.hpp"
 #include "services/field/commands.hpp"
@@ -20,16 +22,17 @@ namespace {
 // Strict on purpose: "1,2" for a pose or "90 5" for a wind is a typo, not a default.
 bool ParseNumbers(const std::string& text, std::size_t n, std::vector<double>& out) {
   out.clear();
-  const char* s = text.c_str();
+  std::size_t from = 0;
   for (;;) {
-    char* end = nullptr;
-    const double v = std::strtod(s, &end);
-    if (end == s || !std::isfinite(v)) return false;
-    while (*end == ' ' || *end == '\t') ++end;
-    out.push_back(v);
-    if (*end == '\0') break;
-    if (*end != ',') return false;
-    s = end + 1;
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    std::string_view item(text.data() + from, comma - from);
+    while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
+    while (!item.empty() && (item.back() == ' ' || item.back() == '\t')) item.remove_suffix(1);
+    const std::optional<double> v = ParseDecimal(item);
+    if (!v) return false;
+    out.push_back(*v);
+    if (comma == text.size()) break;
+    from = comma + 1;
   }
   return out.size() == n;
 }
@@ -229,6 +232,16 @@ int Sim(const SimArgs& args, std::ostream& err) {
     }
   }
 
+  // A boat steers by no vector that is not finite (it holds its heading without way on): said,
+  // since the track alone would look like a boat that stopped for no reason.
+  const auto overflow = std::find_if(track->begin(), track->end(), [](const vehicle::TrackSample& r) {
+    return !std::isfinite(r.field_x) || !std::isfinite(r.field_y);
+  });
+  if (overflow != track->end()) {
+    err << "warning: the field is not finite at t = " << Num(overflow->t_s) << " s, (" << Fixed(overflow->x_m, 1) << ", "
+        << Fixed(overflow->y_m, 1) << ") m (" << overflow->field_x << " " << overflow->field_y
+        << "): its parameters overflow the range of doubles there, and the boat has no direction to steer by\n";
+  }
   const vehicle::TrackSample& last = track->back();
   err << "vfleet-field sim: " << track->size() << " samples (t = 0 to " << Num(last.t_s)
       << " s) written to " << args.output_path

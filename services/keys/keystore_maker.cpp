@@ -36,7 +36,10 @@ std::string OpenSslDate(std::time_t t) { return UtcText(t, "%Y%m%d%H%M%SZ"); }
 
 // Runs `openssl ARGS...`; its error output is the error.
 Result<bool> OpenSsl(const std::vector<std::string>& args, const std::string& what) {
-  const std::string err_path = fs::temp_directory_path() / ("vfleet-keys-" + std::to_string(::getpid()) + ".err");
+  std::error_code ec;
+  fs::path tmp = fs::temp_directory_path(ec);
+  if (ec) tmp = "/tmp";  // $TMPDIR names no folder
+  const std::string err_path = tmp / ("vfleet-keys-" + std::to_string(::getpid()) + ".err");
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
@@ -56,7 +59,7 @@ Result<bool> OpenSsl(const std::vector<std::string>& args, const std::string& wh
   std::ifstream in(err_path);
   std::stringstream err;
   err << in.rdbuf();
-  fs::remove(err_path);
+  fs::remove(err_path, ec);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::string text = err.str();
     while (!text.empty() && text.back() == '\n') text.pop_back();
@@ -101,10 +104,11 @@ std::string OpaqueName() {
 std::string XmlDate(std::time_t t) { return UtcText(t, "%Y-%m-%dT%H:%M:%S"); }
 
 Result<bool> CreateAuthority(const security::Keystore& k, Validity ca) {
-  if (fs::exists(k.ca_certificate())) {
+  std::error_code ec;
+  // Anything by that name (a broken or looping link too) is a keystore not to overwrite.
+  if (fs::symlink_status(k.ca_certificate(), ec).type() != fs::file_type::not_found) {
     return Error{k.ca_certificate(), "exists: this folder already holds a keystore (add-boat adds to it)"};
   }
-  std::error_code ec;
   fs::create_directories(k.dir() + "/private/db", ec);
   fs::create_directories(k.dir() + "/identities", ec);
   if (ec) return Error{k.dir(), "cannot be created: " + ec.message()};
@@ -137,11 +141,13 @@ Result<bool> CreateAuthority(const security::Keystore& k, Validity ca) {
 Result<bool> IssueIdentity(const security::Keystore& k, const std::string& role, Validity validity) {
   auto grant = security::GrantOf(role);
   if (!grant) return grant.errors();
-  if (!fs::exists(k.ca_key())) {
-    return Error{k.ca_key(), "missing: issuing an identity needs the CA's key (vfleet-keys init makes it)"};
+  std::error_code ec;
+  if (!fs::is_regular_file(k.ca_key(), ec)) {
+    return Error{k.ca_key(), (ec && ec != std::errc::no_such_file_or_directory ? "cannot be read (" + ec.message() + ")"
+                                                                               : std::string("missing")) +
+                                 ": issuing an identity needs the CA's key (vfleet-keys init makes it)"};
   }
   const security::IdentityFiles f = k.Identity(role);
-  std::error_code ec;
   fs::remove_all(f.dir, ec);
   fs::create_directories(f.dir, ec);
   if (ec) return Error{f.dir, "cannot be created: " + ec.message()};
@@ -183,8 +189,8 @@ Result<bool> IssueIdentity(const security::Keystore& k, const std::string& role,
 
 Result<bool> RevokeIdentity(const security::Keystore& k, const std::string& role) {
   const security::IdentityFiles f = k.Identity(role);
-  if (!fs::is_directory(f.dir)) return Error{f.dir, "no identity '" + role + "' in this keystore"};
   std::error_code ec;
+  if (!fs::is_directory(f.dir, ec)) return Error{f.dir, "no identity '" + role + "' in this keystore"};
   fs::remove_all(f.dir, ec);
   if (ec) return Error{f.dir, "cannot be removed: " + ec.message()};
   std::ofstream out(k.revoked_list(), std::ios::app);

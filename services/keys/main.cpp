@@ -1,9 +1,12 @@
 // vfleet-keys: makes, extends and checks the keystore of a secure fleet (DDS Security).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "common/msgs/names.hpp"
 #include "common/scenario/scenario.hpp"
@@ -18,31 +21,62 @@ using vfleet::security::Keystore;
 
 constexpr double kDay = 86400.0;
 
-std::vector<std::string> SplitIds(const std::string& text) {
+// "a,b,c" -> {a, b, c}; every entry a boat id, none twice (else why, in `error`).
+std::vector<std::string> SplitIds(const std::string& text, std::string& error) {
   std::vector<std::string> out;
   std::string cur;
   for (char c : text + ",") {
-    if (c == ',') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
+    if (c != ',') {
       cur += c;
+      continue;
     }
+    if (!vfleet::msgs::ValidBoatId(cur)) {
+      error = "'" + cur + "' is not a boat id (" + std::string(vfleet::msgs::kBoatIdRule) + ")";
+      return {};
+    }
+    if (std::find(out.begin(), out.end(), cur) != out.end()) {
+      error = "'" + cur + "' is given twice";
+      return {};
+    }
+    out.push_back(cur);
+    cur.clear();
   }
   return out;
 }
 
-// A time given as YYYY-MM-DD (UTC midnight), or now.
+// A time given as YYYY-MM-DD (UTC midnight), or now. Only a day of the calendar: 2026-02-30
+// is refused, not taken for March 2.
 bool ParseDate(const std::string& text, std::time_t& out) {
   if (text.empty()) {
     out = std::time(nullptr);
     return true;
   }
+  int y = 0, m = 0, d = 0;
+  char tail = 0;
+  const bool shape = text.size() == 10 && text[4] == '-' && text[7] == '-' &&
+                     std::all_of(text.begin(), text.end(), [](char c) { return c == '-' || (c >= '0' && c <= '9'); });
+  if (!shape || std::sscanf(text.c_str(), "%4d-%2d-%2d%c", &y, &m, &d, &tail) != 3 || y < 1970) return false;
   std::tm tm{};
-  const char* end = strptime(text.c_str(), "%Y-%m-%d", &tm);
-  if (end == nullptr || *end != '\0') return false;
+  tm.tm_year = y - 1900;
+  tm.tm_mon = m - 1;
+  tm.tm_mday = d;
   out = timegm(&tm);
-  return true;
+  std::tm back{};
+  gmtime_r(&out, &back);
+  return back.tm_year == tm.tm_year && back.tm_mon == m - 1 && back.tm_mday == d;
+}
+
+// The latest end of validity an X.509 certificate can state (GeneralizedTime's 9999-12-31).
+constexpr std::time_t kLastCertificateTime = 253402300799;
+
+// The boat ids of a scenario file; none, its errors said, if it does not load.
+std::optional<std::vector<std::string>> ScenarioBoatIds(const std::string& path) {
+  auto s = vfleet::scenario::LoadScenario(path);
+  if (!s) {
+    std::cerr << vfleet::ToString(s.errors()) << '\n';
+    return std::nullopt;
+  }
+  return s->BoatIds();
 }
 
 void PrintReport(const vfleet::security::IdentityReport& r) {
@@ -97,15 +131,22 @@ int main(int argc, char** argv) {
 
   auto* check = app.add_subcommand("check", "Explain what is wrong with a keystore, or print every identity's dates");
   check->add_option("DIR", dir, "Keystore folder")->required();
+  check->add_option("--scenario", scenario_path, "The fleet's scenario: every one of its boats must have an identity too");
 
   if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
   const Keystore k(dir);
   std::time_t from = 0;
   if (!ParseDate(valid_from, from)) {
-    std::cerr << "vfleet-keys: --valid-from expects YYYY-MM-DD, got '" << valid_from << "'\n";
+    std::cerr << "vfleet-keys: --valid-from expects a day of the calendar as YYYY-MM-DD (1970 or later), got '"
+              << valid_from << "'\n";
     return 2;
   }
   const vfleet::keys::Validity validity{from, from + static_cast<std::time_t>(days * kDay)};
+  if (validity.to > kLastCertificateTime) {
+    std::cerr << "vfleet-keys: --valid-from " << valid_from << " and --days " << days
+              << " end after 9999-12-31, the last day a certificate can name\n";
+    return 2;
+  }
 
   if (*init) {
     std::vector<std::string> ids;
@@ -114,19 +155,15 @@ int main(int argc, char** argv) {
       return 2;
     }
     if (!scenario_path.empty()) {
-      auto s = vfleet::scenario::LoadScenario(scenario_path);
-      if (!s) {
-        std::cerr << vfleet::ToString(s.errors()) << '\n';
-        return 2;
-      }
-      for (const auto& b : s->boats) ids.push_back(b.id);
+      auto boats = ScenarioBoatIds(scenario_path);
+      if (!boats) return 2;
+      ids = *boats;
     } else {
-      ids = SplitIds(ids_text);
-      for (const auto& i : ids) {
-        if (!vfleet::msgs::ValidBoatId(i)) {
-          std::cerr << "vfleet-keys init: --ids: '" << i << "' is not a boat id (" << vfleet::msgs::kBoatIdRule << ")\n";
-          return 2;
-        }
+      std::string error;
+      ids = SplitIds(ids_text, error);
+      if (!error.empty()) {
+        std::cerr << "vfleet-keys init: --ids " << ids_text << ": " << error << "\n";
+        return 2;
       }
     }
     if (force) {
@@ -168,18 +205,26 @@ int main(int argc, char** argv) {
     return 0;
   }
   // check
+  const auto fleet_ids = scenario_path.empty() ? std::vector<std::string>() : ScenarioBoatIds(scenario_path);
+  if (!fleet_ids) return 2;
   const std::time_t now = std::time(nullptr);
   int problems = 0;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(k.dir(), ec)) {
+    std::printf("no keystore at %s (vfleet-keys init makes one)\n", k.dir().c_str());
+    return 1;
+  }
   const vfleet::Errors governance = vfleet::security::CheckGovernance(k, now);
   if (!governance.empty()) {
     std::printf("CA and governance: PROBLEM\n%s\n", vfleet::ToString(governance).c_str());
     return 1;
   }
   std::printf("CA and governance: OK (%s)\n", k.dir().c_str());
-  const auto roles = k.Roles();
-  if (roles.empty()) {
-    std::printf("no identities in %s/identities\n", k.dir().c_str());
-    return 1;
+  // Every role the keystore holds, and every role a fleet needs whether it is there or not:
+  // the services' and the observer's always, the boats' of --scenario.
+  std::vector<std::string> roles = vfleet::security::FleetRoles(*fleet_ids);
+  for (const auto& role : k.Roles()) {
+    if (std::find(roles.begin(), roles.end(), role) == roles.end()) roles.push_back(role);
   }
   for (const auto& role : roles) {
     auto report = vfleet::security::CheckIdentity(k, role, now);

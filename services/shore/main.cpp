@@ -64,6 +64,17 @@ int main(int argc, char** argv) {
       ->check(vfleet::service::Positive());
 
   if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
+  // A boat named on the command line must be one that can exist (its id is a key on the wire).
+  const auto not_an_id = [](const std::string& given, const char* option) {
+    if (vfleet::msgs::ValidBoatId(given)) return false;
+    std::cerr << "vfleet-shore " << option << ": '" << given << "' is not a boat id (" << vfleet::msgs::kBoatIdRule
+              << ")\n";
+    return true;
+  };
+  if ((*push && not_an_id(id, "push --id")) || (*command && target != "*" && not_an_id(target, "command --id")) ||
+      (!wait_for.empty() && not_an_id(wait_for, "status --wait-for"))) {
+    return 2;
+  }
   vfleet::service::InstallStopHandlers();
   try {
     std::vector<vfleet::msgs::Mission> missions;
@@ -140,6 +151,10 @@ int main(int argc, char** argv) {
     vfleet::service::Log("vfleet-shore", "pushed " + std::to_string(sent.size()) + " mission(s); waiting for acknowledgements");
     const auto missing = shore.AwaitAcks(sent, ack_ms, std::cout);
     if (*push) {
+      if (sent.count(id) == 0) {
+        std::cerr << "vfleet-shore: the mission for " << id << " was not sent (the log above says why)\n";
+        return 1;
+      }
       const auto& fleet = shore.fleet();
       const auto it = fleet.find(id);
       const bool rejected = it != fleet.end() && sent.count(id) && it->second.status.rejected_revision >= sent.at(id);

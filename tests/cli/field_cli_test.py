@@ -57,6 +57,21 @@ with tempfile.TemporaryDirectory() as tmp:
     check("eval prints one line per point, %.17g", r.returncode == 0 and r.stdout.splitlines() == ["10 10", "10 10"], repr(r.stdout))
     r = run(["eval", tree("{shift: {x: 1, of: repel_point}}")], "3 0\n")
     check("eval's numbers are exact", r.stdout.strip() == "0.5 0", r.stdout)
+    overflowing = tree("{gain: {g: 1e300, of: {gain: {g: 1e300, of: go_x}}}}\n")
+    r = run(["eval", overflowing], "1 2\n3 4\n")
+    check("a field that overflows doubles: every line printed, each said on stderr, exit 1",
+          r.returncode == 1 and r.stdout.splitlines() == ["inf 0", "inf 0"] and
+          r.stderr.count("is not finite (inf 0)") == 2 and "stdin line 2: the field at (3 4)" in r.stderr,
+          (r.returncode, r.stdout, r.stderr))
+    r = run(["eval", tree("{shift: {x: 1e308, of: circular}}\n")], "0 0\n-1e308 0\n")
+    check("... only where it overflows: the first point is finite, the second not",
+          r.returncode == 1 and r.stdout.splitlines()[0] == "0 1e+308" and "stdin line 1" not in r.stderr and
+          "stdin line 2" in r.stderr, (r.returncode, r.stdout, r.stderr))
+    with tempfile.TemporaryDirectory() as sim_dir:
+        r = run(["sim", overflowing, "--boat", "motorboat", "--start", "0,0,0", "--duration", "5",
+                 "-o", os.path.join(sim_dir, "track.csv")])
+        check("sim of a field that overflows: warns with the time and place",
+              r.returncode == 0 and "warning: the field is not finite at t = 0 s, (0.0, 0.0) m" in r.stderr, r.stderr)
     r = run(["eval", good], "1 2\n1 two\n3 4\n")
     check("eval stops at a malformed point with exit 2", r.returncode == 2, r.returncode)
     check("naming its line", "stdin line 2" in r.stderr, r.stderr)
@@ -75,6 +90,14 @@ with tempfile.TemporaryDirectory() as tmp:
     svg = os.path.join(tmp, "f.svg")
     r = run(["plot", good, "-o", svg])
     check("plot writes an SVG", r.returncode == 0 and b"<svg" in open(svg, "rb").read(400), r.stderr)
+    # A title that is not UTF-8 (a file name of another encoding) is drawn with replacement marks,
+    # and the plot is drawn whole: cairo draws nothing more after text that is not UTF-8.
+    strokes = []
+    for title in ("plain", "bad \udcff\udcfe title", "\u00e9" * 3000):
+        r = run(["plot", good, "-o", svg, "--title", title])
+        strokes.append(open(svg, "rb").read().count(b"stroke-width") if r.returncode == 0 else -1)
+    check("a title that is not UTF-8, or too long to fit, leaves the rest of the plot whole",
+          strokes[0] > 100 and strokes[1] == strokes[0] and strokes[2] == strokes[0], strokes)
     r = run(["plot", good, "-o", os.path.join(tmp, "f.jpg")])
     check("plot refuses other file types", r.returncode == 2 and ".png or .svg" in r.stderr, r.stderr)
     r = run(["plot", good, "-o", png, "--extent", "5,1,0,1"])

@@ -2,7 +2,7 @@
 """Every vfleet program refuses a number option that is not a finite number in range (nan, inf,
 a negative duration) at once, naming the option and the value, before it joins any fleet: CLI11's
 own range checks let "nan" through, and an unchecked option took "-1" and "inf" as something else
-(and 1e300 seconds overflowed the nanosecond clocks).
+(and 1e300 seconds overflowed the nanosecond clocks). So is a boat id that no boat can have.
 
 Usage: number_options_test.py BIN_DIR SCENARIO
 """
@@ -15,7 +15,7 @@ failures = []
 
 # (program and arguments before the option, option, bad values)
 CASES = [
-    (["vfleet-launch", scenario], "--duration", ["nan", "inf", "-1", "0", "1e300", "4e7"]),
+    (["vfleet-launch", scenario], "--duration", ["nan", "inf", "-1", "0", "1e300", "4e7", "0x10", "1e-400", "5s"]),
     (["vfleet-launch", scenario], "--start-timeout", ["nan", "0.5", "1e9"]),
     (["vfleet-launch", scenario], "--progress-every", ["nan", "-inf"]),
     (["vfleet-physics", scenario], "--duration", ["nan", "-1", "1e300"]),
@@ -35,6 +35,10 @@ CASES = [
     (["vfleet-ais", "simulate"], "--centre", ["nan,0", "2e6,0", "0,-1e7"]),
     (["vfleet-ais", "decode", "-"], "--fragment-timeout", ["nan", "0"]),
     (["vfleet-boat", "--id", "m1"], "--contact-range", ["nan", "inf", "-1", "2e6"]),
+    # Boat ids: a key on the wire, so one that no boat can have is refused as well.
+    (["vfleet-shore", "push", "/nonexistent.yaml"], "--id", ["abcdefghijkl", "bad id!", "physics", ""]),
+    (["vfleet-shore", "command", "stop"], "--id", ["a b", ""]),
+    (["vfleet-shore", "status"], "--wait-for", ["m1;"]),
 ]
 
 for prefix, option, values in CASES:

@@ -182,6 +182,25 @@ def test_certificates():
     check(code == 0, "an identity valid in January 2020 is issued")
     code, text = run(["vfleet-keys", "add-boat", keys, "later", "--valid-from", "2099-01-01", "--days", "30"])
     check(code == 0, "an identity valid from 2099 is issued")
+    # A date is a day of the calendar, written in full; not moved to the next valid one.
+    for bad in ("2026-02-30", "2026-1-1", "2026-13-01", "1969-12-31", "9999-12-31"):
+        code, text = run(["vfleet-keys", "add-boat", keys, "odd", "--valid-from", bad])
+        check(code == 2 and "--valid-from" in text and not os.path.exists(os.path.join(keys, "identities", "boat-odd")),
+              f"--valid-from {bad}: refused, exit 2, nothing issued (exit {code}: {text.strip()[-120:]!r})")
+    for ids in ("m1,,m2", "m1,m1", "m1,"):
+        code, text = run(["vfleet-keys", "init", os.path.join(WORK, "keys-ids"), "--ids", ids])
+        check(code == 2 and "--ids" in text, f"--ids {ids}: refused, exit 2 (exit {code}: {text.strip()[-120:]!r})")
+    # check names a role the fleet needs that the keystore lacks, and a boat of --scenario.
+    checked = keystore("keys-checked", "--ids", "m1")
+    shutil.rmtree(os.path.join(checked, "identities", "physics"))
+    code, text = run(["vfleet-keys", "check", checked])
+    check(code == 1 and re.search(r"physics +PROBLEM", text) is not None and "no identity for 'physics'" in text,
+          f"check of a keystore without physics' identity: exit 1, says so (exit {code})")
+    scenario = os.path.join(WORK, "keys-checked.yaml")
+    with open(scenario, "w") as f:
+        f.write("boats:\n  - {id: m1, start: {x: 0, y: 0}}\n  - {id: m2, start: {x: 9, y: 0}}\n")
+    code, text = run(["vfleet-keys", "check", checked, "--scenario", scenario])
+    check(code == 1 and "no identity for 'boat-m2'" in text, f"check --scenario: boat m2 has no identity (exit {code})")
     # boat-physics would write in physics' event partition: a service's name is no boat id.
     code, text = run(["vfleet-keys", "add-boat", keys, "physics"])
     check(code == 2 and "none of shore, physics" in text, f"no identity for a boat named physics (exit {code})")

@@ -1,1 +1,1 @@
-vfleet_catch_test(core_tests SOURCES angles_test.cpp DEPS vfleet_core)
+vfleet_catch_test(core_tests SOURCES angles_test.cpp decimal_test.cpp DEPS vfleet_core)

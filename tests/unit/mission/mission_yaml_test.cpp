@@ -78,6 +78,10 @@ const Bad kBad[] = {
     {"phases: [{name: a, colour: red, field: go_x}]", "phases[0].colour", "unknown key 'colour'"},
     {"phases: [{name: a, field: go_x, transitions: [{when: {contact_in_polygon: {polygon: [[0, 0], [1, 1]]}}, goto: a}]}]",
      "phases[0].transitions[0].when.contact_in_polygon.polygon", "3 to"},
+    {"phases: [{name: a, bind: {escape: {course_of: zodiac}}, field: go_x}]", "phases[0].bind.escape",
+     "bound but not used: the phase's field has no $escape"},
+    {"phases: [{name: \"a\\0x\", field: go_x}]", "phases[0].name", "contains a control character (code 0 at position 1)"},
+    {"{name: \"east\\tbound\", phases: [{name: a, field: go_x}]}", "name", "contains a control character (code 9"},
 };
 
 TEST_CASE("malformed missions are refused with the path of the mistake", "[mission][yaml][errors]") {

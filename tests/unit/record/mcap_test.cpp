@@ -126,6 +126,92 @@ TEST_CASE("a file cut at any length yields its complete chunks and says where it
   std::remove(cut.c_str());
 }
 
+TEST_CASE("a file cut between two records says it ends after its last complete record", "[record]") {
+  const std::string path = TempPath("magic.mcap");
+  const std::vector<char> magic(kMcapMagic, kMcapMagic + 8);
+  Put(path, magic, magic.size());
+  Collect got;
+  auto report = ReadMcap(path, got);
+  REQUIRE(report.ok());
+  CHECK_FALSE(report->complete);
+  CHECK(report->truncated ==
+        "the file ends at byte 8, after its last complete record and before any footer (its writer was stopped "
+        "before closing it?): the 0 complete chunks before it were read");
+  std::remove(path.c_str());
+}
+
+// Little-endian record fields, for files made by hand.
+void PutU16(std::vector<char>& out, std::uint16_t v) {
+  for (int i = 0; i < 2; ++i) out.push_back(static_cast<char>(v >> (8 * i)));
+}
+void PutU32(std::vector<char>& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>(v >> (8 * i)));
+}
+void PutString(std::vector<char>& out, const std::string& text) {
+  PutU32(out, static_cast<std::uint32_t>(text.size()));
+  out.insert(out.end(), text.begin(), text.end());
+}
+void PutRecord(std::vector<char>& out, std::uint8_t op, const std::vector<char>& content) {
+  out.push_back(static_cast<char>(op));
+  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>(static_cast<std::uint64_t>(content.size()) >> (8 * i)));
+  out.insert(out.end(), content.begin(), content.end());
+}
+
+TEST_CASE("a record running past the end of a closed file is corruption, not a cut", "[record]") {
+  const std::string path = TempPath("overlong.mcap");
+  WriteSample(path, Compression::kZstd);
+  std::vector<char> bytes = Bytes(path);
+  // The first chunk record (opcode 0x06), found by walking the records after the magic.
+  std::size_t at = 8;
+  while (at + 9 <= bytes.size() && bytes[at] != 0x06) {
+    std::uint64_t length = 0;
+    for (int i = 0; i < 8; ++i) length |= static_cast<std::uint64_t>(static_cast<std::uint8_t>(bytes[at + 1 + i])) << (8 * i);
+    at += 9 + length;
+  }
+  REQUIRE(at + 9 <= bytes.size());
+  for (int i = 1; i <= 8; ++i) bytes[at + i] = static_cast<char>(i == 8 ? 0x80 : 0);  // 2^63 bytes long
+  Put(path, bytes, bytes.size());
+  Collect got;
+  auto report = ReadMcap(path, got);
+  REQUIRE_FALSE(report.ok());
+  CHECK_THAT(ToString(report.errors()), Catch::Contains("byte " + std::to_string(at)) &&
+                                            Catch::Contains("runs past the end of the file") && Catch::Contains("corrupt"));
+  std::remove(path.c_str());
+}
+
+TEST_CASE("a channel defined again as another topic is refused where it is", "[record]") {
+  std::vector<char> bytes(kMcapMagic, kMcapMagic + 8);
+  std::vector<char> header, schema, first, second;
+  PutString(header, "");
+  PutString(header, "by hand");
+  PutU16(schema, 1);
+  PutString(schema, "vfleet::wire::A");
+  PutString(schema, "omgidl");
+  PutString(schema, "module vfleet { struct A { long x; }; };");
+  for (auto [record, topic] : {std::pair{&first, "vf_a"}, std::pair{&second, "vf_b"}}) {
+    PutU16(*record, 1);
+    PutU16(*record, 1);
+    PutString(*record, topic);
+    PutString(*record, "cdr");
+    PutU32(*record, 0);
+  }
+  PutRecord(bytes, 0x01, header);
+  PutRecord(bytes, 0x03, schema);
+  PutRecord(bytes, 0x04, first);
+  PutRecord(bytes, 0x04, first);  // the same again: as a summary repeats it
+  const std::size_t redefined_at = bytes.size();
+  PutRecord(bytes, 0x04, second);
+  const std::string path = TempPath("redefined.mcap");
+  Put(path, bytes, bytes.size());
+  Collect got;
+  auto report = ReadMcap(path, got);
+  REQUIRE_FALSE(report.ok());
+  CHECK_THAT(ToString(report.errors()), Catch::Contains("byte " + std::to_string(redefined_at)) &&
+                                            Catch::Contains("channel 1 defined again as 'vf_b'") &&
+                                            Catch::Contains("already 'vf_a'"));
+  std::remove(path.c_str());
+}
+
 TEST_CASE("a flipped byte in a chunk is a CRC or decompression error naming its offset", "[record]") {
   const std::string path = TempPath("flip.mcap");
   WriteSample(path, Compression::kNone);

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <dirent.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -196,6 +197,82 @@ TEST_CASE("a file that is no YAML document is refused with where, and read no fu
   const Result<Scenario> missing = LoadScenario("/nonexistent/s.yaml");
   REQUIRE_FALSE(missing.ok());
   CHECK(ToString(missing.errors()) == "/nonexistent/s.yaml: cannot open file: No such file or directory");
+}
+
+TEST_CASE("checks that could mean nothing are refused: no distance, a window backwards, a flat area, a phase "
+          "the mission has not", "[scenario][errors]") {
+  const std::string path = Write(R"(
+boats:
+  - {id: m1, start: {x: 0, y: 0}, mission: {name: east, phases: [{name: go, field: go_x}, {name: home, field: go_x}]}}
+  - {id: m2, start: {x: 9, y: 0}}
+checks:
+  - min_separation: {min_m: -1}
+  - inside_area: {boat: m1, polygon: [[0, 0], [10, 0], [10, 10]], from_s: 100, to_s: 10}
+  - outside_area: {boat: m1, polygon: [[0, 0], [5, 5], [10, 10]]}
+  - phase_reached: {boat: m1, phase: hoem}
+  - phase_reached: {boat: m1, phase: go, before_s: -3}
+  - inside_area: {boat: m1, polygon: [[0, 0], [10, 0], [10, 10]], until_phase: gone}
+  - radial_error: {boat: m1, radius_m: 0, max_m: -2}
+  - phase_reached: {boat: m2, phase: anything}
+)");
+  const Result<Scenario> s = LoadScenario(path);
+  std::remove(path.c_str());
+  REQUIRE_FALSE(s.ok());
+  const std::string all = ToString(s.errors());
+  INFO(all);
+  for (const char* fragment :
+       {"checks[0].min_separation.min_m: must be in ]0, 1000000] m, got -1",
+        "checks[1].inside_area.to_s: must not be before from_s (100 s), got 10",
+        "checks[2].outside_area.polygon: encloses no area: its vertices are on one line",
+        "checks[3]: 'm1 reaches phase 'hoem'' names phase 'hoem', which m1's mission 'east' does not have (its "
+        "phases: go, home)",
+        "checks[4].phase_reached.before_s: must be in [0, ", "checks[5]: 'm1 inside the area' names phase 'gone'",
+        "checks[6].radial_error.radius_m: must be in ]0, 1000000] m, got 0",
+        "checks[6].radial_error.max_m: must be in [0, 1000000] m, got -2"}) {
+    CHECK_THAT(all, Catch::Contains(fragment));
+  }
+  // m2 has no mission here (the shore may give it one): its phase is not known yet.
+  CHECK_THAT(all, !Catch::Contains("checks[7]"));
+}
+
+TEST_CASE("a number is a decimal written out: not a string, not hex, not beyond a double's range", "[scenario][errors]") {
+  struct Bad {
+    const char* value;
+    const char* said;
+  };
+  for (const Bad& b : {Bad{"!!str 30", "got '30'"}, Bad{"!foo 30", "got '30'"}, Bad{"\"30\"", "got '30'"},
+                       Bad{"0x10", "got '0x10'"}, Bad{"0x1p3", "got '0x1p3'"}, Bad{"inf", "got 'inf'"},
+                       Bad{"1e-400", "got '1e-400' (too small for a double (it would be 0))"},
+                       Bad{"1e400", "got '1e400' (too large for a double)"}, Bad{"1.2.3", "got '1.2.3'"}}) {
+    const std::string path = Write(std::string("boats: [{id: m1, start: {x: ") + b.value + ", y: 0}}]\n" +
+                                   "obstacles: [{id: r, radius_m: " + b.value + "}]\n");
+    const Result<Scenario> s = LoadScenario(path);
+    std::remove(path.c_str());
+    INFO(b.value);
+    REQUIRE_FALSE(s.ok());
+    CHECK_THAT(ToString(s.errors()), Catch::Contains("obstacles[0].radius_m: expected a finite number, " +
+                                                     std::string(b.said)));
+  }
+  // YAML's own spellings of a number still are one.
+  const std::string path = Write("boats: [{id: m1, start: {x: !!float 3, y: -0.5e1}}]\nobstacles: [{id: r, radius_m: +.5}]\n");
+  const Result<Scenario> s = LoadScenario(path);
+  std::remove(path.c_str());
+  REQUIRE(s.ok());
+  CHECK(s->boats[0].start.x() == 3.0);
+  CHECK(s->boats[0].start.y() == -5.0);
+  CHECK(s->obstacles[0].radius_m == 0.5);
+}
+
+TEST_CASE("a named pipe no one writes to is an empty file, not a wait for ever", "[scenario][errors]") {
+  char dir[] = "/tmp/vfleet-fifo-XXXXXX";
+  REQUIRE(mkdtemp(dir) != nullptr);
+  const std::string fifo = std::string(dir) + "/scenario.yaml";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  const Result<Scenario> s = LoadScenario(fifo);
+  std::remove(fifo.c_str());
+  rmdir(dir);
+  REQUIRE_FALSE(s.ok());
+  CHECK(ToString(s.errors()) == fifo + ": empty: holds no YAML document");
 }
 
 TEST_CASE("a boat shares its intent unless the scenario says share_intent: false", "[scenario]") {

@@ -134,5 +134,32 @@ TEST_CASE("a revoked role is refused, and an identity missing altogether says ho
   CHECK_THAT(Joined(nowhere.errors()), Catch::Contains("no keystore here (vfleet-keys init makes one)"));
 }
 
+TEST_CASE("a keystore whose files are loops of symbolic links or folders is an error naming the file, not a crash",
+          "[security]") {
+  Scratch s;
+  const std::time_t now = std::time(nullptr);
+  const Keystore k = Make(s.dir + "/k", now, now + kDay * 30);
+  const IdentityFiles shore = k.Identity("shore");
+  fs::remove(shore.private_key);
+  fs::create_symlink(shore.private_key, shore.private_key);  // key.pem -> key.pem
+  auto looped = CheckIdentity(k, "shore", Soon(now));
+  REQUIRE_FALSE(looped.ok());
+  CHECK_THAT(Joined(looped.errors()), Catch::Contains(shore.private_key + ": cannot be examined: "));
+  fs::remove(k.governance());
+  fs::create_directory(k.governance());
+  CHECK_THAT(Joined(CheckGovernance(k, Soon(now))), Catch::Contains(k.governance() + ": is not a file"));
+  // A role whose folder is a loop: no identity, as if missing; the keystore's roles leave it out.
+  const IdentityFiles m1 = k.Identity("boat-m1");
+  fs::remove_all(m1.dir);
+  fs::create_directory_symlink(m1.dir, m1.dir);
+  CHECK_THAT(Joined(CheckIdentity(k, "boat-m1", Soon(now)).errors()), Catch::Contains("no identity for 'boat-m1'"));
+  CHECK(k.Roles() == std::vector<std::string>{"shore"});
+  // vfleet-keys init refuses to overwrite even a looping CA certificate.
+  const Keystore other(s.dir + "/other");
+  fs::create_directories(other.dir());
+  fs::create_symlink(other.ca_certificate(), other.ca_certificate());
+  CHECK_THAT(Joined(keys::CreateAuthority(other, {now, now + kDay}).errors()), Catch::Contains("exists"));
+}
+
 }  // namespace
 }  // namespace vfleet::security
