@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <unistd.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
@@ -95,6 +96,11 @@ std::optional<YAML::Node> LoadText(const std::string& text, const std::string& n
       return std::nullopt;
     }
     return root;
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp says only "bad file" for this.
+    errors.push_back({name, "not valid YAML: " + Where(e.mark) + ": nested " + std::to_string(e.depth()) +
+                                " levels deep, deeper than the YAML reader goes"});
+    return std::nullopt;
   } catch (const YAML::Exception& e) {
     errors.push_back({name, "not valid YAML: " + Where(e.mark) + ": " + e.msg});
     return std::nullopt;

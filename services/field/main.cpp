@@ -1,6 +1,8 @@
 // vfleet-field: the offline field tool. Evaluate, check and plot field trees.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstdlib>
 #include <iostream>
 
 #include "services/field/commands.hpp"
@@ -66,10 +68,14 @@ int main(int argc, char** argv) {
                           "Water current x,y in m/s, east and north, at most 10 m/s (default 0,0)");
   sim_cmd->add_option("--gust", sim.gust_speed_std_mps,
                       "Gusts: standard deviation of the wind speed in m/s, at most 40 (default 0, a steady wind)");
-  // The check: CLI11 would otherwise wrap "-1" into a huge unsigned seed.
+  // The check: CLI11 would otherwise wrap "-1" into a huge unsigned seed, and take one beyond
+  // 64 bits for the largest.
   sim_cmd->add_option("--seed", sim.seed, "Seed of the gusts (default 1): same seed, same track")
       ->check([](const std::string& s) {
-        return s.find('-') == std::string::npos ? std::string() : "must be a whole number >= 0, got " + s;
+        const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+        errno = 0;
+        if (digits && (std::strtoull(s.c_str(), nullptr, 10), errno != ERANGE)) return std::string();
+        return "must be a whole number in [0, 18446744073709551615], got " + s;
       });
   sim_cmd->add_option("--duration", sim.duration_s, "Simulated time in s (default 600)");
   sim_cmd->add_option("--period", sim.sample_period_s,

@@ -207,6 +207,10 @@ bool CheckOptions(const scenario::Scenario& s, LaunchOptions& o, CheckedOptions&
     }
   }
   if (!CheckInputsExist(s, o, RunsBroadcaster(s), out)) return false;
+  if (std::error_code ec; std::filesystem::exists(o.out_dir, ec) && !std::filesystem::is_directory(o.out_dir, ec)) {
+    out << "vfleet-launch: --out " << o.out_dir << " is not a folder (the run folder is made there)\n";
+    return false;
+  }
   // A secure run: every process's identity checked before any starts, so that a bad keystore
   // is one clear message here rather than a process that dies in a restart loop.
   if (o.dds.security.empty()) {

@@ -139,6 +139,9 @@ refused("--bin of a process the run has not", ["--bin", "boat-zz=/bin/true"], "h
 refused("--bin of no program", ["--bin", f"physics={os.path.join(tmp, 'no-such-program')}"],
         f"physics: no executable program at {os.path.join(tmp, 'no-such-program')} (--bin)")
 refused("--bin-dir without the programs", ["--bin-dir", tmp], f"no executable program at {tmp}/vfleet-physics (--bin-dir)")
+r = run([scenario, "--check", "--out", "/dev/null"])
+check("--out of something that is no folder: exit 2, says so",
+      r.returncode == 2 and "--out /dev/null is not a folder" in r.stderr, (r.returncode, r.stderr[-300:]))
 no_log = os.path.join(tmp, "no-log.yaml")
 with open(no_log, "w") as f:
     f.write("\n".join(lines) + "\nais: {files: [no-such-log.nmea, " + tmp + "]}\n")

@@ -173,7 +173,8 @@ TEST_CASE("a file that is no YAML document is refused with where, and read no fu
                         Case{"name: x\n---\nname: y\n", "holds 2 YAML documents, expected one"},
                         Case{"", "empty: holds no YAML document"}, Case{"# nothing\n", "empty: holds no YAML document"},
                         Case{"name: [x\n", "not valid YAML: line 2"},
-                        Case{"- a list\n", "expected a map of keys (line 1)"}}) {
+                        Case{"- a list\n", "expected a map of keys (line 1)"},
+                        Case{std::string(1000, '['), "levels deep, deeper than the YAML reader goes"}}) {
     const std::string path = Write(c.text);
     const Result<Scenario> s = LoadScenario(path);
     std::remove(path.c_str());
