@@ -22,20 +22,6 @@ bool Finite(std::initializer_list<double> values) {
   return true;
 }
 
-void CheckName(const std::string& name, const std::string& path, Errors& out) {
-  if (name.size() > kMaxNameLength) {
-    out.push_back({path, "longer than " + std::to_string(kMaxNameLength) + " characters"});
-  }
-  // A NUL would cut the name short on the wire (and two names could then meet); the other control
-  // characters would garble every log and table that shows it.
-  const auto control = std::find_if(name.begin(), name.end(), [](char c) {
-    return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
-  });
-  if (control != name.end()) {
-    out.push_back({path, "contains a control character (code " + std::to_string(static_cast<unsigned char>(*control)) +
-                             " at position " + std::to_string(control - name.begin()) + ")"});
-  }
-}
 
 void CheckTransition(const MissionSpec& m, const Transition& t, const std::string& path, Errors& out) {
   if (static_cast<int>(t.condition) > static_cast<int>(kLastConditionKind)) {
@@ -228,6 +214,21 @@ Errors Check(const MissionSpec& m, std::vector<field::Field>* compiled) {
 }
 
 }  // namespace
+
+void CheckName(const std::string& name, const std::string& path, Errors& out) {
+  if (name.size() > kMaxNameLength) {
+    out.push_back({path, "longer than " + std::to_string(kMaxNameLength) + " characters"});
+  }
+  // A NUL would cut the name short on the wire (and two names could then meet); the other control
+  // characters would garble every log and table that shows it.
+  const auto control = std::find_if(name.begin(), name.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+  });
+  if (control != name.end()) {
+    out.push_back({path, "contains a control character (code " + std::to_string(static_cast<unsigned char>(*control)) +
+                             " at position " + std::to_string(control - name.begin()) + ")"});
+  }
+}
 
 std::string_view ConditionName(ConditionKind kind) noexcept {
   switch (kind) {

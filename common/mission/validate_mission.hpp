@@ -18,6 +18,10 @@ namespace vfleet::mission {
 
 Errors ValidateMission(const MissionSpec& mission);
 
+// The rule for every name of a mission (phases, contacts, bindings, operator commands): at most
+// kMaxNameLength characters, none of them a control character. A problem goes to `out` at `path`.
+void CheckName(const std::string& name, const std::string& path, Errors& out);
+
 // ValidateMission, keeping what the checks built: each phase's tree compiled as it stands (with
 // the placeholders its bindings replace at the phase's start), in phase order. What the
 // controller runs; field::Validate runs once per phase, inside field::Compile.

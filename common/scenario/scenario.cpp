@@ -75,6 +75,11 @@ void ReadClock(const YAML::Node& node, const std::string& path, ClockConfig& c, 
   RequireIn(r, "speed", c.speed, kSlowestClock, kFastestClock, "");
   RequireIn(r, "step_timeout_s", c.step_timeout_s, 0, kLongestStepTimeoutS, " s", true);
   RequireIn(r, "watchdog_s", c.watchdog_s, 0, 3600, " s", true);
+  // A run shorter than one control period has no step: it would "pass" having done nothing.
+  if (r.ok() && c.duration_s < c.period_s) {
+    r.Fail("duration_s", "is shorter than one control period (period_s " + ShortNumber(c.period_s) + " s), got " +
+                             ShortNumber(c.duration_s));
+  }
   if (mode == "realtime") c.speed = 1;
   r.Finish();
 }
@@ -490,6 +495,12 @@ Result<Scenario> LoadScenario(const std::string& path) {
     return errors;
   }
   return s;
+}
+
+Result<bool> CheckDuration(const ClockConfig& clock, double duration_s) {
+  if (duration_s >= clock.period_s) return true;
+  return Error{"--duration", "is shorter than one control period (" + ShortNumber(clock.period_s) + " s), got " +
+                                 ShortNumber(duration_s)};
 }
 
 Result<bool> OverrideClock(ClockConfig& clock, const std::string& text) {

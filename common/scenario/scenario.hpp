@@ -172,4 +172,8 @@ Result<Scenario> LoadScenario(const std::string& path);
 // (simulated seconds per wall second, e.g. scaled:4). An error says what is wrong with `text`.
 Result<bool> OverrideClock(ClockConfig& clock, const std::string& text);
 
+// A command line's --duration against the clock: a run of at least one control period (a
+// shorter one has no step, and would pass having done nothing).
+Result<bool> CheckDuration(const ClockConfig& clock, double duration_s);
+
 }  // namespace vfleet::scenario

@@ -186,15 +186,19 @@ int ReplayBoat(const RecordedRun& rec, const BoatConfig& boat, std::ostream& out
     return 2;
   }
 
-  // A run with a contact range sent the boat lists of its own: it reads those, cut as they say.
-  if (config.contacts.range_m <= 0) {
-    auto range = RecordedContactRange(rec, config.id);
-    if (!range) {
-      out << who << ToString(range.errors()) << "\n";
-      return 2;
-    }
-    config.contacts.range_m = *range;
+  // A run with a contact range sent the boat lists of its own: it reads those, cut as they say
+  // (or at --contact-range). A run without one has none such, so a range cannot be replayed.
+  auto range = RecordedContactRange(rec, config.id);
+  if (!range) {
+    out << who << ToString(range.errors()) << "\n";
+    return 2;
   }
+  if (config.contacts.range_m > 0 && *range <= 0) {
+    out << who << "--contact-range: " << file << " holds no contact list of boat '" << config.id
+        << "'s own (its run had no contact range), so the boat would hear nothing; leave the option out\n";
+    return 2;
+  }
+  if (config.contacts.range_m <= 0) config.contacts.range_m = *range;
 
   transport::memory::MemoryDomain domain;
   auto feeder_bus = domain.Join("replay");

@@ -82,6 +82,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (options.duration_s) {
+    if (auto ok = vfleet::scenario::CheckDuration(scenario->clock, *options.duration_s); !ok) {
+      std::cerr << "vfleet-launch: " << vfleet::ToString(ok.errors()) << '\n';
+      return 2;
+    }
+  }
   if (app.get_option("--view")->count() > 0 && options.view.empty()) options.view = "127.0.0.1:8080";
   if (std::string why; !options.view.empty() && !vfleet::service::ParseListenAddress(options.view, why)) {
     std::cerr << "vfleet-launch: --view: " << why

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
@@ -62,7 +63,11 @@ void WriteSummary(const scenario::Scenario& s, const Record& r, const std::vecto
   }
   j["passed"] = passed;
   j["scenario"] = s.name;
-  j["scenario_file"] = s.path;
+  // Absolute: the run folder is read from anywhere (vfleet-view RUN_DIR), not only from where the
+  // launcher was started.
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(s.path, ec);
+  j["scenario_file"] = ec ? s.path : absolute.lexically_normal().string();
   j["domain_id"] = info.domain_id;
   j["simulated_s"] = r.last_t_s;
   j["wall_s"] = info.wall_s;

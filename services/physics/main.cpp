@@ -39,6 +39,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (options.duration_s) {
+    if (auto ok = vfleet::scenario::CheckDuration(scenario->clock, *options.duration_s); !ok) {
+      std::cerr << "vfleet-physics: " << vfleet::ToString(ok.errors()) << '\n';
+      return 2;
+    }
+  }
   vfleet::service::InstallStopHandlers();
   try {
     auto bus = vfleet::service::MakeBus(dds, "physics", "vfleet-physics");

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "common/scenario/scenario.hpp"
+#include "common/transport/domain_claim.hpp"
 #include "services/common/service_support.hpp"
 #include "services/record/republisher.hpp"
 #include "services/common/command_line.hpp"
@@ -37,6 +38,15 @@ int main(int argc, char** argv) {
   if (!recording->other_contract.empty()) {
     std::cerr << "vfleet-replay: warning: " << file << ": " << recording->other_contract
               << "; readers of this version may refuse its samples\n";
+  }
+  // Held while it replays: a recording published into a running fleet would be taken for its
+  // own traffic (missions, the end of the run), and a launcher must not start on this domain.
+  const transport::DomainClaim claim = transport::DomainClaim::Take(dds.domain_id);
+  if (claim.outcome() == transport::DomainClaim::Outcome::kHeld) {
+    std::cerr << "vfleet-replay: DDS domain " << dds.domain_id
+              << " is in use by a vfleet-launch (or another vfleet-replay) on this host: a replay into a running fleet "
+                 "would mix the recording into its run; give a domain of its own with --domain\n";
+    return 2;
   }
   auto bus = service::MakeRawBus(dds, "replay", "vfleet-replay");
   if (!bus) return 2;

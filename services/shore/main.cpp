@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/mission/mission_yaml.hpp"
+#include "common/mission/validate_mission.hpp"
 #include "common/msgs/names.hpp"
 #include "common/scenario/scenario.hpp"
 #include "services/common/service_support.hpp"
@@ -101,6 +102,17 @@ int main(int argc, char** argv) {
     } else if (*command && verb == "operator" && argument.empty()) {
       std::cerr << "vfleet-shore command operator: give the command NAME\n";
       return 2;
+    } else if (*command && verb != "operator" && !argument.empty()) {
+      std::cerr << "vfleet-shore command " << verb << ": takes no NAME (only operator does), got '" << argument << "'\n";
+      return 2;
+    } else if (*command && verb == "operator") {
+      // The name an `operator` condition of a mission waits for, held to the same rules.
+      vfleet::Errors problems;
+      vfleet::mission::CheckName(argument, "command operator NAME", problems);
+      if (!problems.empty()) {
+        std::cerr << "vfleet-shore " << vfleet::ToString(problems) << " ('" << argument << "')\n";
+        return 2;
+      }
     }
 
     auto bus = vfleet::service::MakeBus(dds, "shore", "vfleet-shore");

@@ -203,21 +203,33 @@ std::vector<std::string> ShoreStation::CommandAcknowledged(const std::string& ta
     }
     return waiting;
   };
-  // The boats' statuses are transient local: the first one heard means discovery is under way,
-  // and the others follow within moments (a boat heard later still gets the resends).
+  // The boats' statuses are transient local, but each boat's writer is discovered on its own: the
+  // fleet heard grows for a while. A command to every boat is done only once every boat heard has
+  // acknowledged it and no new boat has been heard for kFleetSettle (else the first boat's quick
+  // answer would end it with the others never told).
+  constexpr std::chrono::milliseconds kFleetSettle{1000};
+  std::size_t heard = fleet_.size();
+  Clock::TimePoint grew = clock_.Now();
+  const auto settled = [&] {
+    if (fleet_.size() != heard) {
+      heard = fleet_.size();
+      grew = clock_.Now();
+    }
+    return target != "*" || (!fleet_.empty() && clock_.Now() - grew >= kFleetSettle);
+  };
   Update(nullptr);
-  while ((target == "*" ? fleet_.empty() : !fleet_.count(target)) && clock_.Now() < deadline &&
-         !service::StopRequested()) {
+  while ((target == "*" ? !settled() : !fleet_.count(target)) && clock_.Now() < deadline && !service::StopRequested()) {
     Spin(std::chrono::milliseconds(50), nullptr);
   }
   const msgs::FleetCommand c = NewCommand(target, kind, argument);
   const auto resend_every = std::chrono::milliseconds(500);
+  const auto done = [&] { return settled() && unacknowledged(c.sequence).empty(); };
   while (!service::StopRequested() && Send(c)) {
     const auto resend_at = std::min(clock_.Now() + resend_every, deadline);
-    while (!unacknowledged(c.sequence).empty() && clock_.Now() < resend_at && !service::StopRequested()) {
+    while (!done() && clock_.Now() < resend_at && !service::StopRequested()) {
       Spin(std::chrono::milliseconds(20), nullptr);
     }
-    if (unacknowledged(c.sequence).empty() || clock_.Now() >= deadline) break;
+    if (done() || clock_.Now() >= deadline) break;
   }
   const std::vector<std::string> missing = unacknowledged(c.sequence);
   for (const auto& id : targets()) {
@@ -239,10 +251,11 @@ void ShoreStation::PrintTable(std::ostream& out) const {
     const msgs::BoatStatus& s = seen.status;
     char ago[32];  // the status's own (simulation) time: a cached status is not a fresh one
     std::snprintf(ago, sizeof ago, "t=%.1f s", static_cast<double>(s.stamp_ns) * 1e-9);
-    std::snprintf(line, sizeof line, "%-11s %-8s %-16s %-20s %8u %12s  %s\n", id.c_str(), std::string(ModeName(s.mode)).c_str(),
-                  s.phase.c_str(), s.mission_name.c_str(), s.mission_revision, ago,
-                  s.rejected_revision ? (std::to_string(s.rejected_revision) + ": " + s.rejection).c_str() : "");
-    out << line;
+    // The columns fit the line (every name is bounded on the wire); a refusal's reason, which may
+    // be long, goes after them whole.
+    std::snprintf(line, sizeof line, "%-11s %-8s %-16s %-20s %8u %12s  ", id.c_str(), std::string(ModeName(s.mode)).c_str(),
+                  s.phase.c_str(), s.mission_name.c_str(), s.mission_revision, ago);
+    out << line << (s.rejected_revision ? std::to_string(s.rejected_revision) + ": " + s.rejection : std::string()) << "\n";
   }
   if (fleet_.empty()) out << "(no boat has reported)\n";
 }

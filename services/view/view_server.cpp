@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/core/decimal.hpp"
 #include "services/common/service_support.hpp"
 
 namespace vfleet::view {
@@ -38,12 +39,7 @@ void JsonError(httplib::Response& res, int status, const std::string& message) {
 std::optional<double> Number(const httplib::Request& req, httplib::Response& res, const char* name, double fallback) {
   if (!req.has_param(name)) return fallback;
   const std::string text = req.get_param_value(name);
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
+  if (const std::optional<double> v = ParseDecimal(text)) return v;
   JsonError(res, 400, std::string("parameter '") + name + "' is not a number: '" + text + "'");
   return std::nullopt;
 }

@@ -150,6 +150,17 @@ def test_push_and_reject():
         r = shore("command", "stop", "--id", "m9", "--ack-timeout", "2")
         check(r.returncode == 1 and "m9: no acknowledgement of command 'stop'" in r.stdout,
               f"a command to a boat that is not there is not acknowledged (exit {r.returncode})")
+        # To every boat: each new station hears the boats one by one as it discovers them, and
+        # "all did" must mean both, not the first to answer (3 rounds, each a fresh process).
+        for verb in ("stop", "resume", "stop"):
+            r = shore("command", verb)
+            check(r.returncode == 0 and all(f"{b}: acknowledged command '{verb}'" in r.stdout for b in ("m1", "m2")),
+                  f"'vfleet-shore command {verb}' to every boat: both acknowledge ({r.stdout.strip()!r})")
+        r = shore("command", "stop", "now")
+        check(r.returncode == 2 and "takes no NAME" in r.stderr, f"a stray argument is refused (exit {r.returncode})")
+        r = shore("command", "operator", "x" * 40)
+        check(r.returncode == 2 and "longer than 31 characters" in r.stderr,
+              f"an operator command name longer than the wire carries is refused (exit {r.returncode})")
     finally:
         run.send_signal(signal.SIGINT)
         try:

@@ -25,6 +25,7 @@ DDS domain), read by vfleet's own tools and by an independent MCAP implementatio
 Usage: record_test.py BIN_DIR SOURCE_DIR WORK_DIR CASE
 """
 import csv
+import fcntl
 import os
 import re
 import shutil
@@ -125,6 +126,9 @@ def test_lockstep():
           f"replay of a boat the recording lacks is refused, naming the boats it holds: {err.strip()}")
     code, _, err = run(["vfleet-boat", "--replay", mcap, "--id", "m1", "--controller", "rudder_gain=3"])
     check(code == 2 and "no such motorboat controller parameter" in err, f"an unknown parameter is refused: {err.strip()}")
+    code, text, err = run(["vfleet-boat", "--replay", mcap, "--id", "m1", "--contact-range", "100"])
+    check(code == 2 and "holds no contact list of boat 'm1's own" in text + err,
+          f"a contact range for a run that had none is refused, not replayed deaf (exit {code})")
 
 
 def test_killed():
@@ -183,6 +187,14 @@ def test_republish():
     check(os.path.isfile(first), "a 60 s run recorded")
     second = os.path.join(WORK, "re-recorded.mcap")
     domain = "177"
+    # A domain a fleet of this host runs on (its launcher holds the domain's lock, as this test does
+    # for a moment) is refused: the recording would mix into that run.
+    with open(f"/tmp/vfleet-domain-{domain}.lock", "a") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        code, _, err = run(["vfleet-replay", first, "--domain", domain])
+        fcntl.flock(held, fcntl.LOCK_UN)
+    check(code == 2 and f"DDS domain {domain} is in use" in err, f"a replay onto a running fleet's domain is refused "
+                                                                 f"(exit {code}: {err.strip()[-160:]!r})")
     topics = "vf_fleet_state,vf_actuator_command,vf_contacts,vf_wind,vf_mission,vf_run_state"
     recorder = subprocess.Popen([os.path.join(BIN, "vfleet-record"), "--domain", domain, "-o", second, "--topics", topics,
                                  "--progress-every", "0"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

@@ -165,7 +165,8 @@ def test_replay(out):
               "the replay shows the run's four boats, as a replay")
         check(bool(later), f"simulated time moves on in the replay ({first and first['t_s']} -> {later and later['t_s']})")
         for query, code in (("api/mission?boat=%FF", 404), ("api/events?since=1e300", 200),
-                            ("api/field?boat=s1&extent=nan", 400), ("api/field?boat=s1&grid=2.5", 400)):
+                            ("api/field?boat=s1&extent=nan", 400), ("api/field?boat=s1&grid=2.5", 400),
+                            ("api/field?boat=s1&extent=0x10", 400), ("api/field?boat=s1&extent=%20100", 400)):
             status, body = get(url + query)
             check(status == code and isinstance(body, dict), f"GET /{query}: {status}")
         # Eight pages may stream at once; a ninth is told so, and the server stops with them open.

@@ -116,6 +116,8 @@ TEST_CASE("numbers beyond what a scenario may ask for are refused with the key a
            {"clock: {duration_s: 1e300}\n", "clock.duration_s: must be in ]0, 31622400] s, got 1e+300"},
            {"clock: {mode: scaled, speed: 1e-300}\n", "clock.speed: must be in [0.001, 1000], got 1e-300"},
            {"clock: {step_timeout_s: 1e300}\n", "clock.step_timeout_s: must be in ]0, 3600] s"},
+           {"clock: {period_s: 1, duration_s: 0.5}\n",
+            "clock.duration_s: is shorter than one control period (period_s 1 s), got 0.5"},
            {"wind: {seed: -1}\n", "wind.seed: must be a whole number in [0, 4294967295], got -1"},
            {"wind: {seed: 2.5}\n", "wind.seed: must be a whole number"},
            {"wind: {gust_mps: 1e300}\n", "wind.gust_mps: must be in [0, 40] m/s"},
@@ -274,6 +276,15 @@ TEST_CASE("a named pipe no one writes to is an empty file, not a wait for ever",
   rmdir(dir);
   REQUIRE_FALSE(s.ok());
   CHECK(ToString(s.errors()) == fifo + ": empty: holds no YAML document");
+}
+
+TEST_CASE("a command line's --duration must hold one control period at least", "[scenario][errors]") {
+  ClockConfig clock;
+  clock.period_s = 0.5;
+  CHECK(CheckDuration(clock, 0.5).ok());
+  const auto short_run = CheckDuration(clock, 0.2);
+  REQUIRE_FALSE(short_run.ok());
+  CHECK(ToString(short_run.errors()) == "--duration: is shorter than one control period (0.5 s), got 0.2");
 }
 
 TEST_CASE("a boat shares its intent unless the scenario says share_intent: false", "[scenario]") {
