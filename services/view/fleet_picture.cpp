@@ -84,9 +84,18 @@ void FleetPicture::OnContacts(const msgs::ContactList& list, Clock::TimePoint no
 void FleetPicture::OnWind(const msgs::Wind& wind) { wind_ = wind; }
 
 void FleetPicture::OnMission(const msgs::Mission& mission) {
-  auto it = missions_.find(mission.vehicle_id);
-  if (it != missions_.end() && it->second.revision > mission.revision) return;
-  missions_[mission.vehicle_id] = mission;
+  auto& kept = missions_[mission.vehicle_id];
+  kept[mission.revision] = mission;
+  while (kept.size() > kKeptRevisions) kept.erase(kept.begin());
+}
+
+const msgs::Mission* FleetPicture::RunningMission(const std::string& boat) const {
+  auto it = missions_.find(boat);
+  if (it == missions_.end() || it->second.empty()) return nullptr;
+  auto st = statuses_.find(boat);
+  if (st == statuses_.end()) return &it->second.rbegin()->second;
+  auto running = it->second.find(st->second.status.mission_revision);
+  return running == it->second.end() ? nullptr : &running->second;
 }
 
 void FleetPicture::OnEvent(const msgs::Event& event) {
@@ -233,9 +242,9 @@ json FleetPicture::Events(std::uint64_t since) const {
 }
 
 Result<json> FleetPicture::Mission(const std::string& boat) const {
-  auto it = missions_.find(boat);
-  if (it == missions_.end()) return Error{"boat", "no mission heard for '" + boat + "'"};
-  const mission::MissionSpec& spec = it->second.spec;
+  const msgs::Mission* running = RunningMission(boat);
+  if (!running) return Error{"boat", "no mission heard that '" + boat + "' runs"};
+  const mission::MissionSpec& spec = running->spec;
   json circles = json::array(), polygons = json::array();
   for (const auto& phase : spec.phases) {
     for (const auto& t : phase.transitions) {
@@ -250,19 +259,17 @@ Result<json> FleetPicture::Mission(const std::string& boat) const {
     phase = spec.phases[st->second.status.phase_index].name;
     tree = field::PrintFieldYaml(spec.phases[st->second.status.phase_index].field);
   }
-  return json{{"boat", boat},          {"name", spec.name},   {"revision", it->second.revision}, {"phase", phase},
+  return json{{"boat", boat},          {"name", spec.name},   {"revision", running->revision}, {"phase", phase},
               {"tree", tree},          {"circles", circles},  {"polygons", polygons}};
 }
 
 Result<FieldInputs> FleetPicture::FieldInputsOf(const std::string& boat) const {
   const msgs::VehicleState* state = StateOf(boat);
   if (!state) return Error{"boat", "no state heard for '" + boat + "'"};
-  auto m = missions_.find(boat);
+  const msgs::Mission* m = RunningMission(boat);
   auto st = statuses_.find(boat);
-  if (m == missions_.end() || st == statuses_.end() || st->second.status.mission_revision != m->second.revision) {
-    return Error{"boat", "'" + boat + "' runs no mission the view has heard"};
-  }
-  FieldInputs in{boat, *state, *fleet_, {}, m->second.spec, st->second.status, wind_};
+  if (m == nullptr || st == statuses_.end()) return Error{"boat", "'" + boat + "' runs no mission the view has heard"};
+  FieldInputs in{boat, *state, *fleet_, {}, m->spec, st->second.status, wind_};
   for (const msgs::ContactList* list : LatestLists()) in.lists.push_back(*list);
   // The range the lists say the boats hear within; the scenario's for recordings made before
   // the list of every contact carried it.

@@ -68,6 +68,7 @@ class FleetPicture {
 
   // The events kept for /api/events: older ones are dropped (events_total counts them all).
   static constexpr std::size_t kKeptEvents = 2000;
+  static constexpr std::size_t kKeptRevisions = 8;  // per boat: the one it runs and those sent since
   // A broadcaster's last list this much simulated time older than the fleet's state: its
   // contacts are drawn stale (it has gone quiet).
   static constexpr double kQuietListS = 10.0;
@@ -88,6 +89,9 @@ class FleetPicture {
 
   std::vector<const msgs::ContactList*> LatestLists() const;
   const msgs::VehicleState* StateOf(const std::string& boat) const;
+  // The mission the boat runs: the revision its status names, if heard (a revision it refused is
+  // heard too, and is not the one it runs); with no status yet, the newest heard.
+  const msgs::Mission* RunningMission(const std::string& boat) const;
 
   std::string source_;
   std::optional<scenario::Scenario> scenario_;
@@ -97,7 +101,7 @@ class FleetPicture {
   std::map<std::string, Listed> contacts_;  // by broadcasting source
   std::optional<Clock::TimePoint> contacts_at_;
   std::optional<msgs::Wind> wind_;
-  std::map<std::string, msgs::Mission> missions_;
+  std::map<std::string, std::map<std::uint32_t, msgs::Mission>> missions_;  // by boat, by revision
   std::deque<std::pair<std::uint64_t, msgs::Event>> events_;  // (sequence from 1, event)
   std::uint64_t events_total_ = 0;
   std::uint64_t fleet_updates_ = 0;

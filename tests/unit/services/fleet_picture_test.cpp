@@ -195,14 +195,25 @@ TEST_CASE("the view's field of a boat: its mission's phase where its status stan
   for (const auto& s : (*out_of_range)["samples"]) CHECK(s[2].get<double>() > 0);  // go_x alone
   p.OnContacts(List(2, 0, 1, {Contact("rock", 10, 0)}), kNow);  // no range again
 
-  // A status of another revision than the mission heard: the view does not guess.
+  // A status of another revision than the missions heard: the view does not guess.
   p.OnStatus(Status("m1", 1, 0), kNow);
   CHECK_FALSE(p.Field("m1", 100, 5));
-  // An older revision of the mission does not replace a newer one.
+  CHECK_FALSE(p.Mission("m1"));
+  // Once that revision is heard, it is the one shown: the one the boat runs.
   p.OnMission(Mission("m1", 1));
+  REQUIRE(p.Field("m1", 100, 5));
+  CHECK((*p.Mission("m1"))["revision"] == 1);
+  p.OnStatus(Status("m1", 2, 0), kNow);
   auto m = p.Mission("m1");
   REQUIRE(m);
   CHECK((*m)["revision"] == 2);
   REQUIRE((*m)["circles"].size() == 1);
   CHECK((*m)["circles"][0]["radius_m"] == 20);
+  // A newer revision that the boat refuses (its status keeps naming 2) changes nothing shown.
+  p.OnMission(Mission("m1", 7));
+  msgs::BoatStatus refused = Status("m1", 2, 0);
+  refused.rejected_revision = 7;
+  p.OnStatus(refused, kNow);
+  CHECK((*p.Mission("m1"))["revision"] == 2);
+  CHECK(p.Field("m1", 100, 5));
 }
