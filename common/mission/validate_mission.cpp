@@ -22,7 +22,6 @@ bool Finite(std::initializer_list<double> values) {
   return true;
 }
 
-
 void CheckTransition(const MissionSpec& m, const Transition& t, const std::string& path, Errors& out) {
   if (static_cast<int>(t.condition) > static_cast<int>(kLastConditionKind)) {
     out.push_back({path + ".when", "unknown condition kind " + std::to_string(static_cast<int>(t.condition))});
