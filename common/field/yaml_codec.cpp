@@ -34,7 +34,9 @@ std::string Describe(const YAML::Node& node) {
 
 // A parameter's number: config::ReadYamlNumber's, non-finite ones included (validation names
 // them: "must be finite").
-bool ReadNumber(const YAML::Node& node, double& out, std::string& why) { return config::ReadYamlNumber(node, out, &why); }
+bool ReadNumber(const YAML::Node& node, double& out, std::string& why) {
+  return config::ReadYamlNumber(node, out, &why);
+}
 
 class Parser {
  public:

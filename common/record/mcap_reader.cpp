@@ -86,7 +86,8 @@ class Reader {
       if (length > size_ - offset - 9) {
         const std::string what = RecordName(op) + " record of " + std::to_string(length) + " bytes";
         if (closed) {
-          return Error{path_ + " " + At(offset), "a " + what + " runs past the end of the file (" + std::to_string(size_) +
+          return Error{path_ + " " + At(offset), "a " + what + " runs past the end of the file (" +
+                                                     std::to_string(size_) +
                                                      " bytes), which its writer closed: the file is corrupt"};
         }
         return Truncated(offset, what);
@@ -160,8 +161,9 @@ class Reader {
   McapReadReport Truncated(std::uint64_t offset, const std::string& what) {
     const std::string where = what.empty() ? ", after its last complete record and before any footer"
                                            : ", inside " + what + " that starts at byte " + std::to_string(offset);
-    const std::string chunks = report_.chunks == 1 ? "the 1 complete chunk before it was read"
-                                                   : "the " + std::to_string(report_.chunks) + " complete chunks before it were read";
+    const std::string chunks = report_.chunks == 1
+                                   ? "the 1 complete chunk before it was read"
+                                   : "the " + std::to_string(report_.chunks) + " complete chunks before it were read";
     report_.truncated = "the file ends at byte " + std::to_string(size_) + where +
                         " (its writer was stopped before closing it?): " + chunks;
     return report_;
@@ -202,7 +204,8 @@ class Reader {
         if (!in.ok()) return Error{where, "malformed schema record"};
         s.data.assign(reinterpret_cast<const char*>(p), n);
         if (s.id == 0) return Error{where, "schema id 0 is reserved"};
-        if (const auto known = schemas_.find(s.id); known != schemas_.end() &&
+        if (const auto known = schemas_.find(s.id);
+            known != schemas_.end() &&
             (known->second.name != s.name || known->second.encoding != s.encoding || known->second.data != s.data)) {
           return Error{where, "schema " + std::to_string(s.id) + " defined again as '" + s.name + "', already '" +
                                   known->second.name + "' with other content"};

@@ -381,8 +381,8 @@ void BoatNode::Answer() {
   if (!v.allFinite() && overflow_logged_phase_ != status_.phase) {
     overflow_logged_phase_ = status_.phase;
     std::ostringstream what;
-    what << "t=" << Seconds(t_s) << " s: the field of phase '" << status_.phase << "' is not finite at (" << position.x()
-         << ", " << position.y() << ") (" << v.x() << " " << v.y()
+    what << "t=" << Seconds(t_s) << " s: the field of phase '" << status_.phase << "' is not finite at ("
+         << position.x() << ", " << position.y() << ") (" << v.x() << " " << v.y()
          << "): its parameters overflow the range of doubles there; no direction to steer by";
     service::Log(who_, what.str());
   }

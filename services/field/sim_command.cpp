@@ -238,8 +238,8 @@ int Sim(const SimArgs& args, std::ostream& err) {
     return !std::isfinite(r.field_x) || !std::isfinite(r.field_y);
   });
   if (overflow != track->end()) {
-    err << "warning: the field is not finite at t = " << Num(overflow->t_s) << " s, (" << Fixed(overflow->x_m, 1) << ", "
-        << Fixed(overflow->y_m, 1) << ") m (" << overflow->field_x << " " << overflow->field_y
+    err << "warning: the field is not finite at t = " << Num(overflow->t_s) << " s, (" << Fixed(overflow->x_m, 1)
+        << ", " << Fixed(overflow->y_m, 1) << ") m (" << overflow->field_x << " " << overflow->field_y
         << "): its parameters overflow the range of doubles there, and the boat has no direction to steer by\n";
   }
   const vehicle::TrackSample& last = track->back();

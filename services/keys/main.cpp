@@ -12,8 +12,8 @@
 #include "common/scenario/scenario.hpp"
 #include "common/security/keystore.hpp"
 #include "common/security/roles.hpp"
-#include "services/keys/keystore_maker.hpp"
 #include "services/common/command_line.hpp"
+#include "services/keys/keystore_maker.hpp"
 
 namespace {
 
@@ -131,7 +131,8 @@ int main(int argc, char** argv) {
 
   auto* check = app.add_subcommand("check", "Explain what is wrong with a keystore, or print every identity's dates");
   check->add_option("DIR", dir, "Keystore folder")->required();
-  check->add_option("--scenario", scenario_path, "The fleet's scenario: every one of its boats must have an identity too");
+  check->add_option("--scenario", scenario_path,
+                    "The fleet's scenario: every one of its boats must have an identity too");
 
   if (const auto exit_status = vfleet::service::ParseCommandLine(app, argc, argv)) return *exit_status;
   const Keystore k(dir);

@@ -175,7 +175,8 @@ bool CheckInputsExist(const scenario::Scenario& s, const LaunchOptions& o, bool 
       const bool regular = std::filesystem::is_regular_file(file, ec);
       if (regular && access(file.c_str(), R_OK) == 0) continue;
       out << "vfleet-launch: " << s.path << ": ais.files[" << i << "]: " << file
-          << (std::filesystem::exists(file, ec) ? (regular ? " cannot be read" : " is not a file") : " does not exist") << "\n";
+          << (std::filesystem::exists(file, ec) ? (regular ? " cannot be read" : " is not a file") : " does not exist")
+          << "\n";
       ok = false;
     }
   }
@@ -379,8 +380,10 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   physics_argv.insert(physics_argv.end(), {"--expect-readers", std::to_string(state_readers)});
   now.push_back({"physics", physics_argv, logs + "/physics.log"});
 
-  out << "vfleet-launch: scenario '" << s.name << "' (" << s.boats.size() << (s.boats.size() == 1 ? " boat, " : " boats, ")
-      << s.obstacles.size() << (s.obstacles.size() == 1 ? " obstacle" : " obstacles") << "), DDS domain " << o.dds.domain_id << ", " << bus->transport_description() << "\n"
+  out << "vfleet-launch: scenario '" << s.name << "' (" << s.boats.size()
+      << (s.boats.size() == 1 ? " boat, " : " boats, ") << s.obstacles.size()
+      << (s.obstacles.size() == 1 ? " obstacle" : " obstacles") << "), DDS domain " << o.dds.domain_id << ", "
+      << bus->transport_description() << "\n"
       << "  run folder " << o.out_dir << "\n";
   Supervisor supervisor;
   // A restarted recorder would start run.mcap anew: it is not restarted, and a recording cut short
@@ -438,7 +441,8 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       // (the live view only watches: without it the run is the same).
       if (f.exit_code == kRefusedInputExit && f.process != "view" && refused.empty()) {
         refused = f.process;
-        info.problems.push_back(f.process + " refused its input or set-up (exit status 2), so the run was stopped" + where);
+        info.problems.push_back(f.process + " refused its input or set-up (exit status 2), so the run was stopped" +
+                                where);
       }
     }
     for (std::size_t i : changes.restarted) report(msgs::EventKind::kProcessRestarted, supervisor.faults()[i], "restarted");

@@ -7,9 +7,9 @@
 #include "common/mission/validate_mission.hpp"
 #include "common/msgs/names.hpp"
 #include "common/scenario/scenario.hpp"
+#include "services/common/command_line.hpp"
 #include "services/common/service_support.hpp"
 #include "services/shore/shore_station.hpp"
-#include "services/common/command_line.hpp"
 
 namespace {
 
@@ -103,7 +103,8 @@ int main(int argc, char** argv) {
       std::cerr << "vfleet-shore command operator: give the command NAME\n";
       return 2;
     } else if (*command && verb != "operator" && !argument.empty()) {
-      std::cerr << "vfleet-shore command " << verb << ": takes no NAME (only operator does), got '" << argument << "'\n";
+      std::cerr << "vfleet-shore command " << verb << ": takes no NAME (only operator does), got '" << argument
+                << "'\n";
       return 2;
     } else if (*command && verb == "operator") {
       // The name an `operator` condition of a mission waits for, held to the same rules.

@@ -253,9 +253,11 @@ void ShoreStation::PrintTable(std::ostream& out) const {
     std::snprintf(ago, sizeof ago, "t=%.1f s", static_cast<double>(s.stamp_ns) * 1e-9);
     // The columns fit the line (every name is bounded on the wire); a refusal's reason, which may
     // be long, goes after them whole.
-    std::snprintf(line, sizeof line, "%-11s %-8s %-16s %-20s %8u %12s  ", id.c_str(), std::string(ModeName(s.mode)).c_str(),
-                  s.phase.c_str(), s.mission_name.c_str(), s.mission_revision, ago);
-    out << line << (s.rejected_revision ? std::to_string(s.rejected_revision) + ": " + s.rejection : std::string()) << "\n";
+    std::snprintf(line, sizeof line, "%-11s %-8s %-16s %-20s %8u %12s  ", id.c_str(),
+                  std::string(ModeName(s.mode)).c_str(), s.phase.c_str(), s.mission_name.c_str(), s.mission_revision,
+                  ago);
+    out << line << (s.rejected_revision ? std::to_string(s.rejected_revision) + ": " + s.rejection : std::string())
+        << "\n";
   }
   if (fleet_.empty()) out << "(no boat has reported)\n";
 }
