@@ -204,21 +204,27 @@ std::vector<std::string> ShoreStation::CommandAcknowledged(const std::string& ta
     return waiting;
   };
   // The boats' statuses are transient local, but each boat's writer is discovered on its own: the
-  // fleet heard grows for a while. A command to every boat is done only once every boat heard has
-  // acknowledged it and no new boat has been heard for kFleetSettle (else the first boat's quick
-  // answer would end it with the others never told).
-  constexpr std::chrono::milliseconds kFleetSettle{1000};
-  std::size_t heard = fleet_.size();
+  // fleet heard grows for a while. The command goes out as soon as one boat is heard (a stop must
+  // not wait), and is resent; to every boat it is done only once every status writer matched has
+  // been heard, every boat heard has acknowledged, and neither count has grown for kFleetSettle
+  // (else the first boat's quick answer would end it with the others never told).
+  constexpr std::chrono::milliseconds kFleetSettle{2000};
+  std::size_t heard = 0;
+  int matched = 0;
   Clock::TimePoint grew = clock_.Now();
   const auto settled = [&] {
-    if (fleet_.size() != heard) {
+    if (target != "*") return true;
+    const int writers = status_in_.matched_writers();
+    if (fleet_.size() != heard || writers != matched) {
       heard = fleet_.size();
+      matched = writers;
       grew = clock_.Now();
     }
-    return target != "*" || (!fleet_.empty() && clock_.Now() - grew >= kFleetSettle);
+    return !fleet_.empty() && static_cast<int>(fleet_.size()) >= matched && clock_.Now() - grew >= kFleetSettle;
   };
   Update(nullptr);
-  while ((target == "*" ? !settled() : !fleet_.count(target)) && clock_.Now() < deadline && !service::StopRequested()) {
+  while ((target == "*" ? fleet_.empty() : !fleet_.count(target)) && clock_.Now() < deadline &&
+         !service::StopRequested()) {
     Spin(std::chrono::milliseconds(50), nullptr);
   }
   const msgs::FleetCommand c = NewCommand(target, kind, argument);
