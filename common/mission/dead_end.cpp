@@ -55,13 +55,23 @@ DeadEndDetector::Result DeadEndDetector::Update(const DeadEndInput& in) {
 
 DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
   if (!in.steering) {
-    window_.clear();
+    Clear();
     return {};
   }
   const double forward = in.velocity.dot(Eigen::Vector2d(std::cos(in.heading_rad), std::sin(in.heading_rad)));
   const double turn = window_.empty() ? 0.0 : WrapPi(in.heading_rad - window_.back().heading_rad);
-  window_.push_back({in.t_s, in.position, in.velocity.norm(), forward, in.heading_rad, in.field.norm(), turn});
-  while (!window_.empty() && window_.front().t_s < in.t_s - kWindowS) window_.pop_front();
+  const double total = window_.empty() ? 0.0 : window_.back().total_turn_rad + turn;
+  const std::uint64_t seq = next_seq_++;
+  window_.push_back({in.t_s, in.position, in.velocity.norm(), forward, in.heading_rad, in.field.norm(), turn, total, seq});
+  while (!least_total_.empty() && least_total_.back().total_turn_rad >= total) least_total_.pop_back();
+  least_total_.push_back({seq, total});
+  while (!greatest_total_.empty() && greatest_total_.back().total_turn_rad <= total) greatest_total_.pop_back();
+  greatest_total_.push_back({seq, total});
+  while (!window_.empty() && window_.front().t_s < in.t_s - kWindowS) {
+    if (least_total_.front().seq == window_.front().seq) least_total_.pop_front();
+    if (greatest_total_.front().seq == window_.front().seq) greatest_total_.pop_front();
+    window_.pop_front();
+  }
 
   for (std::size_t i = 0; i < in.contact_count; ++i) {
     const field::LiveContact& c = in.contacts[i];
@@ -108,7 +118,7 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
   }
   // Turned twice round one way from some sample j, without getting 40 m from where it was then.
   double turned = 0, farthest = 0;
-  for (std::size_t i = window_.size(); i-- > 1;) {
+  for (std::size_t i = MayHaveCircled() ? window_.size() : 0; i-- > 1;) {
     turned += window_[i].turn_rad;
     const Sample& j = window_[i - 1];
     if (std::abs(turned) >= kCirclingTurnsRad) {
@@ -126,6 +136,22 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
             Printf("the field under %.2f for %.1f s", kVanishingField, in.t_s - vanishing), ""};
   }
   return {};
+}
+
+void DeadEndDetector::Clear() {
+  window_.clear();
+  least_total_.clear();
+  greatest_total_.clear();
+}
+
+bool DeadEndDetector::MayHaveCircled() const {
+  if (window_.empty()) return false;
+  const double newest = window_.back().total_turn_rad;
+  const double reach = std::max(newest - least_total_.front().total_turn_rad,
+                                greatest_total_.front().total_turn_rad - newest);
+  // The scan sums the turns one by one; the totals differ from its sums by rounding only (and a
+  // total that is not a number leaves the answer to the scan).
+  return !(reach < kCirclingTurnsRad - 1e-9);
 }
 
 }  // namespace vfleet::mission

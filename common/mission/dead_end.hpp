@@ -21,6 +21,7 @@
 //                   motorboats head on still got 2.5 m apart from there)
 // Judged only while the boat steers by a field (not halted, not stopped by its mission).
 
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <optional>
@@ -77,10 +78,14 @@ class DeadEndDetector {
   const DeadEnd& current() const noexcept { return current_; }
   // Forgets the motion so far (a new phase steers by a new field): the dead end in force stays
   // until the next Update judges afresh.
-  void Forget() { window_.clear(); }
+  void Forget() { Clear(); }
 
  private:
   DeadEnd Judge(const DeadEndInput& in);
+  void Clear();
+  // Whether some sample of the window is a full kCirclingTurnsRad of turning from the newest, by
+  // the running extremes below: the circling test's scan of the whole window runs only then.
+  bool MayHaveCircled() const;
 
   struct Sample {
     double t_s;
@@ -92,8 +97,18 @@ class DeadEndDetector {
     // The heading change from the sample before it (0 for the first): computed once, since the
     // circling test sums them over the whole window at every step.
     double turn_rad;
+    double total_turn_rad;  // turn_rad summed from the window's first sample since it was cleared
+    std::uint64_t seq;
   };
   std::deque<Sample> window_;  // the last 120 s of steering
+  // The least and greatest total_turn_rad of the window (monotonic queues: the front is the
+  // extreme, O(1) a step), so that a boat that is not turning round costs no scan.
+  struct Total {
+    std::uint64_t seq;
+    double total_turn_rad;
+  };
+  std::deque<Total> least_total_, greatest_total_;
+  std::uint64_t next_seq_ = 0;
   DeadEnd current_;
 };
 

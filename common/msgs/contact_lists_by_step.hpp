@@ -117,11 +117,18 @@ class ContactListsByStep {
     bool complete() const { return pages.size() == expected; }
   };
 
+  // The pages' contacts move into the merged list (a thousand contacts are not copied twice a
+  // step); the pages stay, emptied, to count them and to tell a page heard twice.
   static void Merge(Step& step) {
-    step.merged = step.pages.begin()->second;
-    step.merged.contacts.clear();
+    ContactList& first = step.pages.begin()->second;
+    std::vector<Contact> contacts = std::move(first.contacts);
+    first.contacts.clear();
+    step.merged = first;
+    step.merged.contacts = std::move(contacts);
     for (auto& [index, page] : step.pages) {
-      step.merged.contacts.insert(step.merged.contacts.end(), page.contacts.begin(), page.contacts.end());
+      if (&page == &first) continue;
+      std::move(page.contacts.begin(), page.contacts.end(), std::back_inserter(step.merged.contacts));
+      page.contacts.clear();
       step.merged.overflow = std::max(step.merged.overflow, page.overflow);
     }
     step.merged.page = 0;

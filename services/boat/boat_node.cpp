@@ -264,9 +264,9 @@ void BoatNode::CheckFailsafes(std::uint64_t stamp_ns) {
   LinkReadings r;
   r.now = clock_.Now();
   r.shore_heard = heartbeat_heard_;
-  r.shore_alive = heartbeat_in_->alive_writers() > 0;
+  r.shore_alive = [this] { return heartbeat_in_->alive_writers() > 0; };
   r.state_heard = state_heard_;
-  r.state_alive = physics_heartbeat_in_->alive_writers() > 0;
+  r.state_alive = [this] { return physics_heartbeat_in_->alive_writers() > 0; };
   r.lock_step = lock_step_;
   for (const msgs::ContactList* list : contact_lists_.Newest()) {
     const double age = list->stamp_ns < stamp_ns ? static_cast<double>(stamp_ns - list->stamp_ns) * 1e-9 : 0.0;

@@ -15,24 +15,28 @@ std::string Fixed(double v) {
   return buf;
 }
 
-// Whether the trigger's condition holds now, and why.
-bool Holds(const mission::Failsafe& f, const LinkReadings& r, std::string& why) {
+// Whether the trigger's condition holds now; and why, in `why` when asked (the text is made only
+// for a change, not at every step).
+bool Holds(const mission::Failsafe& f, const LinkReadings& r, std::string* why = nullptr) {
   switch (f.trigger) {
     case mission::FailsafeTrigger::kLostShore: {
       if (!r.shore_heard) return false;
       const double silent = Seconds(r.now - *r.shore_heard);
-      why = "no heartbeat from the shore for " + Fixed(silent) + " s" + (r.shore_alive ? "" : " (its writer is gone)");
+      if (why) *why = "no heartbeat from the shore for " + Fixed(silent) + " s" + (r.shore_alive() ? "" : " (its writer is gone)");
       return silent >= f.after_s;
     }
     case mission::FailsafeTrigger::kStaleState: {
-      if (!r.state_heard || (r.lock_step && r.state_alive)) return false;
+      if (!r.state_heard) return false;
       const double silent = Seconds(r.now - *r.state_heard);
-      why = "no state of its own for " + Fixed(silent) + " s" + (r.state_alive ? "" : " (physics' writer is gone)");
-      return silent >= f.after_s;
+      if (silent < f.after_s) return false;
+      const bool alive = r.state_alive();
+      if (r.lock_step && alive) return false;
+      if (why) *why = "no state of its own for " + Fixed(silent) + " s" + (alive ? "" : " (physics' writer is gone)");
+      return true;
     }
     case mission::FailsafeTrigger::kStaleContacts: {
       if (!r.contacts_age_s) return false;
-      why = "the newest contact list is " + Fixed(*r.contacts_age_s) + " s old";
+      if (why) *why = "the newest contact list is " + Fixed(*r.contacts_age_s) + " s old";
       return *r.contacts_age_s >= f.after_s;
     }
   }
@@ -54,11 +58,12 @@ std::vector<FailsafeMonitor::Change> FailsafeMonitor::Configure(std::vector<miss
 std::vector<FailsafeMonitor::Change> FailsafeMonitor::Update(const LinkReadings& readings) {
   std::vector<Change> changes;
   for (auto& e : entries_) {
-    std::string why;
-    const bool holds = Holds(e.failsafe, readings, why);
+    const bool holds = Holds(e.failsafe, readings);
     if (holds != e.active) {
       e.active = holds;
-      changes.push_back({e.failsafe, holds, holds ? why : "back"});
+      std::string why = "back";
+      if (holds) Holds(e.failsafe, readings, &why);
+      changes.push_back({e.failsafe, holds, why});
     }
   }
   return changes;

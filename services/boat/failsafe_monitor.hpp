@@ -12,6 +12,7 @@
 //  stale_contacts  a source's newest list is after_s older (simulated time) than the boat's state
 // A trigger whose input was never heard cannot fire: a boat cannot lose what it never had.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,9 +25,11 @@ namespace vfleet::boat {
 struct LinkReadings {
   Clock::TimePoint now;
   std::optional<Clock::TimePoint> shore_heard;  // the last heartbeat
-  bool shore_alive = true;                      // its writer's liveliness
+  // The liveliness of the shore's and of physics' heartbeat writers, asked only when a silence is
+  // long enough to matter (asking the middleware at every step costs a boat a few per cent).
+  std::function<bool()> shore_alive = [] { return true; };
   std::optional<Clock::TimePoint> state_heard;  // the last own state
-  bool state_alive = true;                      // physics' heartbeat writer's liveliness
+  std::function<bool()> state_alive = [] { return true; };
   bool lock_step = true;
   std::optional<double> contacts_age_s;  // the stalest source's newest list behind the own state
 };

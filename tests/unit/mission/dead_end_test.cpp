@@ -1,8 +1,11 @@
 // The dead-end detector: each kind from a boat's own motion, and nothing from a boat that makes way.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <deque>
 #include <functional>
+#include <random>
 #include <utility>
 
 #include "common/core/angles.hpp"
@@ -133,6 +136,60 @@ TEST_CASE("a halted boat is judged afresh once it steers again", "[mission][dead
     d.Update(in);
   }
   CHECK(d.current().kind == DeadEndKind::kNone);  // 2.9 s of stall since
+}
+
+// The circling test in its plainest form, for comparison: from the newest sample back, the first
+// sample j from which the boat has turned twice round one way, then whether it stayed within 40 m
+// of where it was at j.
+bool CirclesByScan(const std::deque<DeadEndInput>& window) {
+  double turned = 0;
+  for (std::size_t i = window.size(); i-- > 1;) {
+    turned += WrapPi(window[i].heading_rad - window[i - 1].heading_rad);
+    if (std::abs(turned) < 4 * kPi) continue;
+    double farthest = 0;
+    for (std::size_t k = i - 1; k < window.size(); ++k) {
+      farthest = std::max(farthest, (window[k].position - window[i - 1].position).norm());
+    }
+    return farthest <= 40;
+  }
+  return false;
+}
+
+TEST_CASE("circling is judged as a scan of the whole window would judge it, at every step", "[mission][dead_end]") {
+  // A boat that turns at varying rates both ways, sometimes tight and sometimes wide, wandering
+  // off and back, halted now and then, for 900 s (the 120 s window slides many times).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  DeadEndDetector d;
+  std::deque<DeadEndInput> window;
+  double heading = 0, rate = 0;
+  Eigen::Vector2d p(0, 0);
+  int circling = 0, not_circling = 0, halts = 0;
+  for (int i = 0; i <= 9000; ++i) {
+    const double t = i * 0.1;
+    if (i % 150 == 0) rate = (unit(random) < 0.5 ? -1 : 1) * unit(random) * 0.8;  // up to 0.8 rad/s
+    heading += rate * 0.1;
+    const Eigen::Vector2d v = 1.0 * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    p += 0.1 * v;
+    DeadEndInput in = Step(t, p, v, WrapPi(heading), {1, 0});
+    in.steering = unit(random) > 0.001;
+    const auto judged = d.Update(in).now.kind;
+    if (!in.steering) {
+      ++halts;
+      window.clear();
+      CHECK(judged == DeadEndKind::kNone);
+      continue;
+    }
+    window.push_back(in);
+    while (window.front().t_s < t - 120) window.pop_front();
+    const bool expected = CirclesByScan(window);
+    REQUIRE((judged == DeadEndKind::kCircling) == expected);
+    (expected ? circling : not_circling) += 1;
+  }
+  // Both answers came up many times, and the halts cleared the window.
+  CHECK(circling > 500);
+  CHECK(not_circling > 500);
+  CHECK(halts > 0);
 }
 
 TEST_CASE("dead-end names round-trip", "[mission][dead_end]") {
