@@ -140,18 +140,20 @@ bool MissionController::Holds(const Transition& t, const Polygon& polygon, const
 
 Decision MissionController::Step(const Situation& s) {
   Decision d;
+  bool entered = false;
   if (!started_) {
     started_ = true;
     Enter(0, s, d);
+    entered = true;
   } else if (resumed_) {
     resumed_ = false;
     d.phase_changed = true;
     d.notes.push_back("resumed phase '" + phase() + "', entered at t=" + std::to_string(entered_at_s_) + " s");
   }
   // At most one phase change per tick, so a chain of instantly true conditions still shows
-  // each phase for one tick and cannot loop forever.
+  // each phase for one tick and cannot loop forever; the first phase too.
   const PhaseSpec& phase = mission_.phases[current_];
-  for (std::size_t i = 0; i < phase.transitions.size(); ++i) {
+  for (std::size_t i = 0; !entered && i < phase.transitions.size(); ++i) {
     const Transition& t = phase.transitions[i];
     if (t.target_phase.empty() && motor_stopped_) continue;  // its only action is done
     if (!Holds(t, phases_[current_].polygons[i], s)) continue;

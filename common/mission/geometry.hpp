@@ -1,6 +1,8 @@
 #pragma once
 // Plane geometry for mission conditions: polygons in the local frame, closest approaches.
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,6 +15,11 @@ using Polygon = std::vector<Eigen::Vector2d>;
 
 // Even-odd rule; points on an edge may go either way.
 bool Inside(const Polygon& polygon, const Eigen::Vector2d& p) noexcept;
+
+// What makes a polygon unfit to bound an area, or nothing: edges that cross (a bow tie, whose
+// inside the even-odd rule halves), or vertices on one line (no inside at all). Said with the
+// vertices' indices, for the message of whoever read it.
+std::optional<std::string> PolygonFault(const Polygon& polygon);
 
 // Distance from p to the polygon's boundary.
 double DistanceToBoundary(const Polygon& polygon, const Eigen::Vector2d& p) noexcept;

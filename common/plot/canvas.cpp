@@ -65,9 +65,9 @@ std::string ValidUtf8(const std::string& text) {
   return out;
 }
 
-std::string Compact(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
+std::string Compact(double v, int digits = 3) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 
@@ -85,6 +85,8 @@ struct Canvas::Impl {
   bool has_colour_bar = false;
   double bar_min = 0, bar_max = 1;
   bool bar_log = false;
+  // Every magnitude the same to within rounding: one colour and one label, not colours of noise.
+  bool bar_constant = false;
   std::vector<std::pair<std::string, Rgb>> legend;
   bool finished = false;
 
@@ -186,7 +188,7 @@ struct Canvas::Impl {
   }
 
   double BarFraction(double m) const {
-    if (bar_max <= bar_min) return 0.5;
+    if (bar_constant || bar_max <= bar_min) return 0.5;
     if (bar_log) return (std::log10(m) - std::log10(bar_min)) / (std::log10(bar_max) - std::log10(bar_min));
     return (m - bar_min) / (bar_max - bar_min);
   }
@@ -205,16 +207,21 @@ struct Canvas::Impl {
     cairo_set_line_width(cr, 1.0);
     cairo_rectangle(cr, bx, top, 18, h);
     cairo_stroke(cr);
+    // Enough digits that the labels of a narrow range differ (1e+09 five times says nothing).
+    const int digits =
+        bar_log || bar_constant ? 3
+                                : std::clamp(3 + static_cast<int>(std::ceil(std::log10(bar_max / (bar_max - bar_min)))), 3, 15);
     for (int i = 0; i <= 4; ++i) {
+      if (bar_constant && i != 2) continue;
       const double t = i / 4.0;
       const double m = bar_log ? std::pow(10.0, std::log10(bar_min) + t * (std::log10(bar_max) - std::log10(bar_min)))
                                : bar_min + t * (bar_max - bar_min);
-      Text(bx + 24, bottom - h * t, Compact(m), 11, 0.0, 0.5);
+      Text(bx + 24, bottom - h * t, Compact(m, digits), 11, 0.0, 0.5);
     }
     cairo_save(cr);
     cairo_translate(cr, bx + 86, (top + bottom) / 2);
     cairo_rotate(cr, -M_PI / 2);
-    Text(0, 0, bar_log ? "|f| (log scale)" : "|f|", 12, 0.5, 0.5);
+    Text(0, 0, bar_constant ? "|f| (the same everywhere)" : bar_log ? "|f| (log scale)" : "|f|", 12, 0.5, 0.5);
     cairo_restore(cr);
   }
 
@@ -291,15 +298,17 @@ void Canvas::Quiver(const VectorFn& field, int n) {
   for (double v : mags) {
     if (v > 0.0) positive.push_back(v);
   }
-  m.has_colour_bar = true;
+  // No magnitude anywhere (a zero field, or one not finite at every point): no scale to show.
+  m.has_colour_bar = !positive.empty();
   if (!positive.empty()) {
     // Robust range: ignore the extreme 2% so a singular point does not wash out the colours.
     std::sort(positive.begin(), positive.end());
     const auto at = [&](double q) { return positive[static_cast<std::size_t>(q * (positive.size() - 1))]; };
     m.bar_min = at(0.02);
     m.bar_max = at(0.98);
-    if (m.bar_max <= m.bar_min) m.bar_max = m.bar_min * (1 + 1e-9) + 1e-12;
-    m.bar_log = m.bar_min > 0 && m.bar_max / m.bar_min > 50.0;
+    m.bar_constant = !(m.bar_max - m.bar_min > 1e-9 * m.bar_max);
+    if (m.bar_constant) m.bar_max = m.bar_min;
+    m.bar_log = !m.bar_constant && m.bar_max / m.bar_min > 50.0;
   }
   cairo_save(m.cr);
   m.ClipToPlot();

@@ -1,5 +1,6 @@
 #include "common/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -7,6 +8,7 @@
 #include "common/config/yaml_reader.hpp"
 #include "common/core/angles.hpp"
 #include "common/core/number_text.hpp"
+#include "common/mission/geometry.hpp"
 #include "common/mission/mission_yaml.hpp"
 #include "common/msgs/names.hpp"
 #include "common/vehicle/vessel.hpp"
@@ -168,19 +170,6 @@ void ReadObstacle(const YAML::Node& node, const std::string& path, Scenario& s, 
   s.obstacles.push_back(std::move(o));
 }
 
-// Whether a polygon encloses some area (twice its signed area, by the shoelace formula, is not
-// zero to within the rounding of its coordinates).
-bool HasArea(const std::vector<Eigen::Vector2d>& polygon) {
-  double twice_area = 0, scale = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
-    twice_area += a.x() * b.y() - b.x() * a.y();
-    scale = std::max(scale, a.cwiseAbs().maxCoeff());
-  }
-  return std::abs(twice_area) > 1e-12 * std::max(scale * scale, 1.0);
-}
-
 // A check's time window: from_s no later than to_s (a window the other way round holds no state).
 void RequireWindow(MapReader& r, const CheckConfig& c) {
   if (c.from_s > c.to_s) {
@@ -228,8 +217,8 @@ void ReadCheck(const YAML::Node& node, const std::string& path, Scenario& s, Err
     c.at_end = r.Bool("at_end", false);
     c.phase = r.String("until_phase", "");
     if (r.ok() && c.polygon.size() < 3) r.Fail("polygon", "needs 3 or more vertices");
-    if (r.ok() && c.polygon.size() >= 3 && !HasArea(c.polygon)) {
-      r.Fail("polygon", "encloses no area: its vertices are on one line");
+    if (r.ok() && c.polygon.size() >= 3) {
+      if (const auto fault = mission::PolygonFault(c.polygon)) r.Fail("polygon", *fault);
     }
     RequireWindow(r, c);
     c.name = c.boat + (c.kind == CheckKind::kInsideArea ? " inside" : " outside") + " the area" +
@@ -470,6 +459,19 @@ Result<Scenario> LoadScenario(const std::string& path) {
     const CheckConfig& c = s.checks[i];
     const BoatConfig* boat = c.boat.empty() ? nullptr : s.FindBoat(c.boat);
     if (!c.boat.empty() && !boat) errors.push_back({"checks", "'" + c.name + "' names unknown boat '" + c.boat + "'"});
+    if (c.kind == CheckKind::kMinSeparation && !c.other.empty()) {
+      const bool ais = !s.ais.files.empty() || s.ais.udp_port != 0;  // whose targets are known only at run time
+      const bool known = s.FindBoat(c.other) || std::any_of(s.obstacles.begin(), s.obstacles.end(),
+                                                             [&](const ObstacleConfig& o) { return o.id == c.other; });
+      if (c.other == c.boat) {
+        errors.push_back({Index("checks", i) + ".min_separation.other",
+                          "names the boat itself ('" + c.boat + "'): a separation is between two vessels"});
+      } else if (!known && !ais) {
+        errors.push_back({Index("checks", i) + ".min_separation.other",
+                          "names '" + c.other + "', which is no boat or obstacle of the scenario (and no AIS feed "
+                          "could report it)"});
+      }
+    }
     // A phase the boat's mission does not have would only show as a failed check after the run
     // (a boat given no mission here gets one from the shore later: not known yet).
     if (!boat || !boat->mission || c.phase.empty()) continue;

@@ -21,8 +21,9 @@ std::string BoatIdOf(std::string_view role) {
 
 Result<Grant> GrantOf(std::string_view role) {
   if (role == "shore") {
+    // It reads the missions too: another shore's push, once acknowledged, it keeps on the wire.
     return Grant{{Name(kMissionTopic.name), Name(kFleetCommandTopic.name), Name(kShoreHeartbeatTopic.name)},
-                 {Name(kRunStateTopic.name)},
+                 {Name(kRunStateTopic.name), Name(kMissionTopic.name)},
                  {},
                  {{Name(kBoatStatusTopic.name), "*"}}};
   }

@@ -19,13 +19,17 @@ namespace {
 // Return home: a long-range attractive point at home, enlarged k times, and the
 // contacts kept away: {add: [{shift: {x, y, of: {scale: {k, of: attract_point_long}}}},
 // {repel_contacts: {k: 30, range_m: 60}}]}.
-field::Field HomeField(const Eigen::Vector2d& home, double k) {
+// A sailboat's is seen through the no-go projection of the measured wind
+// ({project_wind: {of: ...}}), so that it beats up to a home that lies upwind.
+field::Field HomeField(const Eigen::Vector2d& home, double k, bool sailboat) {
   field::FieldSpec spec;
-  spec.nodes = {{field::Add{}, {1, 4}},
-                {field::Shift{home.x(), home.y()}, {2}},
-                {field::Scale{k}, {3}},
-                {field::AttractPointLong{}, {}},
-                {field::RepelContacts{30, 60}, {}}};
+  const std::uint32_t o = sailboat ? 1 : 0;  // the indices below the projection
+  if (sailboat) spec.nodes.push_back({field::ProjectWind{}, {1}});
+  spec.nodes.push_back({field::Add{}, {o + 1, o + 4}});
+  spec.nodes.push_back({field::Shift{home.x(), home.y()}, {o + 2}});
+  spec.nodes.push_back({field::Scale{k}, {o + 3}});
+  spec.nodes.push_back({field::AttractPointLong{}, {}});
+  spec.nodes.push_back({field::RepelContacts{30, 60}, {}});
   return field::Compile(spec).value();
 }
 
@@ -134,7 +138,7 @@ void BoatNode::Receive() {
       state_heard_ = now;
       if (!home_) {
         home_ = config_.home.value_or(Eigen::Vector2d(s.x_m, s.y_m));
-        home_field_ = HomeField(*home_, config_.home_attraction_k);
+        home_field_ = HomeField(*home_, config_.home_attraction_k, config_.kind == vehicle::VesselKind::kSailboat);
       }
       // A step answered already (a restarted physics asks again): the same answer, not a
       // second thought, so that the run goes on as it would have.
@@ -190,7 +194,9 @@ void BoatNode::OnMission(const msgs::Mission& m) {
   } else {
     mission_ = std::move(controller).value();
     active_revision_ = m.revision;
-    mode_ = msgs::BoatMode::kAuto;
+    // A new mission changes what the boat does, not whether it does it: a stopped boat, or one
+    // sent home, takes it up on resume, and an aborted one stays aborted.
+    if (mode_ == msgs::BoatMode::kIdle) mode_ = msgs::BoatMode::kAuto;
     failsafe_phase_ = false;
     status_.mission_name = m.spec.name;
     status_.mission_digest = mission::MissionDigest(m.spec);
@@ -201,7 +207,12 @@ void BoatNode::OnMission(const msgs::Mission& m) {
     status_.failsafe.clear();
     service::Log(who_, "mission '" + m.spec.name + "' revision " + std::to_string(m.revision) + " accepted (" +
                            std::to_string(m.spec.phases.size()) + " phases)" +
-                           (mission_->resumed() ? ", resuming phase '" + mission_->phase() + "'" : ""));
+                           (mission_->resumed() ? ", resuming phase '" + mission_->phase() + "'" : "") +
+                           (mode_ == msgs::BoatMode::kAuto ? ""
+                            : mode_ == msgs::BoatMode::kAborted
+                                ? "; the boat stays aborted"
+                                : std::string("; the boat stays ") + (mode_ == msgs::BoatMode::kHome ? "homing" : "stopped") +
+                                      " until resumed"));
     PublishEvent(msgs::EventKind::kMissionAccepted, now, m.spec.name, "revision " + std::to_string(m.revision), 0, 0);
   }
   reported_mode_ = mode_;
@@ -231,6 +242,11 @@ void BoatNode::OnCommand(const msgs::FleetCommand& c) {
       mode_ = msgs::BoatMode::kAborted;
       break;
     case msgs::FleetCommandKind::kOperator:
+      if (operator_commands_.size() >= kKeptOperatorCommands) {
+        service::Log(who_, "operator command '" + operator_commands_.front() + "' dropped: " +
+                               std::to_string(kKeptOperatorCommands) + " wait for the mission to run");
+        operator_commands_.erase(operator_commands_.begin());
+      }
       operator_commands_.push_back(c.argument);
       break;
   }
@@ -323,8 +339,12 @@ void BoatNode::Answer() {
   situation.t_s = t_s;
   situation.position = position;
   situation.velocity = {s.vx_mps, s.vy_mps};
-  situation.operator_commands = std::move(operator_commands_);
-  operator_commands_.clear();
+  // Operator commands are for the mission: a boat that is not running it (stopped, homing) keeps
+  // them until it does, rather than losing what it acknowledged.
+  if (mode_ == msgs::BoatMode::kAuto && mission_) {
+    situation.operator_commands = std::move(operator_commands_);
+    operator_commands_.clear();
+  }
   ContactPicture picture =
       PictureContacts(config_.id, pending_fleet_, contact_lists_.At(s.step), s.stamp_ns, config_.contacts);
   situation.contacts = std::move(picture.views);

@@ -135,6 +135,8 @@ class BoatNode {
   // High- and low-level control.
   std::optional<mission::MissionController> mission_;
   std::uint32_t active_revision_ = 0;
+  // Operator commands not yet seen by the mission (kept while the boat is stopped or homing).
+  static constexpr std::size_t kKeptOperatorCommands = 32;
   std::vector<std::string> operator_commands_;
   // The fleet commands applied lately: the shore resends a command until this boat's status
   // acknowledges it, and a resent one must not act twice (an operator command, say).

@@ -109,12 +109,26 @@ int Plot(const PlotOptions& o, std::ostream& err) {
       o.title.empty() ? BaseName(o.tree_path) + ": " + field::PrintFieldYamlFlow(f->spec()) : o.title;
   try {
     plot::Canvas canvas(o.output_path, o.extent, title);
-    const plot::VectorFn fn = [&](const Eigen::Vector2d& p) { return f->Evaluate(p); };
+    // As eval says it: a plot must not pass off a field that overflows for one that vanishes
+    // (both draw as dots).
+    long not_finite = 0;
+    std::optional<Eigen::Vector2d> first_not_finite;
+    const plot::VectorFn fn = [&](const Eigen::Vector2d& p) {
+      const field::Vec2 v = f->Evaluate(p);
+      if (!v.allFinite() && not_finite++ == 0) first_not_finite = p;
+      return v;
+    };
     canvas.Quiver(fn, o.grid);
     const double diagonal = std::hypot(o.extent.xmax - o.extent.xmin, o.extent.ymax - o.extent.ymin);
     for (const auto& start : o.stream_starts) canvas.Streamline(fn, start, 4.0 * diagonal);
     if (!canvas.Finish()) {
       err << canvas.error() << '\n';
+      return 1;
+    }
+    if (not_finite > 0) {
+      err << o.output_path << ": the field is not finite at " << not_finite << " of the points evaluated, the first ("
+          << first_not_finite->x() << ", " << first_not_finite->y()
+          << "): its parameters overflow the range of doubles there (drawn as dots, as where it vanishes)\n";
       return 1;
     }
   } catch (const std::invalid_argument& e) {

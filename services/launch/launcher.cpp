@@ -557,6 +557,13 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
     record.missed_state_steps.emplace_back(*record.last_state_step + 1, record.finished_step - 1);
   }
   // A boat that never reported was never part of the run: the others passing says nothing of it.
+  for (const auto& [delay_s, p] : later) {
+    if (interrupted) break;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    info.problems.push_back(p.name + " was never started: the run ended after " + ShortNumber(std::round(wall * 10) / 10) +
+                            " s of wall time, before its start_delay_s of " + ShortNumber(delay_s) +
+                            " s (a delay counts wall time, which a lock-step or scaled run outpaces)");
+  }
   for (const auto& b : s.boats) {
     const bool started = std::none_of(later.begin(), later.end(), [&](const auto& l) { return l.second.name == "boat-" + b.id; });
     if (started && record.status.count(b.id) == 0 && !interrupted) {

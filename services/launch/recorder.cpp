@@ -56,7 +56,8 @@ void Recorder::Take(Record& r, std::ostream* log) {
     const char* headline = e.kind == msgs::EventKind::kCollision         ? " COLLISION "
                            : e.kind == msgs::EventKind::kMissionRejected ? " MISSION REJECTED by "
                            : e.kind == msgs::EventKind::kWatchdog        ? " WATCHDOG "
-                                                                         : nullptr;
+                           : e.kind == msgs::EventKind::kInfo && e.other == "behind-the-clock" ? " LATE ANSWERS "
+                                                                                              : nullptr;
     if (log && headline) {
       char t[32];
       std::snprintf(t, sizeof t, "t=%.1f s", static_cast<double>(e.stamp_ns) * 1e-9);

@@ -134,7 +134,7 @@ std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o, con
   for (const auto& b : s.boats) {
     out << "    " << b.id << ": " << vehicle::KindName(b.kind) << ", " << ShortNumber(b.length_m) << " m, from "
         << Point(b.start) << " heading " << ShortNumber(RadToDeg(b.heading_rad)) << " deg";
-    if (b.start_delay_s > 0) out << ", started " << Seconds(b.start_delay_s) << " late";
+    if (b.start_delay_s > 0) out << ", started " << Seconds(b.start_delay_s) << " late (wall time)";
     if (!b.share_intent) out << ", shares no intent";
     out << "; " << MissionText(b) << "\n";
   }

@@ -313,6 +313,7 @@ void PhysicsNode::TakeCommands() {
         ReportWatchdog(b.config.id, "back", "the controller answers again: its commands drive the hull");
       }
       if (c.step == step_ || !lock_step()) b.command = c;
+      if (!lock_step() && c.step < step_) ReportLateAnswer(b, c.step);
     }
   }
   Watchdog();
@@ -334,6 +335,33 @@ void PhysicsNode::Watchdog() {
                              " (its watchdog took over), and no longer waiting for it until it answers again");
     }
   }
+}
+
+std::string PhysicsNode::LateAnswersText() const {
+  if (stats_.late_answers == 0) return "";
+  std::string who;
+  for (const auto& b : boats_) {
+    if (b.late_answers > 0) who += (who.empty() ? "" : ", ") + b.config.id + " " + std::to_string(b.late_answers);
+  }
+  return ", " + std::to_string(stats_.late_answers) + " answers came after their step (" + who + ")";
+}
+
+void PhysicsNode::ReportLateAnswer(Boat& b, std::uint64_t answered) {
+  ++stats_.late_answers;
+  if (b.late_answers++ > 0) return;
+  // Once a boat: a clock too fast for the machine makes every answer late.
+  const std::string detail = "its answer to step " + std::to_string(answered) +
+                             " came after that step had been integrated on an older command (the boats do not " +
+                             "keep up with the clock; a slower one, or lock-step, would)";
+  service::Log(who_, b.config.id + ": " + detail);
+  msgs::Event e;
+  e.stamp_ns = step_ * period_ns_;
+  e.kind = msgs::EventKind::kInfo;
+  e.source = transport::kPhysicsSource;
+  e.subject = b.config.id;
+  e.other = "behind-the-clock";
+  e.detail = detail.substr(0, msgs::kMaxTextLength);
+  (void)event_out_->Write(e);
 }
 
 std::optional<Clock::TimePoint> PhysicsNode::NextWatchdogDue() const {
@@ -567,7 +595,7 @@ void PhysicsNode::Finish(bool hurry) {
                                     "the end of the run");
   service::Log(who_, "finished at t=" + Seconds(static_cast<double>(clock.stamp_ns) * 1e-9) + " s, " +
                          std::to_string(stats_.collisions) + " collisions, " + std::to_string(stats_.late_steps) +
-                         " late steps");
+                         " late steps" + LateAnswersText());
   if (started) stats_.wall_s = std::chrono::duration<double>(clock_.Now() - run_start_).count();
 }
 

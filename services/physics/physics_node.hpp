@@ -51,6 +51,9 @@ struct RunStats {
   // Lock-step: steps that waited past the timeout. Real time: steps integrated more than a
   // period after they were due (the machine fell behind).
   std::uint64_t late_steps = 0;
+  // Real time and scaled: answers that came after their step had been integrated on an older
+  // command (the boats do not keep up with the clock).
+  std::uint64_t late_answers = 0;
   std::optional<std::uint64_t> taken_up_at;  // the step a restarted physics went on from
   std::uint64_t foreign_commands = 0;        // commands for another boat in a boat's partition: dropped
   std::uint64_t foreign_statuses = 0;        // statuses alike
@@ -101,6 +104,7 @@ class PhysicsNode {
     bool unattended = false;        // the watchdog took over
     bool sent_state = false;        // a fleet state has named it
     bool warned_intent = false;     // a non-finite intent was logged
+    std::uint64_t late_answers = 0;  // out of lock-step: answers that came after their step
   };
 
   bool PollFleet();
@@ -115,6 +119,9 @@ class PhysicsNode {
   void ReportWatchdog(const std::string& boat, const std::string& what, const std::string& detail);
   bool PollContacts();
   bool PollCommands();
+  // Out of lock-step: counts an answer that came after its step, and reports a boat's first.
+  void ReportLateAnswer(Boat& b, std::uint64_t answered);
+  std::string LateAnswersText() const;  // for the last log line ("" if every answer came in time)
   // Whether every reader of the fleet states has the run's first (waited for at most
   // kFirstStatesAckWait, a slice at a time); see PollCommands.
   bool FirstStatesAcknowledged();

@@ -154,12 +154,19 @@ int main(int argc, char** argv) {
     // revision is above anything a boat has accepted or refused.
     // (A run's boats are up before its shore station; one started later gets its mission anyway.)
     shore.LearnFleet(ids, std::chrono::milliseconds(*push ? 5000 : 1500), std::chrono::milliseconds(6000));
-    std::vector<std::string> adopted;
+    std::vector<std::string> adopted, left;
     // A station (re)started for a run takes back what the boats already run: a restarted shore
-    // must not send them back to their first phase.
-    const auto sent = *run ? shore.Adopt(missions, &adopted) : shore.Push(missions);
+    // must not send them back to their first phase, nor undo what another shore pushed since.
+    if (*run) shore.KeepOthersMissions();
+    const auto sent = *run ? shore.Adopt(missions, &adopted, &left) : shore.Push(missions);
     for (const auto& boat : adopted) {
       vfleet::service::Log("vfleet-shore", boat + " already runs its mission: taken back as it is, where it stands");
+    }
+    for (const auto& boat : left) {
+      const auto& st = shore.fleet().at(boat).status;
+      vfleet::service::Log("vfleet-shore", boat + " runs mission '" + st.mission_name + "' revision " +
+                                               std::to_string(st.mission_revision) +
+                                               ", pushed by another shore: left to it, not replaced by the scenario's");
     }
     vfleet::service::Log("vfleet-shore", "pushed " + std::to_string(sent.size()) + " mission(s); waiting for acknowledgements");
     const auto missing = shore.AwaitAcks(sent, ack_ms, std::cout);

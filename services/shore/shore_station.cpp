@@ -38,9 +38,45 @@ void ShoreStation::KeepResume(const msgs::BoatStatus& s) {
   }
 }
 
+bool ShoreStation::KeepOthersMissions() {
+  try {
+    missions_in_ = transport::MakeReader(bus_, transport::kMissionTopic);
+  } catch (const transport::EndpointRefused& e) {
+    service::Log("vfleet-shore", std::string("missions pushed by others are not kept: ") + e.what() +
+                                     " (a keystore issued before shore stations read missions: issue it again)");
+    return false;
+  }
+  return true;
+}
+
+void ShoreStation::TakeOverAcknowledged(const msgs::BoatStatus& s) {
+  auto it = others_.find(s.vehicle_id);
+  if (it == others_.end() || s.mission_revision < it->second.revision) return;
+  if (s.mission_revision == it->second.revision && s.mission_digest == mission::MissionDigest(it->second.spec)) {
+    msgs::Mission& kept = missions_[s.vehicle_id];
+    kept = std::move(it->second);
+    kept.resume = {};  // KeepResume writes it where the boat stands
+    service::Log("vfleet-shore", s.vehicle_id + " acknowledged mission '" + kept.spec.name + "' revision " +
+                                     std::to_string(kept.revision) + " from another shore: kept on the wire from here, " +
+                                     "so that a restarted " + s.vehicle_id + " takes it up");
+  }
+  others_.erase(it);  // acknowledged, or passed by a later revision
+}
+
 void ShoreStation::Update(std::ostream* out) {
   heartbeat_.Beat();
   for (auto& c : clock_in_->Take()) finished_ = finished_ || c.finished;
+  if (missions_in_) {
+    for (auto& m : missions_in_->Take()) {
+      // This station's own (it reads its writer too) are at or below what it sent.
+      const auto own = missions_.find(m.vehicle_id);
+      if (own != missions_.end() && m.revision <= own->second.revision) continue;
+      const auto other = others_.find(m.vehicle_id);
+      if (other != others_.end() && m.revision <= other->second.revision) continue;
+      const std::string id = m.vehicle_id;
+      others_[id] = std::move(m);
+    }
+  }
   for (auto& s : status_in_.Take()) {
     auto it = fleet_.find(s.vehicle_id);
     if (out) {
@@ -59,6 +95,7 @@ void ShoreStation::Update(std::ostream* out) {
       if (known && old->mode != s.mode) *out << t << " " << s.vehicle_id << " mode " << ModeName(s.mode) << "\n";
       out->flush();
     }
+    TakeOverAcknowledged(s);
     KeepResume(s);
     const std::string id = s.vehicle_id;  // before the move: `a[k] = move(v)` evaluates v first
     fleet_[id] = {std::move(s), clock_.Now()};
@@ -112,13 +149,19 @@ Sent ShoreStation::Push(std::vector<msgs::Mission> missions) {
   return sent;
 }
 
-Sent ShoreStation::Adopt(std::vector<msgs::Mission> missions, std::vector<std::string>* adopted) {
+Sent ShoreStation::Adopt(std::vector<msgs::Mission> missions, std::vector<std::string>* adopted,
+                         std::vector<std::string>* left) {
   Update(nullptr);
   std::vector<msgs::Mission> to_push;
   for (auto& m : missions) {
     auto it = fleet_.find(m.vehicle_id);
-    const bool runs_it = it != fleet_.end() && it->second.status.mission_revision > 0 &&
-                         it->second.status.mission_digest == mission::MissionDigest(m.spec);
+    const bool runs_one = it != fleet_.end() && it->second.status.mission_revision > 0;
+    const bool runs_it = runs_one && it->second.status.mission_digest == mission::MissionDigest(m.spec);
+    if (runs_one && !runs_it) {
+      // Someone pushed it another mission meanwhile: what the operator asked for last stands.
+      if (left) left->push_back(m.vehicle_id);
+      continue;
+    }
     if (!runs_it) {
       to_push.push_back(std::move(m));
       continue;

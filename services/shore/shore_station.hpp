@@ -50,9 +50,18 @@ class ShoreStation {
   // far as the statuses heard so far tell); returns the revisions sent.
   Sent Push(std::vector<msgs::Mission> missions);
   // Each mission its boat already runs (its status shows a revision and this mission's digest) is
-  // taken back as it is: at that revision, where the boat stands; the others are pushed. Returns
-  // the pushed ones; `adopted` gets the others' ids.
-  Sent Adopt(std::vector<msgs::Mission> missions, std::vector<std::string>* adopted);
+  // taken back as it is: at that revision, where the boat stands; the others are pushed, but to a
+  // boat that runs another mission than the one given (pushed by someone else meanwhile): that
+  // one is left to it. Returns the pushed ones; `adopted` gets the ids of the boats taken back,
+  // `left` those left to what they run.
+  Sent Adopt(std::vector<msgs::Mission> missions, std::vector<std::string>* adopted,
+             std::vector<std::string>* left = nullptr);
+  // From now on, a mission that another writer pushes to one of this station's boats (a one-shot
+  // `vfleet-shore push`) is kept by this station once the boat acknowledges it, as its own are:
+  // on the wire where the boat stands, so that a restarted boat takes it up rather than the one
+  // this station pushed before. False if this participant may not read missions (a keystore
+  // issued before shore stations did).
+  bool KeepOthersMissions();
   // The boats that have neither acknowledged nor refused what was sent them.
   std::vector<std::string> Unanswered(const Sent& sent) const;
   // What each boat answered: "m1: acknowledged mission 'x' revision 3", "... REJECTED ...", or
@@ -92,13 +101,17 @@ class ShoreStation {
   service::HeartbeatSender heartbeat_;
   transport::PartitionReaders<msgs::BoatStatus> status_in_;
   std::unique_ptr<transport::Reader<msgs::SimClock>> clock_in_;
+  std::unique_ptr<transport::Reader<msgs::Mission>> missions_in_;  // KeepOthersMissions
   msgs::FleetCommand NewCommand(const std::string& target, msgs::FleetCommandKind kind, const std::string& argument);
   bool Send(const msgs::FleetCommand& command);
   // A boat's status moved on in its mission: the kept mission sample says where it now stands.
   void KeepResume(const msgs::BoatStatus& status);
+  // Another writer's mission that the boat now acknowledges becomes the one this station keeps.
+  void TakeOverAcknowledged(const msgs::BoatStatus& status);
 
   std::map<std::string, Seen> fleet_;
   std::map<std::string, msgs::Mission> missions_;  // the last one sent to each boat
+  std::map<std::string, msgs::Mission> others_;    // the newest another writer sent, not yet acknowledged
   std::uint64_t command_sequence_;  // drawn from the wall clock: unique across shore processes
   bool finished_ = false;
 };

@@ -4,6 +4,7 @@
 Usage: field_cli_test.py VFLEET_FIELD EXAMPLES_DIR
 """
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -98,6 +99,16 @@ with tempfile.TemporaryDirectory() as tmp:
         strokes.append(open(svg, "rb").read().count(b"stroke-width") if r.returncode == 0 else -1)
     check("a title that is not UTF-8, or too long to fit, leaves the rest of the plot whole",
           strokes[0] > 100 and strokes[1] == strokes[0] and strokes[2] == strokes[0], strokes)
+    r = run(["plot", overflowing, "-o", svg])
+    check("a plot of a field that overflows doubles says so, exit 1 (its dots are not a vanishing field)",
+          r.returncode == 1 and "the field is not finite at 625 of the points evaluated, the first (-9.6, -9.6)" in r.stderr,
+          (r.returncode, r.stderr))
+    # A field of one magnitude everywhere but for rounding (scale caps it at 1e9 m/s): one arrow
+    # colour, where colouring by the rounding's noise gave several.
+    r = run(["plot", tree("{scale: {k: 1e300, of: repel_point}}\n"), "-o", svg])
+    colours = set(re.findall(r"stroke:rgb\([^)]*\)", open(svg).read()))
+    check("a field of one magnitude is drawn in one colour (and the axes')", r.returncode == 0 and len(colours) <= 2,
+          (r.returncode, sorted(colours)))
     r = run(["plot", good, "-o", os.path.join(tmp, "f.jpg")])
     check("plot refuses other file types", r.returncode == 2 and ".png or .svg" in r.stderr, r.stderr)
     r = run(["plot", good, "-o", png, "--extent", "5,1,0,1"])

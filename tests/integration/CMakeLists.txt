@@ -18,7 +18,7 @@ endforeach()
 
 # Faults: processes killed for real (tests/integration/fault_test.py).
 foreach(case "kill physics" "kill ais" "kill shore" "kill boat" lost_shore stale_contacts many_contacts sigterm boat_gone
-        launcher_killed)
+        launcher_killed pushed_mission)
   string(REPLACE " " ";" args "${case}")
   set(name "integration: faults ${case}")
   add_test(NAME "${name}"

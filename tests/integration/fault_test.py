@@ -20,6 +20,9 @@ each case on a DDS domain of its own.
   launcher_killed vfleet-launch itself killed with SIGKILL mid-run: every process it started
                 ends (SIGTERM, from the kernel's parent-death signal), so that no orphan fleet
                 goes on on its domain.
+  pushed_mission a mission pushed mid-run with `vfleet-shore push` (which then exits), and the
+                boat killed: the restarted boat takes the pushed mission up, in its phase, from
+                the run's shore, which kept it once the boat had acknowledged it.
   boat_gone     a boat killed for good in a lock-step run (restart: never): physics' watchdog
                 takes its hull over (motor stopped) and the run goes on at full speed to its
                 end without waiting for it again: one step goes on without its answer, not
@@ -45,7 +48,8 @@ ARG = sys.argv[5] if len(sys.argv) > 5 else None
 DEMO = os.path.join(SRC, "deploy/scenarios/fleet-demo.yaml")
 SCENARIOS = os.path.join(SRC, "tests/integration/scenarios")
 DOMAIN = {"kill": {"physics": 160, "ais": 161, "shore": 162, "boat": 163}.get(ARG, 164), "lost_shore": 165,
-          "stale_contacts": 166, "many_contacts": 167, "sigterm": 168, "boat_gone": 184, "launcher_killed": 186}[CASE]
+          "stale_contacts": 166, "many_contacts": 167, "sigterm": 168, "boat_gone": 184, "launcher_killed": 186,
+          "pushed_mission": 200}[CASE]
 SEEDS = (11, 23)
 failures = []
 
@@ -349,8 +353,12 @@ def test_sigterm():
         os.kill(pid, signal.SIGTERM)
         gone = False
         while time.monotonic() - t0 < 10:
-            if not os.path.exists(f"/proc/{pid}") or open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0] == "Z":
-                gone = True
+            try:
+                with open(f"/proc/{pid}/stat") as f:
+                    gone = f.read().rsplit(")", 1)[1].split()[0] == "Z"
+            except OSError:
+                gone = True  # reaped already (between a check for it and the read, too)
+            if gone:
                 break
             time.sleep(0.01)  # polling a process's end: nothing to wait on from here
         took = time.monotonic() - t0
@@ -420,6 +428,53 @@ def test_boat_gone():
     check(m1 and float(m1[-1]["t_s"]) == 900 and after and max(after) < 0.2,
           f"m1's hull drifts with its motor stopped (speed over ground at the end {after[-1] if after else None} m/s; "
           "the current is 0.05 m/s)")
+
+
+def wait_for_log(path, pattern, seconds, count=1):
+    """Polls a log file until `pattern` occurs `count` times (its matches), or None."""
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        try:
+            found = re.findall(pattern, open(path).read())
+        except OSError:
+            found = []
+        if len(found) >= count:
+            return found
+        time.sleep(0.2)
+    return None
+
+
+def test_pushed_mission():
+    out = os.path.join(WORK, "pushed-mission")
+    launcher = start(os.path.join(SCENARIOS, "long-patrol.yaml"), out, ["--no-record"])
+    lines = []
+    try:
+        check(wait_for_line(launcher, r"started physics", lines) is not None, "the run starts")
+        check(wait_for_line(launcher, r"t=\s*[1-9]", lines) is not None, "the missions are running")
+        push = subprocess.run([os.path.join(BIN, "vfleet-shore"), "push", "--id", "m1",
+                               os.path.join(SRC, "tests/integration/missions/m1-west.yaml"), "--domain", str(DOMAIN),
+                               "--ack-timeout", "20"], capture_output=True, text=True, timeout=60)
+        check(push.returncode == 0 and "acknowledged mission 'm1-west' revision 2" in push.stdout,
+              f"the push is acknowledged as revision 2, and its process exits ({push.returncode}: {push.stdout.strip()})")
+        shore_log = os.path.join(out, "logs", "shore.log")
+        check(wait_for_log(shore_log, r"m1 acknowledged mission 'm1-west' revision 2 from another shore: kept", 20),
+              "the run's shore keeps the pushed mission")
+        boat_log = os.path.join(out, "logs", "boat-m1.log")
+        check(wait_for_log(boat_log, r"phase 'westward'", 20), "m1 enters the pushed mission's phase")
+        pid = pid_of(launcher, "boat-m1")
+        check(pid is not None, "m1's process runs")
+        if pid is None:
+            return
+        os.kill(pid, signal.SIGKILL)
+        resumed = wait_for_log(boat_log, r"mission 'm1-west' revision 2 accepted \(1 phases\), resuming phase 'westward'", 60)
+        check(resumed is not None, "the restarted m1 takes the pushed mission up again, in its phase, not the "
+                                   "scenario's revision 1")
+        accepted = wait_for_log(boat_log, r"mission '[^']*' revision \d+ accepted", 1, count=1) or []
+        check("mission 'demo-m1-east' revision 1 accepted" not in " ".join(accepted[1:]),
+              f"and not the scenario's first mission on the way: {accepted}")
+    finally:
+        launcher.send_signal(signal.SIGINT)
+        finish(launcher, lines, 120)
 
 
 globals()["test_" + CASE]()

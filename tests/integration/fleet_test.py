@@ -186,6 +186,14 @@ def test_late_boat():
         check(c["passed"], f"check '{c['name']}': {c['detail']}")
     check(summary["boats"]["m2"].get("mission_revision") == 1, "the late boat runs the mission pushed before it was up")
     check(code == 0, "launch exits 0")
+    # In lock-step the same 4 s of wall time are more than the whole run: m2 would never start,
+    # and the run must not pass as if it had.
+    code, summary = launch("late-boat.yaml", os.path.join(WORK, "late-lockstep"), DOMAIN,
+                           ("--clock", "lockstep", "--duration", "20", "--no-record", "--quiet"))
+    problems = " ".join(summary.get("problems", []))
+    check(code == 1 and not summary["passed"], f"a boat whose delay outlasts the run fails it (exit {code})")
+    check("boat-m2 was never started: the run ended after" in problems and "before its start_delay_s of 4 s" in problems,
+          f"and the summary says why: {problems[:300]}")
 
 
 def test_start_timeout():

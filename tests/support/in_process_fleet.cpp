@@ -61,6 +61,7 @@ void InProcessFleet::MakeShore() {
   shore_ = std::make_unique<Service<shore::ShoreStation>>();
   shore_->bus = domain_.Join("shore");
   shore_->node = std::make_unique<shore::ShoreStation>(*shore_->bus, clock_, scenario_.BoatIds());
+  shore_->node->KeepOthersMissions();  // as `vfleet-shore run` does
 }
 
 void InProcessFleet::MakePhysics() {
@@ -103,6 +104,8 @@ transport::Bus& InProcessFleet::Join(const std::string& name) {
   probes_.push_back(domain_.Join(name));
   return *probes_.back();
 }
+
+std::unique_ptr<transport::Bus> InProcessFleet::Connect(const std::string& name) { return domain_.Join(name); }
 
 boat::BoatNode& InProcessFleet::boat(const std::string& id) {
   auto it = boats_.find(id);

@@ -52,6 +52,9 @@ class InProcessFleet {
 
   // A participant of the test's own (a probe: readers of what the services publish).
   transport::Bus& Join(const std::string& name);
+  // A participant the test owns: gone, with its writers' history, when the test drops it (a
+  // one-shot process that exits).
+  std::unique_ptr<transport::Bus> Connect(const std::string& name);
   // A process dies (kill -9): its node and its participant go away, and with them its writers'
   // transient-local history. `process` is physics, ais, shore or boat-ID. Start it again, as
   // the launcher would, with Restart: a new node from nothing.

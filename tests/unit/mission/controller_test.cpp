@@ -42,6 +42,20 @@ TEST_CASE("polygons: inside, and distance outside", "[mission][geometry]") {
   CHECK(DistanceOutside(square, {4, 5}) == Approx(5));  // to the corner (1, 1)
 }
 
+TEST_CASE("a polygon that crosses itself or has no inside is named as such", "[mission][geometry]") {
+  CHECK_FALSE(PolygonFault({{0, 0}, {10, 0}, {10, 10}, {0, 10}}));
+  CHECK_FALSE(PolygonFault({{0, 0}, {10, 0}, {5, 5}, {10, 10}, {0, 10}}));  // concave
+  CHECK_FALSE(PolygonFault({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0}}));  // closed by repeating the first
+  const auto bow_tie = PolygonFault({{0, 0}, {10, 10}, {10, 0}, {0, 10}});
+  REQUIRE(bow_tie);
+  CHECK_THAT(*bow_tie, Catch::Contains("its edges cross: [0] (0, 0) to [1] (10, 10) and [2] (10, 0) to [3] (0, 10)"));
+  // The third edge back across the first.
+  CHECK(PolygonFault({{0, 0}, {10, 0}, {10, 10}, {5, -5}}));
+  const auto flat = PolygonFault({{0, 0}, {5, 5}, {10, 10}, {2, 2}});
+  REQUIRE(flat);
+  CHECK_THAT(*flat, Catch::Contains("encloses no area"));
+}
+
 TEST_CASE("closest approach: when and how close two vessels holding their velocities pass", "[mission][geometry]") {
   // Head-on along the x axis, 100 m apart, closing at 2 + 5 m/s, 3 m to one side.
   Approach a = ClosestApproach({0, 0}, {2, 0}, {100, 3}, {-5, 0});
@@ -133,6 +147,19 @@ phases:
   CHECK(d.phase == "back");
   CHECK(d.phase_changed);
   CHECK(d.field->Evaluate({0, 0}).x() < 0);
+}
+
+TEST_CASE("a chain of conditions true at once shows every phase for a tick, the first one too", "[mission][controller]") {
+  MissionController c = Make(R"(
+phases:
+  - {name: a, field: go_x, transitions: [{when: {within: {x: 0, y: 0, radius_m: 10}}, goto: b}]}
+  - {name: b, field: go_x, transitions: [{when: {within: {x: 0, y: 0, radius_m: 10}}, goto: c}]}
+  - {name: c, field: go_x}
+)");
+  for (const char* phase : {"a", "b", "c", "c"}) {
+    const Decision d = c.Step(At(0, 0, 0));
+    CHECK(d.phase == phase);
+  }
 }
 
 TEST_CASE("time in phase counts from the phase's own start", "[mission][controller]") {

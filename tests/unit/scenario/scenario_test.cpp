@@ -217,6 +217,10 @@ checks:
   - inside_area: {boat: m1, polygon: [[0, 0], [10, 0], [10, 10]], until_phase: gone}
   - radial_error: {boat: m1, radius_m: 0, max_m: -2}
   - phase_reached: {boat: m2, phase: anything}
+  - inside_area: {boat: m1, polygon: [[0, 0], [10, 10], [10, 0], [0, 10]]}
+  - min_separation: {min_m: 5, boat: m1, other: m1}
+  - min_separation: {min_m: 5, other: nosuch}
+  - min_separation: {min_m: 5, boat: m1, other: m2}
 )");
   const Result<Scenario> s = LoadScenario(path);
   std::remove(path.c_str());
@@ -231,11 +235,29 @@ checks:
         "phases: go, home)",
         "checks[4].phase_reached.before_s: must be in [0, ", "checks[5]: 'm1 inside the area' names phase 'gone'",
         "checks[6].radial_error.radius_m: must be in ]0, 1000000] m, got 0",
-        "checks[6].radial_error.max_m: must be in [0, 1000000] m, got -2"}) {
+        "checks[6].radial_error.max_m: must be in [0, 1000000] m, got -2",
+        "checks[8].inside_area.polygon: its edges cross: [0] (0, 0) to [1] (10, 10) and [2] (10, 0) to [3] (0, 10)",
+        "checks[9].min_separation.other: names the boat itself ('m1')",
+        "checks[10].min_separation.other: names 'nosuch', which is no boat or obstacle of the scenario"}) {
     CHECK_THAT(all, Catch::Contains(fragment));
   }
   // m2 has no mission here (the shore may give it one): its phase is not known yet.
   CHECK_THAT(all, !Catch::Contains("checks[7]"));
+  CHECK_THAT(all, !Catch::Contains("checks[11]"));  // two boats of the scenario
+}
+
+TEST_CASE("a separation from a vessel the scenario does not name is taken when an AIS feed may report it",
+          "[scenario]") {
+  const std::string path = Write(R"(
+ais: {udp_port: 40123}
+boats:
+  - {id: m1, start: {x: 0, y: 0}}
+checks:
+  - min_separation: {min_m: 5, boat: m1, other: "244670000"}
+)");
+  const Result<Scenario> s = LoadScenario(path);
+  std::remove(path.c_str());
+  CHECK(s.ok());
 }
 
 TEST_CASE("a number is a decimal written out: not a string, not hex, not beyond a double's range", "[scenario][errors]") {

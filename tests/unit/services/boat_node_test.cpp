@@ -148,6 +148,70 @@ TEST_CASE("fleet commands stop, resume and send a boat home", "[services][boat]"
   CHECK(std::abs(WrapPi(fleet.boat("m1").status().desired_heading_rad - to_home)) < 0.2);
 }
 
+TEST_CASE("a pushed mission changes what a boat does, not whether: stopped stays stopped, aborted stays aborted",
+          "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("solo.yaml"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 20; }));
+  const auto west = [] { return MissionFromText("m1", "{name: west, phases: [{name: w, field: {rotate: {deg: 180, of: go_x}}}]}"); };
+  fleet.shore().Command("m1", msgs::FleetCommandKind::kStop, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().mode == msgs::BoatMode::kStopped; }));
+  const shore::Sent sent = fleet.shore().Push({west()});
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == sent.at("m1"); }));
+  fleet.Round();
+  CHECK(fleet.boat("m1").status().mode == msgs::BoatMode::kStopped);
+  CHECK(fleet.boat("m1").status().mission_name == "west");
+  // Resumed, it runs the new mission.
+  fleet.shore().Command("m1", msgs::FleetCommandKind::kResume, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().mode == msgs::BoatMode::kAuto; }));
+  CHECK(fleet.boat("m1").status().phase == "w");
+
+  fleet.shore().Command("m1", msgs::FleetCommandKind::kAbort, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().mode == msgs::BoatMode::kAborted; }));
+  const shore::Sent again = fleet.shore().Push({west()});
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == again.at("m1"); }));
+  const std::uint64_t at = fleet.physics().step();
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= at + 20; }));
+  CHECK(fleet.boat("m1").status().mode == msgs::BoatMode::kAborted);
+}
+
+TEST_CASE("an operator command sent while the boat is stopped waits for the mission to run again", "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("solo.yaml"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == 1; }));
+  const shore::Sent sent = fleet.shore().Push({MissionFromText(
+      "m1", "{name: on-cue, phases: [{name: a, field: go_x, transitions: [{when: {operator: go}, goto: b}]}, "
+            "{name: b, field: {rotate: {deg: 90, of: go_x}}}]}")});
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().phase == "a"; }));
+  fleet.shore().Command("m1", msgs::FleetCommandKind::kStop, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().mode == msgs::BoatMode::kStopped; }));
+  const std::uint64_t go = fleet.shore().Command("m1", msgs::FleetCommandKind::kOperator, "go");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().command_sequence == go; }));
+  const std::uint64_t at = fleet.physics().step();
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= at + 20; }));
+  CHECK(fleet.boat("m1").status().phase == "a");  // stopped: the mission does not run
+  fleet.shore().Command("m1", msgs::FleetCommandKind::kResume, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().phase == "b"; }, std::chrono::seconds(5)));
+}
+
+TEST_CASE("a sailboat sent home to windward beats up to it", "[services][boat]") {
+  InProcessFleet fleet(ServiceScenario("upwind_home.yaml"));
+  Probe probe(fleet.Join("probe"));
+  // Downwind first: 40 m west of home, which is now dead upwind.
+  REQUIRE(fleet.RunUntil([&] {
+    probe.Take();
+    return !probe.fleet_states().empty() && probe.state("s1").x_m < -40;
+  }));
+  fleet.shore().Command("s1", msgs::FleetCommandKind::kReturnHome, "");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("s1").status().mode == msgs::BoatMode::kHome; }));
+  // Tacking up the 40 m (a 300 s budget; it takes about a third of it).
+  const bool home = fleet.RunUntil([&] {
+    probe.Take();
+    return std::hypot(probe.state("s1").x_m, probe.state("s1").y_m) < 10 || fleet.physics().finished();
+  });
+  REQUIRE(home);
+  probe.Take();
+  CHECK(std::hypot(probe.state("s1").x_m, probe.state("s1").y_m) < 10);
+}
+
 TEST_CASE("a boat acknowledges each fleet command in its status and applies a resent one once", "[services][boat]") {
   InProcessFleet fleet(ServiceScenario("solo.yaml"));
   auto commands_out = transport::MakeWriter(fleet.Join("second-shore"), transport::kFleetCommandTopic);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "common/core/angles.hpp"
+#include "common/mission/mission_yaml.hpp"
 #include "tests/support/in_process_fleet.hpp"
 #include "tests/support/probe.hpp"
 #include "tests/support/sample_messages.hpp"
@@ -53,6 +54,40 @@ TEST_CASE("a lost shore puts the boat in its declared failsafe phase within the 
   CHECK(fleet.boat("m1").active_revision() == 1);  // the restarted shore took the mission back
   probe.Take();
   CHECK(probe.FirstEvent(msgs::EventKind::kFailsafeExited, "m1", "lost_shore") != nullptr);
+}
+
+TEST_CASE("a mission pushed by a one-shot shore survives a restart of the boat, and one of the run's shore",
+          "[services][faults]") {
+  InProcessFleet fleet(ServiceScenario("solo.yaml"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == 1; }));
+  {
+    // `vfleet-shore push`: its own participant, gone once the boat has acknowledged.
+    std::unique_ptr<transport::Bus> bus = fleet.Connect("push");
+    shore::ShoreStation push(*bus, fleet.clock());
+    Result<mission::MissionSpec> spec =
+        mission::ParseMission(YAML::Load("{name: west, phases: [{name: w, field: {rotate: {deg: 180, of: go_x}}}]}"), "");
+    REQUIRE(spec.ok());
+    const shore::Sent sent = push.Push({msgs::Mission{"m1", 0, *spec, {}}});
+    REQUIRE(sent.at("m1") == 2);
+    REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() == 2; }));
+  }
+  // The run's shore hears m1 acknowledge it (its status, once a second) and keeps it.
+  const std::uint64_t pushed_at = fleet.physics().step();
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= pushed_at + 30; }));
+  fleet.Kill("boat-m1");
+  fleet.Restart("boat-m1");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").active_revision() > 0; }));
+  CHECK(fleet.boat("m1").active_revision() == 2);
+  CHECK(fleet.boat("m1").status().mission_name == "west");
+  REQUIRE(fleet.RunUntil([&] { return fleet.boat("m1").status().phase == "w"; }, std::chrono::seconds(5)));
+
+  // A restarted shore leaves m1 to the mission pushed since, rather than the scenario's.
+  fleet.Kill("shore");
+  fleet.Restart("shore");
+  const std::uint64_t restarted_at = fleet.physics().step();
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= restarted_at + 30; }));
+  CHECK(fleet.boat("m1").active_revision() == 2);
+  CHECK(fleet.boat("m1").status().mission_name == "west");
 }
 
 TEST_CASE("stale contacts: carried on along their course until the failsafe halts the boat, and back when the lists are",

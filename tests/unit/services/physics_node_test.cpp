@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "common/scenario/scenario.hpp"
 #include "common/transport/topics.hpp"
 #include "tests/support/in_process_fleet.hpp"
 #include "tests/support/probe.hpp"
@@ -169,6 +170,35 @@ TEST_CASE("a command written in another boat's partition is dropped: m2's writer
     CHECK(forged.states[i].x_m == plain.states[i].x_m);
     CHECK(forged.states[i].y_m == plain.states[i].y_m);
   }
+}
+
+TEST_CASE("out of lock-step, answers that come after their step are counted, and reported once a boat",
+          "[services][physics]") {
+  scenario::Scenario s = scenario::LoadScenario(ServiceScenario("pair.yaml")).value();
+  s.clock.mode = msgs::ClockMode::kRealTime;
+  InProcessFleet fleet(s, {});
+  Probe probe(fleet.Join("probe"));
+  auto slow_out = transport::MakeWriter(fleet.Join("slow-m1"), transport::CommandTopicOf("m1"));
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= 50; }));
+  CHECK(fleet.physics().stats().late_answers == 0);  // the in-process boats answer at once
+  probe.Take();
+  // m1's answers to three steps that physics has integrated already, as a boat too slow for
+  // the clock sends them.
+  msgs::ActuatorCommand c = probe.last_command("m1");
+  const std::uint64_t now = fleet.physics().step();
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    c.step = now - 5 + k;
+    REQUIRE(slow_out->Write(c).ok());
+  }
+  REQUIRE(fleet.RunUntil([&] { return fleet.physics().step() >= now + 10; }));
+  CHECK(fleet.physics().stats().late_answers == 3);
+  probe.Take();
+  CHECK(probe.Count(msgs::EventKind::kInfo, "m1") == 1);
+  CHECK(probe.Count(msgs::EventKind::kInfo, "m2") == 0);
+  const msgs::Event* e = probe.FirstEvent(msgs::EventKind::kInfo, "m1", "behind-the-clock");
+  REQUIRE(e != nullptr);
+  CHECK_THAT(e->detail, Catch::Contains("its answer to step " + std::to_string(now - 5) +
+                                        " came after that step had been integrated"));
 }
 
 TEST_CASE("a restarted physics waits for a boat's whole history and takes the run up where the boats are",
