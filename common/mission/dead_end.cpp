@@ -18,6 +18,7 @@ constexpr double kStalledMps = 0.2;
 constexpr double kStalledForS = 10;
 constexpr double kIronsMps = 0.3;
 constexpr double kIronsForS = 10;
+constexpr double kBecalmedMps = 0.5;
 constexpr double kNoGoHalfAngleRad = DegToRad(45.0);
 constexpr double kCirclingTurnsRad = 2 * 2 * kPi;
 constexpr double kCirclingRadiusM = 40;
@@ -91,7 +92,7 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
     for (auto it = window_.rbegin(); it != window_.rend() && holds(*it); ++it) since = it->t_s;
     return since;
   };
-  if (in.sailboat && in.has_wind) {
+  if (in.sailboat && in.has_wind && in.wind_speed_mps >= kBecalmedMps) {
     const double since = run_since([&](const Sample& s) {
       return s.forward < kIronsMps && std::abs(WrapPi(s.heading_rad - in.wind_from_rad)) < kNoGoHalfAngleRad;
     });

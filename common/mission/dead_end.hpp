@@ -11,7 +11,8 @@
 //                   reported)
 //  in_irons         a sailboat heading within the no-go half angle of the wind's direction,
 //                   making under 0.3 m/s ahead (or going astern) for 10 s (a tack of the
-//                   sailboat model crosses the no-go zone slowly too, but in 6 s or so)
+//                   sailboat model crosses the no-go zone slowly too, but in 6 s or so); a wind
+//                   under 0.5 m/s has no direction to be head to: a becalmed boat is stalled
 //  circling         two full turns one way within 120 s while never more than 40 m from where
 //                   it was at their start: a local minimum circled (loitering on a circle of
 //                   more than ~11 m radius at 1.2 m/s does not turn that fast)
@@ -52,6 +53,7 @@ struct DeadEndInput {
   bool sailboat = false;
   bool has_wind = false;
   double wind_from_rad = 0;
+  double wind_speed_mps = 0;
   double own_radius_m = 1;
   // The contacts as the field sees them (a view, as field::EvalContext's: no copy per step), and
   // their names, asked for only when one is reported.

@@ -33,6 +33,16 @@ field::Field HomeField(const Eigen::Vector2d& home, double k, bool sailboat) {
   return field::Compile(spec).value();
 }
 
+// What a mission accepted in `mode` waits for, for the log ("" when it runs at once).
+std::string StaysText(msgs::BoatMode mode) {
+  switch (mode) {
+    case msgs::BoatMode::kAborted: return "; the boat stays aborted";
+    case msgs::BoatMode::kStopped: return "; the boat stays stopped until resumed";
+    case msgs::BoatMode::kHome: return "; the boat goes on home until resumed";
+    default: return "";
+  }
+}
+
 std::uint64_t DrawInstance() {
   std::random_device device;
   const auto now = static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
@@ -208,11 +218,7 @@ void BoatNode::OnMission(const msgs::Mission& m) {
     service::Log(who_, "mission '" + m.spec.name + "' revision " + std::to_string(m.revision) + " accepted (" +
                            std::to_string(m.spec.phases.size()) + " phases)" +
                            (mission_->resumed() ? ", resuming phase '" + mission_->phase() + "'" : "") +
-                           (mode_ == msgs::BoatMode::kAuto ? ""
-                            : mode_ == msgs::BoatMode::kAborted
-                                ? "; the boat stays aborted"
-                                : std::string("; the boat stays ") + (mode_ == msgs::BoatMode::kHome ? "homing" : "stopped") +
-                                      " until resumed"));
+                           StaysText(mode_));
     PublishEvent(msgs::EventKind::kMissionAccepted, now, m.spec.name, "revision " + std::to_string(m.revision), 0, 0);
   }
   reported_mode_ = mode_;
@@ -461,6 +467,7 @@ void BoatNode::WatchDeadEnds(const msgs::VehicleState& s, const mission::Situati
   in.sailboat = s.kind == vehicle::VesselKind::kSailboat;
   in.has_wind = ctx.has_wind;
   in.wind_from_rad = ctx.wind_from_rad;
+  in.wind_speed_mps = wind_ ? wind_->speed_mps : 0.0;
   in.own_radius_m = s.length_m / 2;
   in.contacts = ctx.contacts;  // PictureContacts builds the views and the live contacts in one order
   in.contact_count = std::min(ctx.contact_count, situation.contacts.size());

@@ -75,11 +75,21 @@ TEST_CASE("a sailboat in irons: head to wind, going astern, for 10 s", "[mission
     in.sailboat = true;
     in.has_wind = true;
     in.wind_from_rad = 0;
+    in.wind_speed_mps = 4;
     return in;
   };
   const auto [state, first] = Run(20, DeadEndKind::kInIrons, irons);
   CHECK(state.kind == DeadEndKind::kInIrons);
   CHECK(first == Approx(10));
+  // Becalmed, the same boat has no wind to be head to: it is stalled against its field.
+  const auto [calm, calm_first] = Run(20, DeadEndKind::kStalled, [&](double t) {
+    DeadEndInput in = irons(t);
+    in.velocity = {-0.1, 0};
+    in.wind_speed_mps = 0.2;
+    return in;
+  });
+  CHECK(calm.kind == DeadEndKind::kStalled);
+  CHECK(calm_first == Approx(10));
   // The same motion on a reach (wind from the north) is not in irons; without a wind measured
   // nothing can be told.
   const auto [reach, _] = Run(20, DeadEndKind::kInIrons, [&](double t) {
