@@ -63,7 +63,8 @@ DeadEnd DeadEndDetector::Judge(const DeadEndInput& in) {
   const double turn = window_.empty() ? 0.0 : WrapPi(in.heading_rad - window_.back().heading_rad);
   const double total = window_.empty() ? 0.0 : window_.back().total_turn_rad + turn;
   const std::uint64_t seq = next_seq_++;
-  window_.push_back({in.t_s, in.position, in.velocity.norm(), forward, in.heading_rad, in.field.norm(), turn, total, seq});
+  window_.push_back(
+      {in.t_s, in.position, in.velocity.norm(), forward, in.heading_rad, in.field.norm(), turn, total, seq});
   while (!least_total_.empty() && least_total_.back().total_turn_rad >= total) least_total_.pop_back();
   least_total_.push_back({seq, total});
   while (!greatest_total_.empty() && greatest_total_.back().total_turn_rad <= total) greatest_total_.pop_back();
@@ -148,8 +149,8 @@ void DeadEndDetector::Clear() {
 bool DeadEndDetector::MayHaveCircled() const {
   if (window_.empty()) return false;
   const double newest = window_.back().total_turn_rad;
-  const double reach = std::max(newest - least_total_.front().total_turn_rad,
-                                greatest_total_.front().total_turn_rad - newest);
+  const double reach =
+      std::max(newest - least_total_.front().total_turn_rad, greatest_total_.front().total_turn_rad - newest);
   // The scan sums the turns one by one; the totals differ from its sums by rounding only (and a
   // total that is not a number leaves the answer to the scan).
   return !(reach < kCirclingTurnsRad - 1e-9);

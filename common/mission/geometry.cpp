@@ -61,7 +61,9 @@ std::optional<std::string> PolygonFault(const Polygon& poly) {
     twice_area += a.x() * b.y() - b.x() * a.y();
     scale = std::max(scale, a.cwiseAbs().maxCoeff());
   }
-  if (!(std::abs(twice_area) > 1e-12 * std::max(scale * scale, 1.0))) return "encloses no area: its vertices are on one line";
+  if (!(std::abs(twice_area) > 1e-12 * std::max(scale * scale, 1.0))) {
+    return "encloses no area: its vertices are on one line";
+  }
   return std::nullopt;
 }
 

@@ -209,8 +209,9 @@ struct Canvas::Impl {
     cairo_stroke(cr);
     // Enough digits that the labels of a narrow range differ (1e+09 five times says nothing).
     const int digits =
-        bar_log || bar_constant ? 3
-                                : std::clamp(3 + static_cast<int>(std::ceil(std::log10(bar_max / (bar_max - bar_min)))), 3, 15);
+        bar_log || bar_constant
+            ? 3
+            : std::clamp(3 + static_cast<int>(std::ceil(std::log10(bar_max / (bar_max - bar_min)))), 3, 15);
     for (int i = 0; i <= 4; ++i) {
       if (bar_constant && i != 2) continue;
       const double t = i / 4.0;

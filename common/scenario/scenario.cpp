@@ -462,14 +462,15 @@ Result<Scenario> LoadScenario(const std::string& path) {
     if (c.kind == CheckKind::kMinSeparation && !c.other.empty()) {
       const bool ais = !s.ais.files.empty() || s.ais.udp_port != 0;  // whose targets are known only at run time
       const bool known = s.FindBoat(c.other) || std::any_of(s.obstacles.begin(), s.obstacles.end(),
-                                                             [&](const ObstacleConfig& o) { return o.id == c.other; });
+                                                            [&](const ObstacleConfig& o) { return o.id == c.other; });
       if (c.other == c.boat) {
         errors.push_back({Index("checks", i) + ".min_separation.other",
                           "names the boat itself ('" + c.boat + "'): a separation is between two vessels"});
       } else if (!known && !ais) {
         errors.push_back({Index("checks", i) + ".min_separation.other",
-                          "names '" + c.other + "', which is no boat or obstacle of the scenario (and no AIS feed "
-                          "could report it)"});
+                          "names '" + c.other +
+                              "', which is no boat or obstacle of the scenario (and no AIS feed "
+                              "could report it)"});
       }
     }
     // A phase the boat's mission does not have would only show as a failed check after the run

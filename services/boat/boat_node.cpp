@@ -36,10 +36,14 @@ field::Field HomeField(const Eigen::Vector2d& home, double k, bool sailboat) {
 // What a mission accepted in `mode` waits for, for the log ("" when it runs at once).
 std::string StaysText(msgs::BoatMode mode) {
   switch (mode) {
-    case msgs::BoatMode::kAborted: return "; the boat stays aborted";
-    case msgs::BoatMode::kStopped: return "; the boat stays stopped until resumed";
-    case msgs::BoatMode::kHome: return "; the boat goes on home until resumed";
-    default: return "";
+    case msgs::BoatMode::kAborted:
+      return "; the boat stays aborted";
+    case msgs::BoatMode::kStopped:
+      return "; the boat stays stopped until resumed";
+    case msgs::BoatMode::kHome:
+      return "; the boat goes on home until resumed";
+    default:
+      return "";
   }
 }
 
@@ -249,8 +253,8 @@ void BoatNode::OnCommand(const msgs::FleetCommand& c) {
       break;
     case msgs::FleetCommandKind::kOperator:
       if (operator_commands_.size() >= kKeptOperatorCommands) {
-        service::Log(who_, "operator command '" + operator_commands_.front() + "' dropped: " +
-                               std::to_string(kKeptOperatorCommands) + " wait for the mission to run");
+        service::Log(who_, "operator command '" + operator_commands_.front() +
+                               "' dropped: " + std::to_string(kKeptOperatorCommands) + " wait for the mission to run");
         operator_commands_.erase(operator_commands_.begin());
       }
       operator_commands_.push_back(c.argument);

@@ -22,7 +22,10 @@ bool Holds(const mission::Failsafe& f, const LinkReadings& r, std::string* why =
     case mission::FailsafeTrigger::kLostShore: {
       if (!r.shore_heard) return false;
       const double silent = Seconds(r.now - *r.shore_heard);
-      if (why) *why = "no heartbeat from the shore for " + Fixed(silent) + " s" + (r.shore_alive() ? "" : " (its writer is gone)");
+      if (why) {
+        *why = "no heartbeat from the shore for " + Fixed(silent) + " s" +
+               (r.shore_alive() ? "" : " (its writer is gone)");
+      }
       return silent >= f.after_s;
     }
     case mission::FailsafeTrigger::kStaleState: {

@@ -29,8 +29,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string tree;
-  auto* eval = app.add_subcommand("eval", "Read 'x y' lines on stdin, print 'fx fy' (%.17g) per line (exit 1 if the field is not finite at "
-                                           "a point: its parameters overflow doubles there)");
+  auto* eval = app.add_subcommand(
+      "eval",
+      "Read 'x y' lines on stdin, print 'fx fy' (%.17g) per line (exit 1 if the field is not finite at "
+      "a point: its parameters overflow doubles there)");
   eval->add_option("TREE", tree, "Field tree file (YAML or JSON)")->required();
 
   auto* check = app.add_subcommand("check", "Validate a tree and print its canonical form (exit 2 on errors)");
@@ -39,8 +41,9 @@ int main(int argc, char** argv) {
   vfleet::field_cli::PlotOptions plot;
   std::vector<double> extent;
   std::vector<std::string> streams;
-  auto* plot_cmd = app.add_subcommand("plot", "Quiver plot of a tree (arrows normalised, magnitude by colour; exit 1 "
-                                           "if the field is not finite at a point evaluated)");
+  auto* plot_cmd = app.add_subcommand("plot",
+                                      "Quiver plot of a tree (arrows normalised, magnitude by colour; exit 1 "
+                                      "if the field is not finite at a point evaluated)");
   plot_cmd->add_option("TREE", plot.tree_path, "Field tree file")->required();
   plot_cmd->add_option("-o,--output", plot.output_path, "Output file, .png or .svg")->required();
   plot_cmd->add_option("--extent", extent, "xmin,xmax,ymin,ymax in metres (default -10,10,-10,10)")

@@ -560,8 +560,9 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
   for (const auto& [delay_s, p] : later) {
     if (interrupted) break;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    info.problems.push_back(p.name + " was never started: the run ended after " + ShortNumber(std::round(wall * 10) / 10) +
-                            " s of wall time, before its start_delay_s of " + ShortNumber(delay_s) +
+    info.problems.push_back(p.name + " was never started: the run ended after " +
+                            ShortNumber(std::round(wall * 10) / 10) + " s of wall time, before its start_delay_s of " +
+                            ShortNumber(delay_s) +
                             " s (a delay counts wall time, which a lock-step or scaled run outpaces)");
   }
   for (const auto& b : s.boats) {

@@ -53,11 +53,11 @@ void Recorder::Take(Record& r, std::ostream* log) {
   for (auto& e : events) {
     // Only this run's: a stray process on the same domain must not put events in its record.
     if (!known_.empty() && !known_.count(e.subject)) continue;
-    const char* headline = e.kind == msgs::EventKind::kCollision         ? " COLLISION "
-                           : e.kind == msgs::EventKind::kMissionRejected ? " MISSION REJECTED by "
-                           : e.kind == msgs::EventKind::kWatchdog        ? " WATCHDOG "
+    const char* headline = e.kind == msgs::EventKind::kCollision                               ? " COLLISION "
+                           : e.kind == msgs::EventKind::kMissionRejected                       ? " MISSION REJECTED by "
+                           : e.kind == msgs::EventKind::kWatchdog                              ? " WATCHDOG "
                            : e.kind == msgs::EventKind::kInfo && e.other == "behind-the-clock" ? " LATE ANSWERS "
-                                                                                              : nullptr;
+                                                                                               : nullptr;
     if (log && headline) {
       char t[32];
       std::snprintf(t, sizeof t, "t=%.1f s", static_cast<double>(e.stamp_ns) * 1e-9);

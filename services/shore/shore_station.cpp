@@ -57,8 +57,9 @@ void ShoreStation::TakeOverAcknowledged(const msgs::BoatStatus& s) {
     kept = std::move(it->second);
     kept.resume = {};  // KeepResume writes it where the boat stands
     service::Log("vfleet-shore", s.vehicle_id + " acknowledged mission '" + kept.spec.name + "' revision " +
-                                     std::to_string(kept.revision) + " from another shore: kept on the wire from here, " +
-                                     "so that a restarted " + s.vehicle_id + " takes it up");
+                                     std::to_string(kept.revision) +
+                                     " from another shore: kept on the wire from here, so that a restarted " +
+                                     s.vehicle_id + " takes it up");
   }
   others_.erase(it);  // acknowledged, or passed by a later revision
 }
