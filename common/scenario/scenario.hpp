@@ -168,6 +168,18 @@ struct Scenario {
 
 Result<Scenario> LoadScenario(const std::string& path);
 
+// Two vessels whose hulls overlap where the run starts (a boat's half length, an obstacle's
+// radius, at t = 0): the run begins with a collision. Warned of, not refused: a generated sea
+// may put an obstacle there by chance.
+struct StartOverlap {
+  std::string a, b;         // a boat, and a boat or an obstacle
+  double distance_m = 0;    // between their centres
+  double touching_m = 0;    // the sum of their sizes, which the distance is under
+};
+std::vector<StartOverlap> StartOverlaps(const Scenario& s);
+// "m1 and rock overlap at the start (0.5 m apart, under 3 m): the run begins with a collision".
+std::string StartOverlapText(const StartOverlap& o);
+
 // A command line's clock in place of the scenario's: "lockstep", "realtime" or "scaled:SPEED"
 // (simulated seconds per wall second, e.g. scaled:4). An error says what is wrong with `text`.
 Result<bool> OverrideClock(ClockConfig& clock, const std::string& text);

@@ -36,7 +36,9 @@ int main(int argc, char** argv) {
 
   std::string id, mission_path;
   auto* push = app.add_subcommand("push", "Push a mission file to one running boat and wait for its answer "
-                                          "(exit 0 acknowledged, 1 no answer, 3 refused by the boat)");
+                                          "(exit 0 acknowledged, 1 no answer, 3 refused by the boat); once "
+                                          "acknowledged it lingers until the fleet's shore has heard it too (2 "
+                                          "to 8 s), which keeps it for the boat's restarts");
   push->add_option("--id", id, "Vehicle id")->required();
   push->add_option("MISSION", mission_path, "Mission file (YAML)")->required();
   push->add_option("--ack-timeout", ack_timeout, "Seconds to wait for the acknowledgement (default 30)")
@@ -178,6 +180,9 @@ int main(int argc, char** argv) {
       const auto& fleet = shore.fleet();
       const auto it = fleet.find(id);
       const bool rejected = it != fleet.end() && sent.count(id) && it->second.status.rejected_revision >= sent.at(id);
+      // The fleet's own shore keeps an acknowledged mission for the boat's restarts, once it has
+      // heard it from this process: let it discover this process first.
+      if (!rejected && missing.empty()) shore.HandOver(std::chrono::seconds(2), std::chrono::seconds(8));
       return rejected ? 3 : Report(missing);
     }
     if (!missing.empty() && shore.finished()) {

@@ -49,6 +49,23 @@ bool ShoreStation::KeepOthersMissions() {
   return true;
 }
 
+void ShoreStation::HandOver(std::chrono::milliseconds quiet, std::chrono::milliseconds limit) {
+  const auto until = clock_.Now() + limit;
+  int matched = missions_out_->matched_readers();
+  auto since = clock_.Now();
+  while (clock_.Now() < until && clock_.Now() - since < quiet && !service::StopRequested()) {
+    Spin(std::chrono::milliseconds(20), nullptr);
+    if (const int now = missions_out_->matched_readers(); now != matched) {
+      matched = now;
+      since = clock_.Now();
+    }
+  }
+  const auto left = std::max(Clock::Duration::zero(), until - clock_.Now()) + std::chrono::seconds(1);
+  if (!missions_out_->WaitForAcknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(left))) {
+    service::Log("vfleet-shore", "not every reader acknowledged the mission before this process ended");
+  }
+}
+
 void ShoreStation::TakeOverAcknowledged(const msgs::BoatStatus& s) {
   auto it = others_.find(s.vehicle_id);
   if (it == others_.end() || s.mission_revision < it->second.revision) return;

@@ -62,6 +62,11 @@ class ShoreStation {
   // this station pushed before. False if this participant may not read missions (a keystore
   // issued before shore stations did).
   bool KeepOthersMissions();
+  // For a one-shot station (`vfleet-shore push`) before it exits, so that its missions outlive
+  // it: waits until its missions' writer has matched no new reader for `quiet` (a run's shore
+  // may discover this process only now, and keeps a mission only if it has heard it), at most
+  // `limit`, then for every matched reader's acknowledgement.
+  void HandOver(std::chrono::milliseconds quiet, std::chrono::milliseconds limit);
   // The boats that have neither acknowledged nor refused what was sent them.
   std::vector<std::string> Unanswered(const Sent& sent) const;
   // What each boat answered: "m1: acknowledged mission 'x' revision 3", "... REJECTED ...", or

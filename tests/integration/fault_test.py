@@ -469,8 +469,10 @@ def test_pushed_mission():
         resumed = wait_for_log(boat_log, r"mission 'm1-west' revision 2 accepted \(1 phases\), resuming phase 'westward'", 60)
         check(resumed is not None, "the restarted m1 takes the pushed mission up again, in its phase, not the "
                                    "scenario's revision 1")
+        # The first process took the scenario's mission, then the pushed one; the restarted one
+        # only the pushed one.
         accepted = wait_for_log(boat_log, r"mission '[^']*' revision \d+ accepted", 1, count=1) or []
-        check("mission 'demo-m1-east' revision 1 accepted" not in " ".join(accepted[1:]),
+        check(len(accepted) == 3 and all("'m1-west' revision 2" in a for a in accepted[1:]),
               f"and not the scenario's first mission on the way: {accepted}")
     finally:
         launcher.send_signal(signal.SIGINT)

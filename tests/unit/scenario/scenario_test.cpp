@@ -328,6 +328,28 @@ boats:
   CHECK_THAT(ToString(refused.errors()), Catch::Contains("boats[0].share_intent"));
 }
 
+TEST_CASE("vessels whose hulls overlap at the start are named, with how far apart they are", "[scenario]") {
+  const std::string path = Write(R"(
+boats:
+  - {id: m1, start: {x: 0, y: 0}}
+  - {id: m2, start: {x: 1.5, y: 0}}
+  - {id: m3, start: {x: 50, y: 0}}
+obstacles:
+  - {id: rock, radius_m: 1, start: [0, 1.5]}
+  - {id: ferry, radius_m: 4, waypoints: [{t_s: 0, x: 52, y: 0}, {t_s: 10, x: 100, y: 0}]}
+  - {id: far, radius_m: 1, start: [0, 30]}
+)");
+  const Result<Scenario> s = LoadScenario(path);
+  std::remove(path.c_str());
+  REQUIRE(s.ok());
+  std::vector<std::string> said;
+  for (const auto& o : StartOverlaps(*s)) said.push_back(StartOverlapText(o));
+  CHECK(said == std::vector<std::string>{
+                    "m1 and m2 overlap at the start (1.5 m apart, under 2 m): the run begins with a collision",
+                    "m1 and rock overlap at the start (1.5 m apart, under 2 m): the run begins with a collision",
+                    "m3 and ferry overlap at the start (2 m apart, under 5 m): the run begins with a collision"});
+}
+
 TEST_CASE("a fleet larger than one fleet state carries is refused, the largest is accepted", "[scenario][errors]") {
   auto fleet = [](std::size_t n) {
     std::string text = "name: big\nclock: {mode: lockstep, period_s: 0.1, duration_s: 1}\nboats:\n";
