@@ -508,7 +508,9 @@ std::vector<StartOverlap> StartOverlaps(const Scenario& s) {
       const double d = (a.start - at).norm();
       if (d < a.length_m / 2 + size) out.push_back({a.id, other, d, a.length_m / 2 + size});
     };
-    for (std::size_t j = i + 1; j < s.boats.size(); ++j) overlap(s.boats[j].id, s.boats[j].start, s.boats[j].length_m / 2);
+    for (std::size_t j = i + 1; j < s.boats.size(); ++j) {
+      overlap(s.boats[j].id, s.boats[j].start, s.boats[j].length_m / 2);
+    }
     for (const auto& o : s.obstacles) overlap(o.id, o.PositionAt(0), o.radius_m);
   }
   return out;
@@ -516,7 +518,8 @@ std::vector<StartOverlap> StartOverlaps(const Scenario& s) {
 
 std::string StartOverlapText(const StartOverlap& o) {
   return o.a + " and " + o.b + " overlap at the start (" + ShortNumber(std::round(o.distance_m * 100) / 100) +
-         " m apart, under " + ShortNumber(std::round(o.touching_m * 100) / 100) + " m): the run begins with a collision";
+         " m apart, under " + ShortNumber(std::round(o.touching_m * 100) / 100) +
+         " m): the run begins with a collision";
 }
 
 Result<bool> CheckDuration(const ClockConfig& clock, double duration_s) {

@@ -385,7 +385,9 @@ int Launch(const scenario::Scenario& s, LaunchOptions o, std::ostream& out) {
       << (s.obstacles.size() == 1 ? " obstacle" : " obstacles") << "), DDS domain " << o.dds.domain_id << ", "
       << bus->transport_description() << "\n"
       << "  run folder " << o.out_dir << "\n";
-  for (const auto& overlap : scenario::StartOverlaps(s)) out << "  [WARN] " << scenario::StartOverlapText(overlap) << "\n";
+  for (const auto& overlap : scenario::StartOverlaps(s)) {
+    out << "  [WARN] " << scenario::StartOverlapText(overlap) << "\n";
+  }
   Supervisor supervisor;
   // A restarted recorder would start run.mcap anew: it is not restarted, and a recording cut short
   // still yields every chunk it closed (vfleet-record info says where it ends).

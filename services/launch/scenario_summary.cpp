@@ -140,7 +140,9 @@ std::string DescribeRun(const scenario::Scenario& s, const LaunchOptions& o, con
   }
   out << "  obstacles  " << s.obstacles.size() << "\n";
   for (const auto& ob : s.obstacles) out << "    " << ob.id << ": " << ObstacleText(ob) << "\n";
-  for (const auto& overlap : scenario::StartOverlaps(s)) out << "  [WARN] " << scenario::StartOverlapText(overlap) << "\n";
+  for (const auto& overlap : scenario::StartOverlaps(s)) {
+    out << "  [WARN] " << scenario::StartOverlapText(overlap) << "\n";
+  }
   out << "  ais        ";
   if (s.ais.files.empty() && s.ais.udp_port == 0) {
     out << "none\n";
