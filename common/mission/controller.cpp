@@ -24,11 +24,7 @@ Result<MissionController> MissionController::Create(MissionSpec mission, const R
   std::vector<CompiledPhase> phases;
   for (std::size_t i = 0; i < mission.phases.size(); ++i) {
     CompiledPhase c{fields.value()[i], {}};
-    for (const auto& t : mission.phases[i].transitions) {
-      Polygon poly;
-      for (const auto& v : t.polygon) poly.emplace_back(v.x, v.y);
-      c.polygons.push_back(std::move(poly));
-    }
+    for (const auto& t : mission.phases[i].transitions) c.polygons.push_back(PolygonOf(t.polygon));
     phases.push_back(std::move(c));
   }
   MissionController controller(std::move(mission), std::move(phases));

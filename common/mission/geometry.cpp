@@ -7,6 +7,13 @@
 
 namespace vfleet::mission {
 
+Polygon PolygonOf(const std::vector<Point2>& vertices) {
+  Polygon poly;
+  poly.reserve(vertices.size());
+  for (const auto& v : vertices) poly.emplace_back(v.x, v.y);
+  return poly;
+}
+
 bool Inside(const Polygon& poly, const Eigen::Vector2d& p) noexcept {
   bool inside = false;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {

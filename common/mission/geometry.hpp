@@ -8,10 +8,14 @@
 #include <Eigen/Core>
 
 #include "common/field/encounter.hpp"
+#include "common/mission/mission_spec.hpp"
 
 namespace vfleet::mission {
 
 using Polygon = std::vector<Eigen::Vector2d>;
+
+// A mission's polygon (its vertices as written) as the geometry takes it.
+Polygon PolygonOf(const std::vector<Point2>& vertices);
 
 // Even-odd rule; points on an edge may go either way.
 bool Inside(const Polygon& polygon, const Eigen::Vector2d& p) noexcept;

@@ -39,10 +39,8 @@ void CheckTransition(const MissionSpec& m, const Transition& t, const std::strin
       if (t.polygon.size() < 3 || t.polygon.size() > kMaxPolygon) {
         out.push_back({when + ".polygon", "needs 3 to " + std::to_string(kMaxPolygon) + " vertices, got " +
                                               std::to_string(t.polygon.size())});
-      } else {
-        Polygon polygon;
-        for (const auto& p : t.polygon) polygon.emplace_back(p.x, p.y);
-        if (const auto fault = PolygonFault(polygon)) out.push_back({when + ".polygon", *fault});
+      } else if (const auto fault = PolygonFault(PolygonOf(t.polygon))) {
+        out.push_back({when + ".polygon", *fault});
       }
       if (t.condition == ConditionKind::kOutsidePolygonBy && t.distance_m < 0) {
         out.push_back({when + ".distance_m", "must be >= 0"});

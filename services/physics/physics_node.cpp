@@ -269,19 +269,11 @@ void PhysicsNode::DetectCollisions() {
       touching.insert(pair);
       if (touching_.count(pair)) continue;  // one event per encounter
       ++stats_.collisions;
-      msgs::Event e;
-      e.stamp_ns = step_ * period_ns_;
-      e.kind = msgs::EventKind::kCollision;
-      e.source = transport::kPhysicsSource;
-      e.subject = bodies[i].id;
-      e.other = bodies[j].id;
-      e.x_m = (bodies[i].p.x() + bodies[j].p.x()) / 2;
-      e.y_m = (bodies[i].p.y() + bodies[j].p.y()) / 2;
       char detail[96];
       std::snprintf(detail, sizeof detail, "centres %.2f m apart, sizes %.2f + %.2f m", d, bodies[i].radius, bodies[j].radius);
-      e.detail = detail;
-      (void)event_out_->Write(e);
-      service::Log(who_, "t=" + Seconds(static_cast<double>(e.stamp_ns) * 1e-9) + " s: COLLISION " + e.subject + " / " + e.other + " (" + detail + ")");
+      PublishEvent(msgs::EventKind::kCollision, bodies[i].id, bodies[j].id, detail, (bodies[i].p + bodies[j].p) / 2);
+      service::Log(who_, "t=" + Seconds(static_cast<double>(step_ * period_ns_) * 1e-9) + " s: COLLISION " +
+                             bodies[i].id + " / " + bodies[j].id + " (" + detail + ")");
     }
   }
   touching_ = std::move(touching);
@@ -354,14 +346,7 @@ void PhysicsNode::ReportLateAnswer(Boat& b, std::uint64_t answered) {
                              " came after that step had been integrated on an older command (the boats do not " +
                              "keep up with the clock; a slower one, or lock-step, would)";
   service::Log(who_, b.config.id + ": " + detail);
-  msgs::Event e;
-  e.stamp_ns = step_ * period_ns_;
-  e.kind = msgs::EventKind::kInfo;
-  e.source = transport::kPhysicsSource;
-  e.subject = b.config.id;
-  e.other = "behind-the-clock";
-  e.detail = detail.substr(0, msgs::kMaxTextLength);
-  (void)event_out_->Write(e);
+  PublishEvent(msgs::EventKind::kInfo, b.config.id, "behind-the-clock", detail);
 }
 
 std::optional<Clock::TimePoint> PhysicsNode::NextWatchdogDue() const {
@@ -374,17 +359,24 @@ std::optional<Clock::TimePoint> PhysicsNode::NextWatchdogDue() const {
   return due;
 }
 
-void PhysicsNode::ReportWatchdog(const std::string& boat, const std::string& what, const std::string& detail) {
+void PhysicsNode::PublishEvent(msgs::EventKind kind, const std::string& subject, const std::string& other,
+                               const std::string& detail, const Eigen::Vector2d& at) {
   msgs::Event e;
   e.stamp_ns = step_ * period_ns_;
-  e.kind = msgs::EventKind::kWatchdog;
+  e.kind = kind;
   e.source = transport::kPhysicsSource;
-  e.subject = boat;
-  e.other = what;
-  e.detail = detail;
+  e.subject = subject;
+  e.other = other;
+  e.detail = detail.substr(0, msgs::kMaxTextLength);
+  e.x_m = at.x();
+  e.y_m = at.y();
   (void)event_out_->Write(e);
-  service::Log(who_, "t=" + Seconds(static_cast<double>(e.stamp_ns) * 1e-9) + " s: WATCHDOG " + boat + " " + what + ": " +
-                         detail);
+}
+
+void PhysicsNode::ReportWatchdog(const std::string& boat, const std::string& what, const std::string& detail) {
+  PublishEvent(msgs::EventKind::kWatchdog, boat, what, detail);
+  service::Log(who_, "t=" + Seconds(static_cast<double>(step_ * period_ns_) * 1e-9) + " s: WATCHDOG " + boat + " " +
+                         what + ": " + detail);
 }
 
 void PhysicsNode::BeginStep() {

@@ -116,6 +116,9 @@ class PhysicsNode {
   std::optional<Clock::TimePoint> NextWatchdogDue() const;
   // A boat whose answer the lock-step waits for: up, and not taken over by the watchdog.
   static bool Awaited(const Boat& b) { return b.up && !b.unattended; }
+  // One of physics' events: from the source physics, stamped with the current step.
+  void PublishEvent(msgs::EventKind kind, const std::string& subject, const std::string& other,
+                    const std::string& detail, const Eigen::Vector2d& at = Eigen::Vector2d::Zero());
   void ReportWatchdog(const std::string& boat, const std::string& what, const std::string& detail);
   bool PollContacts();
   bool PollCommands();

@@ -60,10 +60,7 @@ void ShoreStation::HandOver(std::chrono::milliseconds quiet, std::chrono::millis
       since = clock_.Now();
     }
   }
-  const auto left = std::max(Clock::Duration::zero(), until - clock_.Now()) + std::chrono::seconds(1);
-  if (!missions_out_->WaitForAcknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(left))) {
-    service::Log("vfleet-shore", "not every reader acknowledged the mission before this process ended");
-  }
+  service::AwaitLastAcknowledgments("vfleet-shore", {missions_out_.get()}, service::StopRequested(), "the mission");
 }
 
 void ShoreStation::TakeOverAcknowledged(const msgs::BoatStatus& s) {
